@@ -1,0 +1,9 @@
+//! flexarm: inverse dynamics of a planar rigid-flexible two-link arm whose tip presses
+//! on a rotating parabolic surface (Ata & Johar), as specified in MODEL.md.
+//!
+//! [`model`] is the pure physics core: [`simulate`] takes [`Params`] and returns
+//! [`Results`] or a [`FlexError`].
+
+pub mod model;
+
+pub use model::{simulate, FlexError, Params, Results};

@@ -1,0 +1,106 @@
+//! Kinematics of the two-link arm in absolute angles (MODEL.md sections 1 and 5):
+//! tip p = l1 e1 + l2 e2, e_i = (cos theta_i, sin theta_i), exact in the virtual link
+//! frame whatever the beam deflection.
+
+use nalgebra::{Matrix2, Vector2};
+
+use crate::model::params::Elbow;
+
+/// Joint angles with their rates and accelerations at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointState {
+    /// (theta1, theta2), absolute, rad.
+    pub theta: Vector2<f64>,
+    /// Joint rates, rad/s.
+    pub rate: Vector2<f64>,
+    /// Joint accelerations, rad/s^2.
+    pub accel: Vector2<f64>,
+}
+
+/// The link lengths of the arm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arm {
+    /// Length of link 1, m.
+    pub l1: f64,
+    /// Chord length of link 2, m.
+    pub l2: f64,
+}
+
+/// Unit vector e = (cos theta, sin theta).
+pub fn unit(theta: f64) -> Vector2<f64> {
+    Vector2::new(theta.cos(), theta.sin())
+}
+
+/// Perpendicular unit vector e_perp = (-sin theta, cos theta).
+pub fn unit_perp(theta: f64) -> Vector2<f64> {
+    Vector2::new(-theta.sin(), theta.cos())
+}
+
+/// Wraps an angle difference into [-pi, pi).
+pub fn wrap_pi(angle: f64) -> f64 {
+    use std::f64::consts::PI;
+    (angle + PI).rem_euclid(2.0 * PI) - PI
+}
+
+impl Arm {
+    /// Innermost reach |l1 - l2| and outermost reach l1 + l2, m.
+    pub fn reach(&self) -> (f64, f64) {
+        ((self.l1 - self.l2).abs(), self.l1 + self.l2)
+    }
+
+    /// Tip position p = l1 e1 + l2 e2.
+    pub fn tip(&self, theta: Vector2<f64>) -> Vector2<f64> {
+        self.l1 * unit(theta[0]) + self.l2 * unit(theta[1])
+    }
+
+    /// Jacobian dp/dtheta = [l1 e1_perp, l2 e2_perp] for absolute angles (MODEL.md section 5).
+    pub fn jacobian(&self, theta: Vector2<f64>) -> Matrix2<f64> {
+        Matrix2::from_columns(&[self.l1 * unit_perp(theta[0]), self.l2 * unit_perp(theta[1])])
+    }
+
+    /// Tip velocity J theta-dot.
+    pub fn tip_velocity(&self, s: &JointState) -> Vector2<f64> {
+        self.jacobian(s.theta) * s.rate
+    }
+
+    /// Tip acceleration p-ddot = J theta-ddot + J-dot theta-dot
+    /// = sum_i l_i (theta_i-ddot e_i_perp - theta_i-dot^2 e_i).
+    pub fn tip_acceleration(&self, s: &JointState) -> Vector2<f64> {
+        self.jacobian(s.theta) * s.accel + self.centripetal(s)
+    }
+
+    /// J-dot theta-dot = -l1 theta1-dot^2 e1 - l2 theta2-dot^2 e2.
+    fn centripetal(&self, s: &JointState) -> Vector2<f64> {
+        -self.l1 * s.rate[0].powi(2) * unit(s.theta[0]) - self.l2 * s.rate[1].powi(2) * unit(s.theta[1])
+    }
+
+    /// Inverse kinematics: the absolute angles that put the tip at `p` on the given
+    /// elbow branch ("up": sin(theta2 - theta1) < 0), or `None` out of reach.
+    pub fn inverse(&self, p: Vector2<f64>, elbow: Elbow) -> Option<Vector2<f64>> {
+        let (l1, l2) = (self.l1, self.l2);
+        let (min, max) = self.reach();
+        let r = p.norm();
+        let slack = 1e-12 * max;
+        if !(r >= min - slack && r <= max + slack) {
+            return None;
+        }
+        let cos_rel = ((r * r - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
+        let rel = match elbow {
+            Elbow::Up => -cos_rel.acos(),
+            Elbow::Down => cos_rel.acos(),
+        };
+        let theta1 = p.y.atan2(p.x) - (l2 * rel.sin()).atan2(l1 + l2 * rel.cos());
+        Some(Vector2::new(theta1, theta1 + rel))
+    }
+
+    /// Joint rates and accelerations for a prescribed tip motion:
+    /// theta-dot = J^-1 p-dot, theta-ddot = J^-1 (p-ddot - J-dot theta-dot)
+    /// (MODEL.md section 4). `None` where J is singular.
+    pub fn rates_for(&self, theta: Vector2<f64>, vel: Vector2<f64>, acc: Vector2<f64>) -> Option<JointState> {
+        let inv = self.jacobian(theta).try_inverse()?;
+        let rate = inv * vel;
+        let mut state = JointState { theta, rate, accel: Vector2::zeros() };
+        state.accel = inv * (acc - self.centripetal(&state));
+        Some(state)
+    }
+}

@@ -1,0 +1,269 @@
+//! `Params`: every input of one simulation, with `Default` = MODEL.md section 2.
+//!
+//! Partial input is allowed (missing keys take their defaults, also inside the nested
+//! `surface` and `path` objects); unknown keys are rejected. Nothing here checks ranges:
+//! that is [`crate::model::validate`], run by [`crate::model::simulate`] before any
+//! computation.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::error::FlexError;
+
+/// Rest-to-rest joint motion profile P(sigma) (MODEL.md section 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum JointProfile {
+    /// Cycloidal: P = sigma - sin(2 pi sigma) / (2 pi).
+    Sine,
+    /// Quintic minimum jerk: P = 10 sigma^3 - 15 sigma^4 + 6 sigma^5.
+    Polynomial,
+    /// Gaussian velocity bell, shifted so that the velocity is zero at both ends.
+    Gaussian,
+}
+
+/// Surface rotation profile Q(sigma), alpha = alpha_start + (alpha_end - alpha_start) Q.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SurfaceProfile {
+    /// Q = 0: the surface stays at alpha_start.
+    Stationary,
+    /// Q = sin(pi sigma / 2).
+    Sine,
+    /// Q = the quintic of the joint profiles.
+    Polynomial,
+    /// Q = the Gaussian joint profile.
+    Gaussian,
+    /// Q = sigma^2.
+    Parabolic,
+}
+
+/// How theta1(t), theta2(t) are prescribed (MODEL.md section 4, "Planning").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Planning {
+    /// The paper: joint-space interpolation between the planned end points.
+    Joint,
+    /// The tip follows the offset curve of the stationary surface.
+    Task,
+    /// As `Task`, but on the moving surface.
+    Track,
+}
+
+/// Inverse-kinematics branch. "up" means sin(theta2 - theta1) < 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Elbow {
+    /// sin(theta2 - theta1) < 0.
+    Up,
+    /// sin(theta2 - theta1) > 0.
+    Down,
+}
+
+/// Which set of equations gives the torques (MODEL.md section 7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Formulation {
+    /// Dimensionally and physically consistent (the fixes of MODEL.md).
+    Consistent,
+    /// The paper's equations as printed, where they can be computed at all.
+    Paper,
+}
+
+/// Whether the contact spring also pulls when the tip leaves the surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Contact {
+    /// The paper: F = ks (p - r) always.
+    Bilateral,
+    /// No force where the gap is open (g > 0).
+    Unilateral,
+}
+
+/// The parabolic surface S(u, alpha) = C + u t(alpha) + (a u^2 + b u + c) n(alpha)
+/// (MODEL.md section 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SurfaceParams {
+    /// Curvature coefficient a, 1/m.
+    pub a: f64,
+    /// Slope coefficient b, dimensionless.
+    pub b: f64,
+    /// Offset coefficient c, m.
+    pub c: f64,
+    /// Pivot point C the surface rotates about, m.
+    pub pivot: [f64; 2],
+    /// Surface angle at t = 0, rad.
+    pub alpha_start: f64,
+    /// Surface angle at t = T, rad.
+    pub alpha_end: f64,
+    /// Rotation profile Q(sigma).
+    pub profile: SurfaceProfile,
+}
+
+impl Default for SurfaceParams {
+    fn default() -> Self {
+        Self {
+            a: 0.5,
+            b: 0.0,
+            c: 0.0,
+            pivot: [0.9, 0.2],
+            alpha_start: 2.0 * std::f64::consts::PI / 3.0,
+            alpha_end: 5.0 * std::f64::consts::PI / 6.0,
+            profile: SurfaceProfile::Sine,
+        }
+    }
+}
+
+/// The planned task segment along the surface, in the surface coordinate u.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PathParams {
+    /// Surface coordinate of the start point, m.
+    pub u_start: f64,
+    /// Surface coordinate of the end point, m.
+    pub u_end: f64,
+    /// Depth d of the planned tip inside the stationary surface, m.
+    pub preload_depth: f64,
+}
+
+impl Default for PathParams {
+    fn default() -> Self {
+        Self { u_start: 0.0, u_end: 0.3, preload_depth: 0.02 }
+    }
+}
+
+/// Every input of one simulation. `Default` is MODEL.md section 2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// Length of rigid link 1, m.
+    pub l1: f64,
+    /// Length of flexible link 2, m.
+    pub l2: f64,
+    /// Mass of link 1, kg (enters only through i1).
+    pub m1: f64,
+    /// Moment of inertia of link 1 about joint 1, kg m^2.
+    pub i1: f64,
+    /// Hub 1 inertia as a multiple of I1.
+    pub hub1_factor: f64,
+    /// Hub 2 inertia as a multiple of I2 = rho2 l2^3 / 3.
+    pub hub2_factor: f64,
+    /// Flexural rigidity EI of link 2, N m^2.
+    pub ei2: f64,
+    /// Mass per length of link 2, kg/m.
+    pub rho2: f64,
+    /// Tip mass at t = 0, kg.
+    pub m3_start: f64,
+    /// Relative growth of the tip mass over T: m3 = m3_start (1 + m3_growth t/T).
+    pub m3_growth: f64,
+    /// Radius of gyration K of the tip mass, m (I3 = m3 K^2).
+    pub gyration_radius: f64,
+    /// Contact spring stiffness ks, N/m.
+    pub ks: f64,
+    /// Duration T of the motion, s.
+    pub duration: f64,
+    /// Number of time intervals; samples t_i = i T / steps, i = 0..=steps.
+    pub steps: usize,
+    /// Number n of assumed modes.
+    pub modes: usize,
+    /// Joint motion profile.
+    pub joint_profile: JointProfile,
+    /// Width of the Gaussian velocity bell, as a fraction of T.
+    pub gaussian_sigma: f64,
+    /// How the joint motion is planned.
+    pub planning: Planning,
+    /// Inverse-kinematics branch.
+    pub elbow: Elbow,
+    /// The moving surface.
+    pub surface: SurfaceParams,
+    /// The planned task segment.
+    pub path: PathParams,
+    /// Torque equations: consistent or as printed.
+    pub formulation: Formulation,
+    /// Bilateral or unilateral contact spring.
+    pub contact: Contact,
+    /// Number of x samples of w(x, t) in the output.
+    pub beam_points: usize,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            l1: 0.5,
+            l2: 0.75,
+            m1: 0.5,
+            i1: 0.0834,
+            hub1_factor: 10.0,
+            hub2_factor: 10.0,
+            ei2: 2.4507,
+            rho2: 0.27,
+            m3_start: 0.15,
+            m3_growth: 1.0,
+            gyration_radius: 0.05,
+            ks: 10.0,
+            duration: 5.0,
+            steps: 2000,
+            modes: 3,
+            joint_profile: JointProfile::Sine,
+            gaussian_sigma: 1.0 / 6.0,
+            planning: Planning::Joint,
+            elbow: Elbow::Up,
+            surface: SurfaceParams::default(),
+            path: PathParams::default(),
+            formulation: Formulation::Consistent,
+            contact: Contact::Bilateral,
+            beam_points: 41,
+        }
+    }
+}
+
+impl Params {
+    /// Parses params from JSON text; missing keys take their defaults.
+    ///
+    /// Unknown keys and wrongly typed values give [`FlexError::Parse`], whose message
+    /// names the key. Ranges are not checked here (see `validate`).
+    pub fn from_json(text: &str) -> Result<Self, FlexError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let params: Self = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
+            FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string())
+        })?;
+        de.end().map_err(|e| FlexError::from_path_error("", &e.to_string()))?;
+        Ok(params)
+    }
+
+    /// Parses params from a JSON value; missing keys take their defaults.
+    pub fn from_value(value: serde_json::Value) -> Result<Self, FlexError> {
+        serde_path_to_error::deserialize(value)
+            .map_err(|e| FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string()))
+    }
+
+    /// Hub 1 inertia Ih1 = hub1_factor I1, kg m^2.
+    pub fn hub1_inertia(&self) -> f64 {
+        self.hub1_factor * self.i1
+    }
+
+    /// Mass of link 2, m2 = rho2 l2, kg.
+    pub fn link2_mass(&self) -> f64 {
+        self.rho2 * self.l2
+    }
+
+    /// Inertia of link 2 about joint 2, I2 = rho2 l2^3 / 3, kg m^2.
+    pub fn link2_inertia(&self) -> f64 {
+        self.rho2 * self.l2.powi(3) / 3.0
+    }
+
+    /// Hub 2 inertia Ih2 = hub2_factor I2, kg m^2.
+    pub fn hub2_inertia(&self) -> f64 {
+        self.hub2_factor * self.link2_inertia()
+    }
+
+    /// Tip mass m3(t) = m3_start (1 + m3_growth t/T), kg, at sigma = t/T.
+    pub fn tip_mass(&self, sigma: f64) -> f64 {
+        self.m3_start * (1.0 + self.m3_growth * sigma)
+    }
+
+    /// Tip rotary inertia I3(t) = m3(t) K^2, kg m^2, at sigma = t/T.
+    pub fn tip_inertia(&self, sigma: f64) -> f64 {
+        self.tip_mass(sigma) * self.gyration_radius * self.gyration_radius
+    }
+}

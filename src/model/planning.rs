@@ -1,0 +1,141 @@
+//! Motion planning (MODEL.md section 4): theta1(t), theta2(t) and the surface angle
+//! alpha(t) at every time sample, in the "joint", "task" or "track" mode.
+
+use nalgebra::Vector2;
+
+use crate::model::error::FlexError;
+use crate::model::kinematics::{wrap_pi, Arm, JointState};
+use crate::model::params::{Params, Planning};
+use crate::model::profiles::{joint_shape, surface_shape, Motion};
+use crate::model::surface::Surface;
+
+/// Below this |sin(theta2 - theta1)| a task-space path is refused as singular.
+pub const SINGULAR_SIN: f64 = 1e-3;
+
+/// The prescribed motion at every sample t_i = i T / steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// Sample times, s.
+    pub t: Vec<f64>,
+    /// Joint angles, rates and accelerations.
+    pub joints: Vec<JointState>,
+    /// Surface angle alpha(t), with rate and acceleration.
+    pub alpha: Vec<Motion>,
+}
+
+/// The surface angle alpha(t) = alpha_start + (alpha_end - alpha_start) Q(t/T).
+pub fn surface_angle(p: &Params, t: f64) -> Motion {
+    let shape = surface_shape(p.surface.profile, t / p.duration, p.gaussian_sigma);
+    Motion::from_shape(shape, p.surface.alpha_start, p.surface.alpha_end, p.duration)
+}
+
+/// Plans the whole motion, or says which planned point cannot be reached.
+pub fn plan(p: &Params) -> Result<Trajectory, FlexError> {
+    let dt = p.duration / p.steps as f64;
+    let t: Vec<f64> = (0..=p.steps).map(|i| i as f64 * dt).collect();
+    let alpha: Vec<Motion> = t.iter().map(|&ti| surface_angle(p, ti)).collect();
+    let joints = match p.planning {
+        Planning::Joint => plan_joint(p, &t)?,
+        Planning::Task | Planning::Track => plan_task(p, &t, &alpha)?,
+    };
+    Ok(Trajectory { t, joints, alpha })
+}
+
+/// The arm of the params.
+fn arm(p: &Params) -> Arm {
+    Arm { l1: p.l1, l2: p.l2 }
+}
+
+/// The planned tip point at surface coordinate u, depth d inside the *stationary*
+/// surface: q = S0(u) - d n_hat0(u).
+pub fn planned_point(p: &Params, u: f64) -> Vector2<f64> {
+    let surface = Surface::new(&p.surface);
+    surface.offset_motion([u, 0.0, 0.0], [p.surface.alpha_start, 0.0, 0.0], p.path.preload_depth).pos
+}
+
+fn unreachable(p: &Params, param: &str, which: String, at: Vector2<f64>) -> FlexError {
+    let (min, max) = arm(p).reach();
+    FlexError::Unreachable { param: param.to_string(), which, x: at.x, y: at.y, min, max }
+}
+
+/// "joint" (the paper): joint-space interpolation between the inverse kinematics of
+/// the planned start and end points, theta_i(t) = theta_i(A) + (theta_i(B) - theta_i(A)) P(t/T).
+fn plan_joint(p: &Params, t: &[f64]) -> Result<Vec<JointState>, FlexError> {
+    let arm = arm(p);
+    let end_angles = |u: f64, param: &str, which: &str| {
+        let q = planned_point(p, u);
+        arm.inverse(q, p.elbow).ok_or_else(|| unreachable(p, param, which.to_string(), q))
+    };
+    let start = end_angles(p.path.u_start, "path.u_start", "planned start point")?;
+    let raw_end = end_angles(p.path.u_end, "path.u_end", "planned end point")?;
+    // End angles within pi of the start angles (MODEL.md section 8).
+    let end = start + (raw_end - start).map(wrap_pi);
+    Ok(t.iter()
+        .map(|&ti| {
+            let shape = joint_shape(p.joint_profile, ti / p.duration, p.gaussian_sigma);
+            let m1 = Motion::from_shape(shape, start[0], end[0], p.duration);
+            let m2 = Motion::from_shape(shape, start[1], end[1], p.duration);
+            JointState {
+                theta: Vector2::new(m1.pos, m2.pos),
+                rate: Vector2::new(m1.vel, m2.vel),
+                accel: Vector2::new(m1.acc, m2.acc),
+            }
+        })
+        .collect())
+}
+
+/// "task" and "track": the tip follows the offset curve S(u(t)) - d n_hat(u(t)),
+/// u(t) = u_start + (u_end - u_start) P(t/T), on the stationary surface ("task") or on
+/// the moving one ("track"); angles by inverse kinematics, unwrapped along time, and
+/// rates from the Jacobian.
+fn plan_task(p: &Params, t: &[f64], alpha: &[Motion]) -> Result<Vec<JointState>, FlexError> {
+    let arm = arm(p);
+    let surface = Surface::new(&p.surface);
+    let mut joints: Vec<JointState> = Vec::with_capacity(t.len());
+    for (&ti, a) in t.iter().zip(alpha) {
+        let shape = joint_shape(p.joint_profile, ti / p.duration, p.gaussian_sigma);
+        let u = Motion::from_shape(shape, p.path.u_start, p.path.u_end, p.duration);
+        let angle = match p.planning {
+            Planning::Track => [a.pos, a.vel, a.acc],
+            _ => [p.surface.alpha_start, 0.0, 0.0],
+        };
+        let target = surface.offset_motion([u.pos, u.vel, u.acc], angle, p.path.preload_depth);
+        let Some(raw) = arm.inverse(target.pos, p.elbow) else {
+            let param = blame_for_path(p, ti, u.pos);
+            return Err(unreachable(p, param, format!("planned tip point at t = {ti:.3} s"), target.pos));
+        };
+        let theta = match joints.last() {
+            Some(prev) => prev.theta + (raw - prev.theta).map(wrap_pi),
+            None => raw,
+        };
+        let rel = theta[1] - theta[0];
+        let state = if rel.sin().abs() >= SINGULAR_SIN { arm.rates_for(theta, target.vel, target.acc) } else { None };
+        let Some(state) = state else {
+            let pose = if rel.cos() > 0.0 { "stretched straight" } else { "folded back" };
+            return Err(FlexError::Singular {
+                param: blame_for_path(p, ti, u.pos).to_string(),
+                t: ti,
+                pose: pose.to_string(),
+                sin_rel: rel.sin(),
+            });
+        };
+        joints.push(state);
+    }
+    Ok(joints)
+}
+
+/// Which parameter to name for a bad point of a task-space path at time t: the start
+/// coordinate at t = 0; in "track", the rotation if the same point on the stationary
+/// surface is fine; otherwise the end coordinate.
+fn blame_for_path(p: &Params, t: f64, u: f64) -> &'static str {
+    if t == 0.0 {
+        return "path.u_start";
+    }
+    let still = planned_point(p, u);
+    let fine = arm(p).inverse(still, p.elbow).is_some_and(|th| (th[1] - th[0]).sin().abs() >= SINGULAR_SIN);
+    if p.planning == Planning::Track && fine {
+        "surface.alpha_end"
+    } else {
+        "path.u_end"
+    }
+}

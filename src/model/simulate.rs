@@ -1,0 +1,375 @@
+//! The procedure of MODEL.md section 6 (the paper's steps i-iv, one pass):
+//! (i) theta(t) from the profiles; (ii) rigid tau gives tau2_root; (iii) the modes
+//! give w, w-dot, w-ddot; (iv) the contact force and the flexible tau.
+
+use nalgebra::{DMatrix, DVector, Vector2};
+
+use crate::model::beam::Beam;
+use crate::model::duhamel::Oscillator;
+use crate::model::error::FlexError;
+use crate::model::finite_diff::{first_derivative, second_derivative};
+use crate::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
+use crate::model::params::Params;
+use crate::model::planning::plan;
+use crate::model::results::{Diagnostics, Results};
+use crate::model::rigid::{Payload, RigidArm};
+use crate::model::surface::{contact_force, Surface};
+use crate::model::validate::validate;
+
+/// Above this max|w|/l2 the results leave small-deflection theory (MODEL.md section 8).
+pub const SMALL_DEFLECTION_LIMIT: f64 = 0.05;
+
+/// Runs one simulation: validates `params`, plans the motion, and computes torques,
+/// contact force and beam shape at every time sample.
+///
+/// Never panics and never returns a non-finite number: invalid input, an unreachable
+/// or singular path, or an overflowing result is a [`FlexError`].
+pub fn simulate(params: &Params) -> Result<Results, FlexError> {
+    validate(params)?;
+    let p = params;
+    // (i) the prescribed motion.
+    let traj = plan(p)?;
+    let samples = traj.t.len();
+    let dt = p.duration / p.steps as f64;
+    let rigid = RigidArm::new(p);
+    let arm = rigid.arm;
+    let surface = Surface::new(&p.surface);
+
+    let mut out = Series::with_capacity(samples);
+    let mut root_curvature = Vec::with_capacity(samples); // f = -tau2_root / EI
+    let mut tip_curvature = Vec::with_capacity(samples); // p_tip = -(I3 / EI) theta2-ddot
+    let mut loads = Vec::with_capacity(samples);
+    let mut contact_torques = Vec::with_capacity(samples);
+    let mut u_guess = p.path.u_start;
+    for (i, s) in traj.joints.iter().enumerate() {
+        let load = payload(p, traj.t[i]);
+        let tip = arm.tip(s.theta);
+        let alpha = traj.alpha[i].pos;
+        let cp = surface.closest_point(tip, alpha, u_guess);
+        u_guess = cp.u;
+        let force = contact_force(tip, &cp, p.ks, p.contact);
+        let wrist = force + load.mass * arm.tip_acceleration(s);
+        let tau_c = rigid.contact_torque(s.theta, force, wrist);
+        // (ii) rigid torques and the beam root moment.
+        let tau_rigid = rigid.torque(s, load, tau_c);
+        let root = rigid.root_moment(tau_rigid[1], s.accel[1]);
+        root_curvature.push(-root / p.ei2);
+        tip_curvature.push(-load.inertia / p.ei2 * s.accel[1]);
+        out.push_sample(traj.t[i], s, alpha, tip, &cp, force, wrist, tau_rigid);
+        loads.push(load);
+        contact_torques.push(tau_c);
+    }
+
+    // (iii) the modes: N_k = -(G_k theta2-ddot + H_k f-ddot + Q_k p-ddot) - rho2 l1 A1 V_k.
+    let beam = Beam::new(p.l2, p.rho2, p.ei2, p.modes);
+    let f_rate = first_derivative(&root_curvature, dt);
+    let f_accel = second_derivative(&root_curvature, dt);
+    let p_rate = first_derivative(&tip_curvature, dt);
+    let p_accel = second_derivative(&tip_curvature, dt);
+    let n = p.modes;
+    let mi = &beam.integrals;
+    let mut zeta = Vec::with_capacity(n);
+    let mut zeta_rate = Vec::with_capacity(n);
+    let mut zeta_accel = Vec::with_capacity(n);
+    for k in 0..n {
+        let load: Vec<f64> = traj
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, s)| {
+                let rel = s.theta[1] - s.theta[0];
+                let a1 = s.accel[0] * rel.cos() + s.rate[0] * s.rate[0] * rel.sin();
+                -(mi.g[k] * s.accel[1] + mi.h[k] * f_accel[i] + mi.q[k] * p_accel[i]) - p.rho2 * p.l1 * a1 * mi.v[k]
+            })
+            .collect();
+        let omega = beam.omega[k];
+        let (z, zd) = Oscillator::new(omega, dt).response(&load);
+        zeta_accel.push(load.iter().zip(&z).map(|(nk, zk)| nk - omega * omega * zk).collect::<Vec<_>>());
+        zeta.push(z);
+        zeta_rate.push(zd);
+    }
+
+    // (iv) the flexible torques and the beam shape.
+    let beam_x = linspace(p.l2, p.beam_points);
+    let shape_out = beam.basis_matrix(&beam_x);
+    let dense = DenseMax::new(&beam, n);
+    let mid = beam.basis(p.l2 / 2.0);
+    let mut state = BeamState { coord: DVector::zeros(n + 2), rate: DVector::zeros(n + 2), accel: DVector::zeros(n + 2) };
+    let mut w_rows = Vec::with_capacity(samples);
+    let mut zeta_rows = Vec::with_capacity(samples);
+    let mut peak = DenseMax::start();
+    for (i, s) in traj.joints.iter().enumerate() {
+        for k in 0..n {
+            state.coord[k] = zeta[k][i];
+            state.rate[k] = zeta_rate[k][i];
+            state.accel[k] = zeta_accel[k][i];
+        }
+        state.coord[n] = root_curvature[i];
+        state.rate[n] = f_rate[i];
+        state.accel[n] = f_accel[i];
+        state.coord[n + 1] = tip_curvature[i];
+        state.rate[n + 1] = p_rate[i];
+        state.accel[n + 1] = p_accel[i];
+        let integrals = DeflectionIntegrals::of(&beam, &state);
+        let tau = flexible_torque(&rigid, s, loads[i], contact_torques[i], &integrals);
+        out.tau1.push(tau[0]);
+        out.tau2.push(tau[1]);
+        out.motor1.push(tau[0] + tau[1]);
+        out.motor2.push(tau[1]);
+        out.w_mid.push(mid.dot(&state.coord));
+        w_rows.push((&shape_out * &state.coord).as_slice().to_vec());
+        zeta_rows.push(state.coord.rows(0, n).iter().copied().collect());
+        dense.update(&mut peak, &state.coord);
+    }
+
+    let max_abs_w = dense.refine(&beam, &peak);
+    let diagnostics = diagnose(p, &out.t, &out.gap, max_abs_w);
+    let results = out.finish(beam_x, w_rows, zeta_rows, beam.omega.clone(), diagnostics, p.clone());
+    check_finite(&results)?;
+    Ok(results)
+}
+
+/// The payload at time t: m3(t) and I3(t).
+fn payload(p: &Params, t: f64) -> Payload {
+    let sigma = t / p.duration;
+    Payload { mass: p.tip_mass(sigma), inertia: p.tip_inertia(sigma) }
+}
+
+/// `count` evenly spaced points from 0 to `length` inclusive.
+fn linspace(length: f64, count: usize) -> Vec<f64> {
+    let last = (count - 1).max(1) as f64;
+    (0..count).map(|j| length * j as f64 / last).collect()
+}
+
+/// The per-sample series gathered during the pass.
+struct Series {
+    t: Vec<f64>,
+    theta: [Vec<f64>; 2],
+    rate: [Vec<f64>; 2],
+    accel: [Vec<f64>; 2],
+    alpha: Vec<f64>,
+    tip: [Vec<f64>; 2],
+    contact: [Vec<f64>; 2],
+    gap: Vec<f64>,
+    force: [Vec<f64>; 2],
+    normal: Vec<f64>,
+    wrist: [Vec<f64>; 2],
+    rigid: [Vec<f64>; 2],
+    tau1: Vec<f64>,
+    tau2: Vec<f64>,
+    motor1: Vec<f64>,
+    motor2: Vec<f64>,
+    w_mid: Vec<f64>,
+}
+
+impl Series {
+    fn with_capacity(n: usize) -> Self {
+        let v = || Vec::with_capacity(n);
+        Series {
+            t: v(),
+            theta: [v(), v()],
+            rate: [v(), v()],
+            accel: [v(), v()],
+            alpha: v(),
+            tip: [v(), v()],
+            contact: [v(), v()],
+            gap: v(),
+            force: [v(), v()],
+            normal: v(),
+            wrist: [v(), v()],
+            rigid: [v(), v()],
+            tau1: v(),
+            tau2: v(),
+            motor1: v(),
+            motor2: v(),
+            w_mid: v(),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn push_sample(
+        &mut self,
+        t: f64,
+        s: &crate::model::kinematics::JointState,
+        alpha: f64,
+        tip: Vector2<f64>,
+        cp: &crate::model::surface::ClosestPoint,
+        force: Vector2<f64>,
+        wrist: Vector2<f64>,
+        tau_rigid: Vector2<f64>,
+    ) {
+        self.t.push(t);
+        for j in 0..2 {
+            self.theta[j].push(s.theta[j]);
+            self.rate[j].push(s.rate[j]);
+            self.accel[j].push(s.accel[j]);
+            self.tip[j].push(tip[j]);
+            self.contact[j].push(cp.point[j]);
+            self.force[j].push(force[j]);
+            self.wrist[j].push(wrist[j]);
+            self.rigid[j].push(tau_rigid[j]);
+        }
+        self.alpha.push(alpha);
+        self.gap.push(cp.gap);
+        self.normal.push(-force.dot(&cp.normal));
+    }
+
+    fn finish(
+        self,
+        beam_x: Vec<f64>,
+        w: Vec<Vec<f64>>,
+        zeta: Vec<Vec<f64>>,
+        omega: Vec<f64>,
+        diagnostics: Diagnostics,
+        params: Params,
+    ) -> Results {
+        let [theta1, theta2] = self.theta;
+        let [dtheta1, dtheta2] = self.rate;
+        let [ddtheta1, ddtheta2] = self.accel;
+        let [tip_x, tip_y] = self.tip;
+        let [contact_x, contact_y] = self.contact;
+        let [fx, fy] = self.force;
+        let [wrist_fx, wrist_fy] = self.wrist;
+        let [tau1_rigid, tau2_rigid] = self.rigid;
+        Results {
+            in_contact: self.gap.iter().map(|&g| g <= 0.0).collect(),
+            t: self.t,
+            theta1,
+            theta2,
+            dtheta1,
+            dtheta2,
+            ddtheta1,
+            ddtheta2,
+            alpha: self.alpha,
+            tip_x,
+            tip_y,
+            contact_x,
+            contact_y,
+            gap: self.gap,
+            fx,
+            fy,
+            f_normal: self.normal,
+            wrist_fx,
+            wrist_fy,
+            tau1: self.tau1,
+            tau2: self.tau2,
+            tau1_rigid,
+            tau2_rigid,
+            motor1: self.motor1,
+            motor2: self.motor2,
+            w_mid: self.w_mid,
+            beam_x,
+            w,
+            zeta,
+            omega,
+            diagnostics,
+            params,
+        }
+    }
+}
+
+/// The search for max |w(x, t)|: a grid of 8 (n + 1) + 1 points (several per half-wave
+/// of the highest mode) at every sample, then a golden-section refinement in x around
+/// the largest grid value.
+struct DenseMax {
+    xs: Vec<f64>,
+    basis: DMatrix<f64>,
+}
+
+/// The largest grid value of |w| so far, where it is, and the beam coordinates there.
+struct Peak {
+    value: f64,
+    index: usize,
+    coord: Option<DVector<f64>>,
+}
+
+impl DenseMax {
+    fn new(beam: &Beam, n: usize) -> Self {
+        let xs = linspace(beam.length, 8 * (n + 1) + 1);
+        let basis = beam.basis_matrix(&xs);
+        DenseMax { xs, basis }
+    }
+
+    fn start() -> Peak {
+        Peak { value: 0.0, index: 0, coord: None }
+    }
+
+    fn update(&self, peak: &mut Peak, coord: &DVector<f64>) {
+        let w = &self.basis * coord;
+        let (index, _) = w.iamax_full();
+        let value = w[index].abs();
+        if value > peak.value {
+            *peak = Peak { value, index, coord: Some(coord.clone()) };
+        }
+    }
+
+    fn refine(&self, beam: &Beam, peak: &Peak) -> f64 {
+        let Some(coord) = &peak.coord else { return 0.0 };
+        let abs_w = |x: f64| beam.basis(x).dot(&coord).abs();
+        let lo = self.xs[peak.index.saturating_sub(1)];
+        let hi = self.xs[(peak.index + 1).min(self.xs.len() - 1)];
+        let ratio = (5.0_f64.sqrt() - 1.0) / 2.0;
+        let (mut a, mut b) = (lo, hi);
+        for _ in 0..60 {
+            let x1 = b - ratio * (b - a);
+            let x2 = a + ratio * (b - a);
+            if abs_w(x1) >= abs_w(x2) {
+                b = x2;
+            } else {
+                a = x1;
+            }
+        }
+        abs_w(0.5 * (a + b)).max(peak.value)
+    }
+}
+
+/// Whole-run diagnostics and warnings (MODEL.md section 8).
+fn diagnose(p: &Params, t: &[f64], gap: &[f64], max_abs_w: f64) -> Diagnostics {
+    let mut intervals: Vec<[f64; 2]> = Vec::new();
+    let mut open = false;
+    for (&ti, &g) in t.iter().zip(gap) {
+        if g > 0.0 {
+            match intervals.last_mut() {
+                Some(last) if open => last[1] = ti,
+                _ => intervals.push([ti, ti]),
+            }
+        }
+        open = g > 0.0;
+    }
+    let ratio = max_abs_w / p.l2;
+    let mut warnings = Vec::new();
+    if ratio > SMALL_DEFLECTION_LIMIT {
+        warnings.push(format!(
+            "max |w|/l2 = {:.1} % exceeds 5 %: the beam bends beyond small-deflection theory, so the results are only qualitative",
+            100.0 * ratio
+        ));
+    }
+    for [a, b] in &intervals {
+        warnings.push(format!("contact lost from t = {a:.3} s to t = {b:.3} s"));
+    }
+    Diagnostics { max_abs_w, max_abs_w_over_l2: ratio, contact_lost_intervals: intervals, warnings }
+}
+
+/// Refuses results holding a non-finite number, naming the first one.
+fn check_finite(r: &Results) -> Result<(), FlexError> {
+    let bad = |what: &str, i: usize| FlexError::NonFinite {
+        what: what.to_string(),
+        t: r.t.get(i).copied().unwrap_or(0.0),
+        param: "params".to_string(),
+    };
+    for (name, column) in r.scalar_columns() {
+        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
+            return Err(bad(name, i));
+        }
+    }
+    if let Some(i) = r.w.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
+        return Err(bad("w", i));
+    }
+    if let Some(i) = r.zeta.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
+        return Err(bad("zeta", i));
+    }
+    if !r.diagnostics.max_abs_w.is_finite() {
+        return Err(bad("max_abs_w", 0));
+    }
+    Ok(())
+}
