@@ -107,8 +107,8 @@ fn read_params(source: &str) -> Result<Value, Failure> {
         text = std::fs::read_to_string(source)
             .map_err(|e| Failure::Input(format!("--params {source}: cannot read the file: {e}")))?;
     }
-    let value: Value = serde_json::from_str(&text)
-        .map_err(|e| Failure::Input(format!("--params {source}: not valid JSON: {e}")))?;
+    let value: Value =
+        serde_json::from_str(&text).map_err(|e| Failure::Input(format!("--params {source}: not valid JSON: {e}")))?;
     if !value.is_object() {
         return Err(Failure::Input(format!("--params {source}: expected a JSON object of params")));
     }

@@ -34,10 +34,7 @@ impl Oscillator {
         let slope = (load_end - load_start) / self.dt;
         let a = zeta - load_start / w2;
         let b = (rate - slope / w2) / self.omega;
-        (
-            a * self.cos + b * self.sin + load_end / w2,
-            self.omega * (b * self.cos - a * self.sin) + slope / w2,
-        )
+        (a * self.cos + b * self.sin + load_end / w2, self.omega * (b * self.cos - a * self.sin) + slope / w2)
     }
 
     /// Response (zeta, zeta-dot) at every sample of `load` (spaced dt), from rest.

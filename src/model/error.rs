@@ -85,11 +85,7 @@ impl FlexError {
 
     /// Builds a range error for `param` with value `value`.
     pub fn out_of_range(param: &str, value: impl ToString, allowed: &str) -> Self {
-        FlexError::OutOfRange {
-            param: param.to_string(),
-            value: value.to_string(),
-            allowed: allowed.to_string(),
-        }
+        FlexError::OutOfRange { param: param.to_string(), value: value.to_string(), allowed: allowed.to_string() }
     }
 
     /// Turns a deserialisation error at `path` into a `Parse` error naming the key.

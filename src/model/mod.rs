@@ -18,6 +18,8 @@ pub mod surface;
 pub mod validate;
 
 pub use error::FlexError;
-pub use params::{Contact, Elbow, Formulation, JointProfile, Params, PathParams, Planning, SurfaceParams, SurfaceProfile};
+pub use params::{
+    Contact, Elbow, Formulation, JointProfile, Params, PathParams, Planning, SurfaceParams, SurfaceProfile,
+};
 pub use results::{Diagnostics, Results};
 pub use simulate::simulate;

@@ -223,16 +223,23 @@ impl Params {
     /// Unknown keys and wrongly typed values give [`FlexError::Parse`], whose message
     /// names the key. Ranges are not checked here (see `validate`).
     pub fn from_json(text: &str) -> Result<Self, FlexError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let params: Self = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
-            FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string())
-        })?;
-        de.end().map_err(|e| FlexError::from_path_error("", &e.to_string()))?;
-        Ok(params)
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| FlexError::from_path_error("", &format!("not valid JSON: {e}")))?;
+        Self::from_value(value)
     }
 
     /// Parses params from a JSON value; missing keys take their defaults.
     pub fn from_value(value: serde_json::Value) -> Result<Self, FlexError> {
+        // serde would also read a struct from an array, by position: only objects have keys.
+        for (param, part) in [("params", Some(&value)), ("surface", value.get("surface")), ("path", value.get("path"))]
+        {
+            if part.is_some_and(|v| !v.is_object()) {
+                return Err(FlexError::Parse {
+                    param: param.to_string(),
+                    message: "expected an object of named values, e.g. {\"ks\": 20}".to_string(),
+                });
+            }
+        }
         serde_path_to_error::deserialize(value)
             .map_err(|e| FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string()))
     }

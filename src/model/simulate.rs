@@ -94,7 +94,8 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let shape_out = beam.basis_matrix(&beam_x);
     let dense = DenseMax::new(&beam, n);
     let mid = beam.basis(p.l2 / 2.0);
-    let mut state = BeamState { coord: DVector::zeros(n + 2), rate: DVector::zeros(n + 2), accel: DVector::zeros(n + 2) };
+    let mut state =
+        BeamState { coord: DVector::zeros(n + 2), rate: DVector::zeros(n + 2), accel: DVector::zeros(n + 2) };
     let mut w_rows = Vec::with_capacity(samples);
     let mut zeta_rows = Vec::with_capacity(samples);
     let mut peak = DenseMax::start();
@@ -305,7 +306,7 @@ impl DenseMax {
 
     fn refine(&self, beam: &Beam, peak: &Peak) -> f64 {
         let Some(coord) = &peak.coord else { return 0.0 };
-        let abs_w = |x: f64| beam.basis(x).dot(&coord).abs();
+        let abs_w = |x: f64| beam.basis(x).dot(coord).abs();
         let lo = self.xs[peak.index.saturating_sub(1)];
         let hi = self.xs[(peak.index + 1).min(self.xs.len() - 1)];
         let ratio = (5.0_f64.sqrt() - 1.0) / 2.0;

@@ -139,13 +139,8 @@ impl Surface {
         let u = match newton(&cubic, u_guess) {
             Some(u) if !may_have_three_roots(&cubic) => u,
             newton_root => {
-                let mut best = newton_root.unwrap_or(f64::NAN);
-                for root in bracketed_roots(&cubic) {
-                    if !(dist2(root) >= dist2(best)) {
-                        best = root;
-                    }
-                }
-                best
+                let candidates = newton_root.into_iter().chain(bracketed_roots(&cubic));
+                candidates.min_by(|a, b| dist2(*a).total_cmp(&dist2(*b))).unwrap_or(u_guess)
             }
         };
         let point = self.point(u, alpha);
@@ -205,10 +200,7 @@ fn bracketed_roots(c: &[f64; 4]) -> Vec<f64> {
         edges.extend(turns.iter().filter(|t| t.abs() < bound));
     }
     edges.push(bound);
-    edges
-        .windows(2)
-        .filter_map(|w| bisect(c, w[0], w[1]))
-        .collect()
+    edges.windows(2).filter_map(|w| bisect(c, w[0], w[1])).collect()
 }
 
 /// Bisection for a root of the cubic in [lo, hi], where it is monotone.

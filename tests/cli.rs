@@ -1,0 +1,156 @@
+//! The `flexarm` command line: defaults, simulate in JSON and CSV, --set, --params,
+//! and the exit code 2 with nothing on stdout for invalid input.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use flexarm::{simulate, Params};
+use serde_json::Value;
+
+fn flexarm(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    input.write_all(stdin.unwrap_or("").as_bytes()).unwrap();
+    drop(input);
+    child.wait_with_output().unwrap()
+}
+
+/// The keys of MODEL.md section 8, plus `params`.
+const KEYS: [&str; 32] = [
+    "t",
+    "theta1",
+    "theta2",
+    "dtheta1",
+    "dtheta2",
+    "ddtheta1",
+    "ddtheta2",
+    "alpha",
+    "tip_x",
+    "tip_y",
+    "contact_x",
+    "contact_y",
+    "gap",
+    "in_contact",
+    "fx",
+    "fy",
+    "fn",
+    "wrist_fx",
+    "wrist_fy",
+    "tau1",
+    "tau2",
+    "tau1_rigid",
+    "tau2_rigid",
+    "motor1",
+    "motor2",
+    "w_mid",
+    "beam_x",
+    "w",
+    "zeta",
+    "omega",
+    "diagnostics",
+    "params",
+];
+
+#[test]
+fn defaults_prints_the_default_params() {
+    let out = flexarm(&["defaults"], None);
+    assert!(out.status.success());
+    let printed: Params = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(printed, Params::default());
+}
+
+#[test]
+fn simulate_json_has_exactly_the_model_keys_and_the_library_numbers() {
+    let out = flexarm(&["simulate", "--set", "steps=100", "--set", "surface.profile=gaussian"], None);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let obj = v.as_object().unwrap();
+    let mut keys: Vec<&str> = obj.keys().map(String::as_str).collect();
+    keys.sort();
+    let mut want = KEYS.to_vec();
+    want.sort();
+    assert_eq!(keys, want);
+    let diag: Vec<&String> = obj["diagnostics"].as_object().unwrap().keys().collect();
+    assert_eq!(diag.len(), 4);
+    assert_eq!(obj["params"]["surface"]["profile"], "gaussian");
+    assert_eq!(obj["t"].as_array().unwrap().len(), 101);
+    assert_eq!(obj["w"].as_array().unwrap()[7].as_array().unwrap().len(), 41);
+    assert_eq!(obj["zeta"].as_array().unwrap()[7].as_array().unwrap().len(), 3);
+    let mut p = Params::default();
+    p.steps = 100;
+    p.surface.profile = flexarm::model::SurfaceProfile::Gaussian;
+    let r = simulate(&p).unwrap();
+    let tau2: Vec<f64> = obj["tau2"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert_eq!(tau2, r.tau2);
+}
+
+#[test]
+fn simulate_csv_has_one_row_per_sample() {
+    let out = flexarm(&["simulate", "--format", "csv", "--set", "steps=50"], None);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 52);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(header.len(), 26);
+    assert_eq!(&header[..3], &["t", "theta1", "theta2"]);
+    assert!(header.contains(&"fn") && header.contains(&"w_mid") && header.contains(&"in_contact"));
+    let r = simulate(&Params { steps: 50, ..Params::default() }).unwrap();
+    let col = header.iter().position(|h| *h == "tau1").unwrap();
+    for (i, line) in lines[1..].iter().enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), 26);
+        assert_eq!(cells[col].parse::<f64>().unwrap(), r.tau1[i]);
+    }
+}
+
+#[test]
+fn params_from_a_file_or_stdin_then_set_overrides() {
+    let dir = std::env::temp_dir().join(format!("flexarm-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("p.json");
+    std::fs::write(&file, r#"{"steps": 40, "ks": 20, "surface": {"a": 0.4}}"#).unwrap();
+    let out_file = dir.join("out.json");
+    let out = flexarm(
+        &["simulate", "--params", file.to_str().unwrap(), "--set", "ks=30", "--out", out_file.to_str().unwrap()],
+        None,
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stdout.is_empty());
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&out_file).unwrap()).unwrap();
+    assert_eq!(v["params"]["ks"], 30.0);
+    assert_eq!(v["params"]["steps"], 40);
+    assert_eq!(v["params"]["surface"]["a"], 0.4);
+    let out = flexarm(&["simulate", "--params", "-"], Some(r#"{"steps": 10, "planning": "track"}"#));
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["params"]["planning"], "track");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn invalid_input_exits_2_with_a_message_and_nothing_on_stdout() {
+    for (args, stdin, needle) in [
+        (vec!["simulate", "--set", "ks=-5"], None, "ks = -5 is out of range: allowed 0 to 1000000 N/m"),
+        (vec!["simulate", "--set", "surface.tilt=1"], None, "surface.tilt"),
+        (vec!["simulate", "--set", "joint_profile=cubic"], None, "joint_profile"),
+        (vec!["simulate", "--set", "path.u_end=2"], None, "out of reach"),
+        (vec!["simulate", "--set", "steps"], None, "KEY=VALUE"),
+        (vec!["simulate", "--params", "/nonexistent/p.json"], None, "cannot read"),
+        (vec!["simulate", "--params", "-"], Some("{not json"), "not valid JSON"),
+        (vec!["simulate", "--set", "ks.x=1"], None, "ks"),
+        (vec!["simulate", "--format", "xml"], None, "xml"),
+    ] {
+        let out = flexarm(&args, stdin);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
