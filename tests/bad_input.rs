@@ -210,7 +210,7 @@ fn finite_or_refused(p: Params) -> Result<(), TestCaseError> {
                 prop_assert!(column.iter().all(|v| v.is_finite()), "{name} not finite");
                 prop_assert_eq!(column.len(), p.steps + 1);
             }
-            prop_assert!(r.w.iter().flatten().chain(r.zeta.iter().flatten()).all(|v| v.is_finite()));
+            prop_assert!(r.w.as_slice().iter().chain(r.zeta.as_slice()).all(|v| v.is_finite()));
             prop_assert!(r.diagnostics.max_abs_w.is_finite());
             let json = serde_json::to_string(&r).unwrap();
             prop_assert!(!json.contains("null"), "a non-finite number reached the JSON");

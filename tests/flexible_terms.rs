@@ -3,7 +3,7 @@
 
 use flexarm::model::beam::{mode_shape, shift_h, shift_h_slope, shift_q, shift_q_slope, Beam};
 use flexarm::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
-use flexarm::model::kinematics::JointState;
+use flexarm::model::kinematics::{Frames, JointState};
 use flexarm::model::params::{Formulation, Params};
 use flexarm::model::rigid::{Payload, RigidArm};
 use nalgebra::{DVector, Vector2};
@@ -65,7 +65,7 @@ proptest! {
         let load = Payload { mass: 0.2, inertia: 0.2 * 0.05 * 0.05 };
         let rigid = RigidArm::new(&p);
         let jt_f = rigid.arm.jacobian(s.theta).transpose() * Vector2::from(force);
-        let got = flexible_torque(&rigid, &s, load, jt_f, &DeflectionIntegrals::of(&beam, &bs));
+        let got = flexible_torque(&rigid, &Frames::new(s.theta), &s, load, jt_f, &DeflectionIntegrals::of(&beam, &bs));
 
         // Direct: r = l1 e1 + x e2 + w e2_perp.
         let (e1, e1p) = (Vector2::new(th[0].cos(), th[0].sin()), Vector2::new(-th[0].sin(), th[0].cos()));
@@ -133,9 +133,9 @@ fn paper_formulation_keeps_the_printed_coriolis_sign_and_drops_the_slope_inertia
     };
     let d = DeflectionIntegrals::of(&beam, &bs);
     let load = Payload { mass: 0.2, inertia: 5e-4 };
-    let consistent = flexible_torque(&RigidArm::new(&p), &s, load, Vector2::zeros(), &d);
+    let consistent = flexible_torque(&RigidArm::new(&p), &Frames::new(s.theta), &s, load, Vector2::zeros(), &d);
     p.formulation = Formulation::Paper;
-    let paper = flexible_torque(&RigidArm::new(&p), &s, load, Vector2::zeros(), &d);
+    let paper = flexible_torque(&RigidArm::new(&p), &Frames::new(s.theta), &s, load, Vector2::zeros(), &d);
     let want = 4.0 * s.rate[1] * d.w_w_rate
         + load.inertia * (s.accel[1] + d.tip_slope_accel)
         + p.hub2_inertia() * d.root_slope_accel;

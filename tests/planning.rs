@@ -134,7 +134,7 @@ fn a_large_deflection_is_flagged_as_beyond_small_deflection_theory() {
     let ratio = r.diagnostics.max_abs_w_over_l2;
     assert!(ratio > 0.05, "max |w|/l2 = {ratio}");
     assert!((ratio - r.diagnostics.max_abs_w / 0.75).abs() < 1e-15);
-    let grid_max = r.w.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let grid_max = r.w.as_slice().iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(r.diagnostics.max_abs_w >= grid_max && r.diagnostics.max_abs_w < grid_max * 1.01);
     assert!(r.diagnostics.warnings.iter().any(|w| w.contains("beyond small-deflection theory")));
 }

@@ -1,10 +1,10 @@
 //! The flexible torques (MODEL.md section 6, "Flexible torques"; eq. 1 with the
 //! deflection integrals).
 
-use nalgebra::{DVector, Matrix2, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
 
 use crate::model::beam::Beam;
-use crate::model::kinematics::JointState;
+use crate::model::kinematics::{Frames, JointState};
 use crate::model::params::Formulation;
 use crate::model::rigid::{Payload, RigidArm};
 
@@ -43,18 +43,27 @@ pub struct DeflectionIntegrals {
 impl DeflectionIntegrals {
     /// Evaluates the integrals exactly from the precomputed forms of the beam.
     pub fn of(beam: &Beam, s: &BeamState) -> Self {
-        let gram_rate = &beam.gram * &s.rate;
         DeflectionIntegrals {
             w: beam.mass.dot(&s.coord),
             w_rate: beam.mass.dot(&s.rate),
             w_accel: beam.mass.dot(&s.accel),
             x_w_accel: beam.moment.dot(&s.accel),
-            w_w: s.coord.dot(&(&beam.gram * &s.coord)),
-            w_w_rate: s.coord.dot(&gram_rate),
+            w_w: quadratic_form(&beam.gram, &s.coord, &s.coord),
+            w_w_rate: quadratic_form(&beam.gram, &s.coord, &s.rate),
             root_slope_accel: beam.slope_root.dot(&s.accel),
             tip_slope_accel: beam.slope_tip.dot(&s.accel),
         }
     }
+}
+
+/// a^T G b, without allocating (this runs once per time sample).
+fn quadratic_form(g: &DMatrix<f64>, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
+    let (a, dim) = (a.as_slice(), a.len());
+    let mut sum = 0.0;
+    for (col, bj) in g.as_slice().chunks_exact(dim).zip(b.iter()) {
+        sum += bj * col.iter().zip(a).map(|(gij, ai)| gij * ai).sum::<f64>();
+    }
+    sum
 }
 
 /// The joint torques with the flexible terms:
@@ -66,16 +75,16 @@ impl DeflectionIntegrals {
 /// tau2 += I3 w-ddot'(l2) + Ih2 w-ddot'(0)  ("consistent" only **[fix]**).
 pub fn flexible_torque(
     rigid: &RigidArm,
+    frames: &Frames,
     s: &JointState,
     load: Payload,
     contact_torque: Vector2<f64>,
     d: &DeflectionIntegrals,
 ) -> Vector2<f64> {
     let l1 = rigid.arm.l1;
-    let rel = s.theta[1] - s.theta[0];
-    let (sn, cs) = rel.sin_cos();
+    let (sn, cs) = (frames.sin_rel(), frames.cos_rel());
     let (w1, w2) = (s.rate[0], s.rate[1]);
-    let mut m = rigid.mass_matrix(s.theta, load);
+    let mut m = rigid.mass_matrix(frames, load);
     m[(0, 1)] -= l1 * sn * d.w;
     m[(1, 0)] = m[(0, 1)];
     m[(1, 1)] += d.w_w;
@@ -83,7 +92,7 @@ pub fn flexible_torque(
         Formulation::Consistent => 2.0,
         Formulation::Paper => -2.0,
     };
-    let v = rigid.velocity_terms(s, load)
+    let v = rigid.velocity_terms(frames, s, load)
         + Vector2::new(
             l1 * cs * (d.w_accel - w2 * w2 * d.w) - 2.0 * l1 * sn * w2 * d.w_rate,
             d.x_w_accel + coriolis_sign * w2 * d.w_w_rate + l1 * cs * w1 * w1 * d.w,

@@ -42,6 +42,38 @@ pub fn wrap_pi(angle: f64) -> f64 {
     (angle + PI).rem_euclid(2.0 * PI) - PI
 }
 
+/// The unit vectors e1, e2 of both links at one pose, computed once and shared by
+/// the tip, Jacobian and acceleration (each would otherwise take its own sines).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frames {
+    /// e1 = (cos theta1, sin theta1).
+    pub e1: Vector2<f64>,
+    /// e2 = (cos theta2, sin theta2).
+    pub e2: Vector2<f64>,
+}
+
+/// The quarter turn of a unit vector: e_perp = (-e.y, e.x).
+fn perp(e: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(-e.y, e.x)
+}
+
+impl Frames {
+    /// The frames of the absolute angles `theta`.
+    pub fn new(theta: Vector2<f64>) -> Self {
+        Frames { e1: unit(theta[0]), e2: unit(theta[1]) }
+    }
+
+    /// c = cos(theta2 - theta1) = e1 . e2.
+    pub fn cos_rel(&self) -> f64 {
+        self.e1.dot(&self.e2)
+    }
+
+    /// s = sin(theta2 - theta1) = e1 x e2.
+    pub fn sin_rel(&self) -> f64 {
+        self.e1.x * self.e2.y - self.e1.y * self.e2.x
+    }
+}
+
 impl Arm {
     /// Innermost reach |l1 - l2| and outermost reach l1 + l2, m.
     pub fn reach(&self) -> (f64, f64) {
@@ -50,12 +82,22 @@ impl Arm {
 
     /// Tip position p = l1 e1 + l2 e2.
     pub fn tip(&self, theta: Vector2<f64>) -> Vector2<f64> {
-        self.l1 * unit(theta[0]) + self.l2 * unit(theta[1])
+        self.tip_at(&Frames::new(theta))
+    }
+
+    /// Tip position p = l1 e1 + l2 e2 from the link frames.
+    pub fn tip_at(&self, f: &Frames) -> Vector2<f64> {
+        self.l1 * f.e1 + self.l2 * f.e2
     }
 
     /// Jacobian dp/dtheta = [l1 e1_perp, l2 e2_perp] for absolute angles (MODEL.md section 5).
     pub fn jacobian(&self, theta: Vector2<f64>) -> Matrix2<f64> {
-        Matrix2::from_columns(&[self.l1 * unit_perp(theta[0]), self.l2 * unit_perp(theta[1])])
+        self.jacobian_at(&Frames::new(theta))
+    }
+
+    /// The Jacobian from the link frames.
+    pub fn jacobian_at(&self, f: &Frames) -> Matrix2<f64> {
+        Matrix2::from_columns(&[self.l1 * perp(f.e1), self.l2 * perp(f.e2)])
     }
 
     /// Tip velocity J theta-dot.
@@ -66,12 +108,17 @@ impl Arm {
     /// Tip acceleration p-ddot = J theta-ddot + J-dot theta-dot
     /// = sum_i l_i (theta_i-ddot e_i_perp - theta_i-dot^2 e_i).
     pub fn tip_acceleration(&self, s: &JointState) -> Vector2<f64> {
-        self.jacobian(s.theta) * s.accel + self.centripetal(s)
+        self.tip_acceleration_at(&Frames::new(s.theta), s)
+    }
+
+    /// The tip acceleration from the link frames of the pose `s.theta`.
+    pub fn tip_acceleration_at(&self, f: &Frames, s: &JointState) -> Vector2<f64> {
+        self.jacobian_at(f) * s.accel + self.centripetal(f, s)
     }
 
     /// J-dot theta-dot = -l1 theta1-dot^2 e1 - l2 theta2-dot^2 e2.
-    fn centripetal(&self, s: &JointState) -> Vector2<f64> {
-        -self.l1 * s.rate[0].powi(2) * unit(s.theta[0]) - self.l2 * s.rate[1].powi(2) * unit(s.theta[1])
+    fn centripetal(&self, f: &Frames, s: &JointState) -> Vector2<f64> {
+        -self.l1 * s.rate[0].powi(2) * f.e1 - self.l2 * s.rate[1].powi(2) * f.e2
     }
 
     /// Inverse kinematics: the absolute angles that put the tip at `p` on the given
@@ -97,10 +144,11 @@ impl Arm {
     /// theta-dot = J^-1 p-dot, theta-ddot = J^-1 (p-ddot - J-dot theta-dot)
     /// (MODEL.md section 4). `None` where J is singular.
     pub fn rates_for(&self, theta: Vector2<f64>, vel: Vector2<f64>, acc: Vector2<f64>) -> Option<JointState> {
-        let inv = self.jacobian(theta).try_inverse()?;
+        let frames = Frames::new(theta);
+        let inv = self.jacobian_at(&frames).try_inverse()?;
         let rate = inv * vel;
         let mut state = JointState { theta, rate, accel: Vector2::zeros() };
-        state.accel = inv * (acc - self.centripetal(&state));
+        state.accel = inv * (acc - self.centripetal(&frames, &state));
         Some(state)
     }
 }

@@ -21,5 +21,5 @@ pub use error::FlexError;
 pub use params::{
     Contact, Elbow, Formulation, JointProfile, Params, PathParams, Planning, SurfaceParams, SurfaceProfile,
 };
-pub use results::{Diagnostics, Results};
+pub use results::{Diagnostics, Results, Table};
 pub use simulate::simulate;

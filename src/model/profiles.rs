@@ -22,8 +22,8 @@ impl Shape {
 
 /// Cycloidal profile: P = sigma - sin(2 pi sigma) / (2 pi).
 fn cycloidal(sigma: f64) -> Shape {
-    let arg = 2.0 * PI * sigma;
-    Shape { value: sigma - arg.sin() / (2.0 * PI), rate: 1.0 - arg.cos(), accel: 2.0 * PI * arg.sin() }
+    let (sin, cos) = (2.0 * PI * sigma).sin_cos();
+    Shape { value: sigma - sin / (2.0 * PI), rate: 1.0 - cos, accel: 2.0 * PI * sin }
 }
 
 /// Quintic minimum-jerk profile: P = 10 sigma^3 - 15 sigma^4 + 6 sigma^5.
@@ -77,7 +77,8 @@ pub fn surface_shape(profile: SurfaceProfile, sigma: f64, gaussian_sigma: f64) -
         SurfaceProfile::Stationary => Shape::ZERO,
         SurfaceProfile::Sine => {
             let w = PI / 2.0;
-            Shape { value: (w * sigma).sin(), rate: w * (w * sigma).cos(), accel: -w * w * (w * sigma).sin() }
+            let (sin, cos) = (w * sigma).sin_cos();
+            Shape { value: sin, rate: w * cos, accel: -w * w * sin }
         }
         SurfaceProfile::Polynomial => quintic(sigma),
         SurfaceProfile::Gaussian => gaussian(sigma, gaussian_sigma),

@@ -2,9 +2,88 @@
 
 use std::borrow::Cow;
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::model::params::Params;
+
+/// A matrix stored row after row in one flat buffer, one row per time sample.
+/// Serialised as an array of rows; `as_slice` gives the flat values (for typed arrays).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Table {
+    columns: usize,
+    values: Vec<f64>,
+}
+
+impl Table {
+    /// An empty table of `columns` columns with room for `rows` rows.
+    pub fn with_capacity(columns: usize, rows: usize) -> Self {
+        Table { columns, values: Vec::with_capacity(columns * rows) }
+    }
+
+    /// Appends one row; it must have `columns` values.
+    pub fn push_row(&mut self, row: &[f64]) {
+        debug_assert_eq!(row.len(), self.columns);
+        self.values.extend_from_slice(row);
+    }
+
+    /// Appends a row of zeros and returns it, to be filled in place.
+    pub fn push_zeroed_row(&mut self) -> &mut [f64] {
+        let start = self.values.len();
+        self.values.resize(start + self.columns, 0.0);
+        &mut self.values[start..]
+    }
+
+    /// Number of columns.
+    pub fn columns(&self) -> usize {
+        self.columns
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.values.len().checked_div(self.columns).unwrap_or(0)
+    }
+
+    /// True without rows.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// The rows in order.
+    pub fn rows(&self) -> impl Iterator<Item = &[f64]> {
+        self.values.chunks_exact(self.columns.max(1))
+    }
+
+    /// All values, row after row.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values
+    }
+}
+
+impl std::ops::Index<usize> for Table {
+    type Output = [f64];
+
+    /// Row `i`.
+    fn index(&self, i: usize) -> &[f64] {
+        &self.values[i * self.columns..(i + 1) * self.columns]
+    }
+}
+
+impl Serialize for Table {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.rows())
+    }
+}
+
+impl<'de> Deserialize<'de> for Table {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let rows = Vec::<Vec<f64>>::deserialize(deserializer)?;
+        let columns = rows.first().map_or(0, Vec::len);
+        if rows.iter().any(|r| r.len() != columns) {
+            return Err(serde::de::Error::custom("rows of different lengths"));
+        }
+        Ok(Table { columns, values: rows.concat() })
+    }
+}
 
 /// Whole-run figures and plain-language warnings (MODEL.md section 8).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -78,9 +157,9 @@ pub struct Results {
     /// The beam_points x positions of the rows of w, m.
     pub beam_x: Vec<f64>,
     /// w(x, t): one row of beam_points values per sample, m.
-    pub w: Vec<Vec<f64>>,
+    pub w: Table,
     /// Modal coordinates: one row of n values per sample.
-    pub zeta: Vec<Vec<f64>>,
+    pub zeta: Table,
     /// Natural frequencies omega_k, rad/s (n values).
     pub omega: Vec<f64>,
     /// Whole-run figures and warnings.
@@ -122,5 +201,23 @@ impl Results {
             ("motor2", Cow::Borrowed(&self.motor2)),
             ("w_mid", Cow::Borrowed(&self.w_mid)),
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Table;
+
+    #[test]
+    fn a_table_serialises_as_rows_and_reads_back() {
+        let mut t = Table::with_capacity(3, 2);
+        t.push_row(&[1.0, 2.0, 3.0]);
+        t.push_zeroed_row()[1] = 5.0;
+        assert_eq!((t.len(), t.columns()), (2, 3));
+        assert_eq!(&t[1], &[0.0, 5.0, 0.0]);
+        let json = serde_json::to_string(&t).unwrap();
+        assert_eq!(json, "[[1.0,2.0,3.0],[0.0,5.0,0.0]]");
+        assert_eq!(serde_json::from_str::<Table>(&json).unwrap(), t);
+        assert!(serde_json::from_str::<Table>("[[1.0],[1.0,2.0]]").is_err());
     }
 }

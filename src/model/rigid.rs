@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use crate::model::kinematics::{Arm, JointState};
+use crate::model::kinematics::{Arm, Frames, JointState};
 use crate::model::params::{Formulation, Params};
 
 /// The mass properties of the arm that do not change in time.
@@ -54,9 +54,9 @@ impl RigidArm {
     /// M(theta) of eq. 1 with w = 0:
     /// M11 = I1 + Ih1 + (m2 + m3) l1^2, M12 = M21 = (m2 l1 x2bar + m3 l1 l2) c,
     /// M22 = I2 + Ih2 + m3 l2^2 + I3 (I3 in "consistent" only).
-    pub fn mass_matrix(&self, theta: Vector2<f64>, load: Payload) -> Matrix2<f64> {
+    pub fn mass_matrix(&self, frames: &Frames, load: Payload) -> Matrix2<f64> {
         let Arm { l1, l2 } = self.arm;
-        let c = (theta[1] - theta[0]).cos();
+        let c = frames.cos_rel();
         let m12 = self.coupling(load.mass) * c;
         let tip_rotary = match self.formulation {
             Formulation::Consistent => load.inertia,
@@ -72,8 +72,8 @@ impl RigidArm {
 
     /// V(theta, theta-dot) with w = 0: v11 = -(m2 l1 x2bar + m3 l1 l2) theta2-dot^2 s,
     /// v21 = +(m2 l1 x2bar + m3 l1 l2) theta1-dot^2 s.
-    pub fn velocity_terms(&self, s: &JointState, load: Payload) -> Vector2<f64> {
-        let k = self.coupling(load.mass) * (s.theta[1] - s.theta[0]).sin();
+    pub fn velocity_terms(&self, frames: &Frames, s: &JointState, load: Payload) -> Vector2<f64> {
+        let k = self.coupling(load.mass) * frames.sin_rel();
         Vector2::new(-k * s.rate[1] * s.rate[1], k * s.rate[0] * s.rate[0])
     }
 
@@ -82,13 +82,13 @@ impl RigidArm {
     /// "consistent": J^T F with F the force the tip applies to the surface.
     /// "paper": J_paper^T F_printed with F_printed = -wrist = -(F + m3 p-ddot) (eq. 2-3)
     /// and the printed J^T = [[-l1 s1 - l2 s2, l1 c1 + l2 c2], [-l2 s2, l2 c2]].
-    pub fn contact_torque(&self, theta: Vector2<f64>, force: Vector2<f64>, wrist: Vector2<f64>) -> Vector2<f64> {
+    pub fn contact_torque(&self, frames: &Frames, force: Vector2<f64>, wrist: Vector2<f64>) -> Vector2<f64> {
         let Arm { l1, l2 } = self.arm;
         match self.formulation {
-            Formulation::Consistent => self.arm.jacobian(theta).transpose() * force,
+            Formulation::Consistent => self.arm.jacobian_at(frames).transpose() * force,
             Formulation::Paper => {
-                let (s1, c1) = theta[0].sin_cos();
-                let (s2, c2) = theta[1].sin_cos();
+                let (c1, s1) = (frames.e1.x, frames.e1.y);
+                let (c2, s2) = (frames.e2.x, frames.e2.y);
                 let jt = Matrix2::new(-l1 * s1 - l2 * s2, l1 * c1 + l2 * c2, -l2 * s2, l2 * c2);
                 jt * (-wrist)
             }
@@ -96,8 +96,8 @@ impl RigidArm {
     }
 
     /// The rigid joint torques tau = M theta-ddot + V + tau_r (eq. 1 with w = 0).
-    pub fn torque(&self, s: &JointState, load: Payload, contact_torque: Vector2<f64>) -> Vector2<f64> {
-        self.mass_matrix(s.theta, load) * s.accel + self.velocity_terms(s, load) + contact_torque
+    pub fn torque(&self, frames: &Frames, s: &JointState, load: Payload, contact_torque: Vector2<f64>) -> Vector2<f64> {
+        self.mass_matrix(frames, load) * s.accel + self.velocity_terms(frames, s, load) + contact_torque
     }
 
     /// The moment at the root of the beam, tau2_root: in "paper" the rigid joint

@@ -2,16 +2,17 @@
 //! (i) theta(t) from the profiles; (ii) rigid tau gives tau2_root; (iii) the modes
 //! give w, w-dot, w-ddot; (iv) the contact force and the flexible tau.
 
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DVector, Vector2};
 
 use crate::model::beam::Beam;
 use crate::model::duhamel::Oscillator;
 use crate::model::error::FlexError;
 use crate::model::finite_diff::{first_derivative, second_derivative};
 use crate::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
+use crate::model::kinematics::{Frames, JointState};
 use crate::model::params::Params;
 use crate::model::planning::plan;
-use crate::model::results::{Diagnostics, Results};
+use crate::model::results::{Diagnostics, Results, Table};
 use crate::model::rigid::{Payload, RigidArm};
 use crate::model::surface::{contact_force, Surface};
 use crate::model::validate::validate;
@@ -40,24 +41,27 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let mut tip_curvature = Vec::with_capacity(samples); // p_tip = -(I3 / EI) theta2-ddot
     let mut loads = Vec::with_capacity(samples);
     let mut contact_torques = Vec::with_capacity(samples);
+    let mut link_frames = Vec::with_capacity(samples);
     let mut u_guess = p.path.u_start;
     for (i, s) in traj.joints.iter().enumerate() {
         let load = payload(p, traj.t[i]);
-        let tip = arm.tip(s.theta);
+        let frames = Frames::new(s.theta);
+        let tip = arm.tip_at(&frames);
         let alpha = traj.alpha[i].pos;
         let cp = surface.closest_point(tip, alpha, u_guess);
         u_guess = cp.u;
         let force = contact_force(tip, &cp, p.ks, p.contact);
-        let wrist = force + load.mass * arm.tip_acceleration(s);
-        let tau_c = rigid.contact_torque(s.theta, force, wrist);
+        let wrist = force + load.mass * arm.tip_acceleration_at(&frames, s);
+        let tau_c = rigid.contact_torque(&frames, force, wrist);
         // (ii) rigid torques and the beam root moment.
-        let tau_rigid = rigid.torque(s, load, tau_c);
+        let tau_rigid = rigid.torque(&frames, s, load, tau_c);
         let root = rigid.root_moment(tau_rigid[1], s.accel[1]);
         root_curvature.push(-root / p.ei2);
         tip_curvature.push(-load.inertia / p.ei2 * s.accel[1]);
         out.push_sample(traj.t[i], s, alpha, tip, &cp, force, wrist, tau_rigid);
         loads.push(load);
         contact_torques.push(tau_c);
+        link_frames.push(frames);
     }
 
     // (iii) the modes: N_k = -(G_k theta2-ddot + H_k f-ddot + Q_k p-ddot) - rho2 l1 A1 V_k.
@@ -71,15 +75,21 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let mut zeta = Vec::with_capacity(n);
     let mut zeta_rate = Vec::with_capacity(n);
     let mut zeta_accel = Vec::with_capacity(n);
+    // A1 = theta1-ddot c + theta1-dot^2 s, the acceleration of joint 2 across the chord.
+    let joint2_accel: Vec<f64> = traj
+        .joints
+        .iter()
+        .zip(&link_frames)
+        .map(|(s, f)| s.accel[0] * f.cos_rel() + s.rate[0] * s.rate[0] * f.sin_rel())
+        .collect();
     for k in 0..n {
         let load: Vec<f64> = traj
             .joints
             .iter()
             .enumerate()
             .map(|(i, s)| {
-                let rel = s.theta[1] - s.theta[0];
-                let a1 = s.accel[0] * rel.cos() + s.rate[0] * s.rate[0] * rel.sin();
-                -(mi.g[k] * s.accel[1] + mi.h[k] * f_accel[i] + mi.q[k] * p_accel[i]) - p.rho2 * p.l1 * a1 * mi.v[k]
+                -(mi.g[k] * s.accel[1] + mi.h[k] * f_accel[i] + mi.q[k] * p_accel[i])
+                    - p.rho2 * p.l1 * joint2_accel[i] * mi.v[k]
             })
             .collect();
         let omega = beam.omega[k];
@@ -90,15 +100,18 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     }
 
     // (iv) the flexible torques and the beam shape.
-    let beam_x = linspace(p.l2, p.beam_points);
-    let shape_out = beam.basis_matrix(&beam_x);
-    let dense = DenseMax::new(&beam, n);
+    let output_grid = Grid::new(&beam, linspace(p.l2, p.beam_points));
+    // max |w| is searched on a grid with several points per half-wave of the highest
+    // mode; the output grid serves when it is at least that fine.
+    let dense_points = 8 * (n + 1) + 1;
+    let dense = (p.beam_points < dense_points).then(|| Grid::new(&beam, linspace(p.l2, dense_points)));
     let mid = beam.basis(p.l2 / 2.0);
     let mut state =
         BeamState { coord: DVector::zeros(n + 2), rate: DVector::zeros(n + 2), accel: DVector::zeros(n + 2) };
-    let mut w_rows = Vec::with_capacity(samples);
-    let mut zeta_rows = Vec::with_capacity(samples);
-    let mut peak = DenseMax::start();
+    let mut w_rows = Table::with_capacity(p.beam_points, samples);
+    let mut zeta_rows = Table::with_capacity(n, samples);
+    let mut dense_row = vec![0.0; dense.as_ref().map_or(0, |g| g.xs.len())];
+    let mut peak = Peak { value: 0.0, bracket: (0.0, 0.0), coord: DVector::zeros(n + 2) };
     for (i, s) in traj.joints.iter().enumerate() {
         for k in 0..n {
             state.coord[k] = zeta[k][i];
@@ -112,20 +125,28 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         state.rate[n + 1] = p_rate[i];
         state.accel[n + 1] = p_accel[i];
         let integrals = DeflectionIntegrals::of(&beam, &state);
-        let tau = flexible_torque(&rigid, s, loads[i], contact_torques[i], &integrals);
+        let tau = flexible_torque(&rigid, &link_frames[i], s, loads[i], contact_torques[i], &integrals);
         out.tau1.push(tau[0]);
         out.tau2.push(tau[1]);
         out.motor1.push(tau[0] + tau[1]);
         out.motor2.push(tau[1]);
         out.w_mid.push(mid.dot(&state.coord));
-        w_rows.push((&shape_out * &state.coord).as_slice().to_vec());
-        zeta_rows.push(state.coord.rows(0, n).iter().copied().collect());
-        dense.update(&mut peak, &state.coord);
+        let row = w_rows.push_zeroed_row();
+        output_grid.eval_into(&state.coord, row);
+        match &dense {
+            Some(grid) => {
+                dense_row.fill(0.0);
+                grid.eval_into(&state.coord, &mut dense_row);
+                peak.update(grid, &dense_row, &state.coord);
+            }
+            None => peak.update(&output_grid, row, &state.coord),
+        }
+        zeta_rows.push_row(&state.coord.as_slice()[..n]);
     }
 
-    let max_abs_w = dense.refine(&beam, &peak);
+    let max_abs_w = peak.refine(&beam);
     let diagnostics = diagnose(p, &out.t, &out.gap, max_abs_w);
-    let results = out.finish(beam_x, w_rows, zeta_rows, beam.omega.clone(), diagnostics, p.clone());
+    let results = out.finish(output_grid.xs, w_rows, zeta_rows, beam.omega.clone(), diagnostics, p.clone());
     check_finite(&results)?;
     Ok(results)
 }
@@ -191,7 +212,7 @@ impl Series {
     fn push_sample(
         &mut self,
         t: f64,
-        s: &crate::model::kinematics::JointState,
+        s: &JointState,
         alpha: f64,
         tip: Vector2<f64>,
         cp: &crate::model::surface::ClosestPoint,
@@ -218,8 +239,8 @@ impl Series {
     fn finish(
         self,
         beam_x: Vec<f64>,
-        w: Vec<Vec<f64>>,
-        zeta: Vec<Vec<f64>>,
+        w: Table,
+        zeta: Table,
         omega: Vec<f64>,
         diagnostics: Diagnostics,
         params: Params,
@@ -269,48 +290,55 @@ impl Series {
     }
 }
 
-/// The search for max |w(x, t)|: a grid of 8 (n + 1) + 1 points (several per half-wave
-/// of the highest mode) at every sample, then a golden-section refinement in x around
-/// the largest grid value.
-struct DenseMax {
+/// Points along the beam with the basis values at each, to evaluate w(x) = phi(x) . c.
+struct Grid {
     xs: Vec<f64>,
-    basis: DMatrix<f64>,
+    /// Column-major: the values of basis function j at every point form column j.
+    basis: Vec<f64>,
 }
 
-/// The largest grid value of |w| so far, where it is, and the beam coordinates there.
+impl Grid {
+    fn new(beam: &Beam, xs: Vec<f64>) -> Self {
+        let basis = beam.basis_matrix(&xs).as_slice().to_vec();
+        Grid { xs, basis }
+    }
+
+    /// Adds w at every point of the grid for the beam coordinates `coord` to the
+    /// zeroed `w`, column by column (w += c_j phi_j), which the compiler vectorises.
+    fn eval_into(&self, coord: &DVector<f64>, w: &mut [f64]) {
+        for (column, &c) in self.basis.chunks_exact(self.xs.len()).zip(coord.iter()) {
+            for (wi, phi) in w.iter_mut().zip(column) {
+                *wi += c * phi;
+            }
+        }
+    }
+}
+
+/// The largest grid value of |w| so far, the grid interval around it, and the beam
+/// coordinates of that sample, for the refinement.
 struct Peak {
     value: f64,
-    index: usize,
-    coord: Option<DVector<f64>>,
+    bracket: (f64, f64),
+    coord: DVector<f64>,
 }
 
-impl DenseMax {
-    fn new(beam: &Beam, n: usize) -> Self {
-        let xs = linspace(beam.length, 8 * (n + 1) + 1);
-        let basis = beam.basis_matrix(&xs);
-        DenseMax { xs, basis }
-    }
-
-    fn start() -> Peak {
-        Peak { value: 0.0, index: 0, coord: None }
-    }
-
-    fn update(&self, peak: &mut Peak, coord: &DVector<f64>) {
-        let w = &self.basis * coord;
-        let (index, _) = w.iamax_full();
-        let value = w[index].abs();
-        if value > peak.value {
-            *peak = Peak { value, index, coord: Some(coord.clone()) };
+impl Peak {
+    fn update(&mut self, grid: &Grid, w: &[f64], coord: &DVector<f64>) {
+        let value = w.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if value > self.value {
+            let j = w.iter().position(|v| v.abs() == value).unwrap_or(0);
+            let lo = grid.xs[j.saturating_sub(1)];
+            let hi = grid.xs[(j + 1).min(grid.xs.len() - 1)];
+            (self.value, self.bracket) = (value, (lo, hi));
+            self.coord.copy_from(coord);
         }
     }
 
-    fn refine(&self, beam: &Beam, peak: &Peak) -> f64 {
-        let Some(coord) = &peak.coord else { return 0.0 };
-        let abs_w = |x: f64| beam.basis(x).dot(coord).abs();
-        let lo = self.xs[peak.index.saturating_sub(1)];
-        let hi = self.xs[(peak.index + 1).min(self.xs.len() - 1)];
+    /// Golden-section search of |w(x)| inside the bracket of the largest grid value.
+    fn refine(&self, beam: &Beam) -> f64 {
+        let abs_w = |x: f64| beam.basis(x).dot(&self.coord).abs();
         let ratio = (5.0_f64.sqrt() - 1.0) / 2.0;
-        let (mut a, mut b) = (lo, hi);
+        let (mut a, mut b) = self.bracket;
         for _ in 0..60 {
             let x1 = b - ratio * (b - a);
             let x2 = a + ratio * (b - a);
@@ -320,7 +348,7 @@ impl DenseMax {
                 a = x1;
             }
         }
-        abs_w(0.5 * (a + b)).max(peak.value)
+        abs_w(0.5 * (a + b)).max(self.value)
     }
 }
 
@@ -351,6 +379,21 @@ fn diagnose(p: &Params, t: &[f64], gap: &[f64], max_abs_w: f64) -> Diagnostics {
     Diagnostics { max_abs_w, max_abs_w_over_l2: ratio, contact_lost_intervals: intervals, warnings }
 }
 
+/// True when every value is finite. x * 0 is 0 for a finite x and NaN otherwise, and
+/// NaN survives any sum; four independent sums let the compiler vectorise the scan,
+/// which a short-circuiting `all` would not (this runs over every output value).
+fn all_finite(values: &[f64]) -> bool {
+    let mut acc = [0.0f64; 4];
+    let chunks = values.chunks_exact(4);
+    let tail = chunks.remainder();
+    for chunk in chunks {
+        for (a, v) in acc.iter_mut().zip(chunk) {
+            *a += v * 0.0;
+        }
+    }
+    tail.iter().chain(&acc).all(|v| v.is_finite())
+}
+
 /// Refuses results holding a non-finite number, naming the first one.
 fn check_finite(r: &Results) -> Result<(), FlexError> {
     let bad = |what: &str, i: usize| FlexError::NonFinite {
@@ -358,19 +401,41 @@ fn check_finite(r: &Results) -> Result<(), FlexError> {
         t: r.t.get(i).copied().unwrap_or(0.0),
         param: "params".to_string(),
     };
+    let finite = all_finite;
     for (name, column) in r.scalar_columns() {
-        if let Some(i) = column.iter().position(|v| !v.is_finite()) {
+        if !finite(&column) {
+            let i = column.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(bad(name, i));
         }
     }
-    if let Some(i) = r.w.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
-        return Err(bad("w", i));
-    }
-    if let Some(i) = r.zeta.iter().position(|row| row.iter().any(|v| !v.is_finite())) {
-        return Err(bad("zeta", i));
+    for (name, table) in [("w", &r.w), ("zeta", &r.zeta)] {
+        if !finite(table.as_slice()) {
+            let i = table.rows().position(|row| !finite(row)).unwrap_or(0);
+            return Err(bad(name, i));
+        }
     }
     if !r.diagnostics.max_abs_w.is_finite() {
         return Err(bad("max_abs_w", 0));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_a_non_finite_value_at_any_position() {
+        for len in 0..13 {
+            let clean = vec![1.5e300; len];
+            assert!(all_finite(&clean));
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for at in 0..len {
+                    let mut v = clean.clone();
+                    v[at] = bad;
+                    assert!(!all_finite(&v), "len {len}, {bad} at {at}");
+                }
+            }
+        }
+    }
 }

@@ -71,13 +71,21 @@ impl Surface {
 
     /// The surface point S(u, alpha), m.
     pub fn point(&self, u: f64, alpha: f64) -> Vector2<f64> {
-        self.pivot + rotation(alpha) * Vector2::new(u, self.height(u))
+        self.point_in(u, &rotation(alpha))
+    }
+
+    fn point_in(&self, u: f64, rot: &Matrix2<f64>) -> Vector2<f64> {
+        self.pivot + rot * Vector2::new(u, self.height(u))
     }
 
     /// Unit normal n_hat(u) = (n - phi' t) / sqrt(1 + phi'^2), on the side n points to.
     pub fn normal(&self, u: f64, alpha: f64) -> Vector2<f64> {
+        self.normal_in(u, &rotation(alpha))
+    }
+
+    fn normal_in(&self, u: f64, rot: &Matrix2<f64>) -> Vector2<f64> {
         let slope = self.slope(u);
-        rotation(alpha) * Vector2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt()
+        rot * Vector2::new(-slope, 1.0) / (1.0 + slope * slope).sqrt()
     }
 
     /// The offset curve S(u) - d n_hat(u) in the surface frame, with its first and
@@ -143,8 +151,8 @@ impl Surface {
                 candidates.min_by(|a, b| dist2(*a).total_cmp(&dist2(*b))).unwrap_or(u_guess)
             }
         };
-        let point = self.point(u, alpha);
-        let normal = self.normal(u, alpha);
+        let point = self.point_in(u, &rot);
+        let normal = self.normal_in(u, &rot);
         ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal) }
     }
 }
