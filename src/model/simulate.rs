@@ -324,7 +324,7 @@ struct Peak {
 
 impl Peak {
     fn update(&mut self, grid: &Grid, w: &[f64], coord: &DVector<f64>) {
-        let value = w.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let value = max_abs(w);
         if value > self.value {
             let j = w.iter().position(|v| v.abs() == value).unwrap_or(0);
             let lo = grid.xs[j.saturating_sub(1)];
@@ -379,6 +379,20 @@ fn diagnose(p: &Params, t: &[f64], gap: &[f64], max_abs_w: f64) -> Diagnostics {
     Diagnostics { max_abs_w, max_abs_w_over_l2: ratio, contact_lost_intervals: intervals, warnings }
 }
 
+/// The largest |v| (0 for none), with four running maxima so that the chain of
+/// dependent comparisons is a quarter as long.
+fn max_abs(values: &[f64]) -> f64 {
+    let mut lanes = [0.0f64; 4];
+    let chunks = values.chunks_exact(4);
+    let tail = chunks.remainder();
+    for chunk in chunks {
+        for (m, v) in lanes.iter_mut().zip(chunk) {
+            *m = m.max(v.abs());
+        }
+    }
+    tail.iter().chain(&lanes).fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
 /// True when every value is finite. x * 0 is 0 for a finite x and NaN otherwise, and
 /// NaN survives any sum; four independent sums let the compiler vectorise the scan,
 /// which a short-circuiting `all` would not (this runs over every output value).
@@ -422,7 +436,19 @@ fn check_finite(r: &Results) -> Result<(), FlexError> {
 
 #[cfg(test)]
 mod tests {
-    use super::all_finite;
+    use super::{all_finite, max_abs};
+
+    #[test]
+    fn max_abs_is_the_largest_magnitude_at_any_position() {
+        for len in 0..11 {
+            for at in 0..len {
+                let mut v: Vec<f64> = (0..len).map(|i| 0.1 * i as f64 - 0.3).collect();
+                v[at] = -7.0;
+                assert_eq!(max_abs(&v), 7.0);
+            }
+        }
+        assert_eq!(max_abs(&[]), 0.0);
+    }
 
     #[test]
     fn all_finite_finds_a_non_finite_value_at_any_position() {
