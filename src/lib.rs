@@ -5,5 +5,6 @@
 //! [`Results`] or a [`FlexError`].
 
 pub mod model;
+pub mod plot;
 
 pub use model::{simulate, FlexError, Params, Results};

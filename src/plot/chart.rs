@@ -1,0 +1,252 @@
+//! Line charts: time series with shaded intervals and a cursor, and x-y charts.
+
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use super::{fail, palette, PlotError};
+
+/// One line of a chart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
+    /// Legend text.
+    pub label: String,
+    /// Colour.
+    pub color: RGBColor,
+    /// Dashed (rigid, reference) or solid.
+    pub dashed: bool,
+    /// Stroke width, px.
+    pub width: u32,
+    /// The points, in data coordinates.
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Line {
+    /// A solid line of width 2.
+    pub fn solid(label: &str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
+        Line { label: label.to_string(), color, dashed: false, width: 2, points }
+    }
+
+    /// A dashed line of width 2.
+    pub fn dashed(label: &str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
+        Line { dashed: true, ..Line::solid(label, color, points) }
+    }
+}
+
+/// A chart of series against time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeChart {
+    /// Caption.
+    pub title: String,
+    /// Y axis description with unit.
+    pub y_label: String,
+    /// The series.
+    pub lines: Vec<Line>,
+    /// [t_first, t_last] intervals to shade (contact lost).
+    pub shaded: Vec<[f64; 2]>,
+    /// Time of the cursor line.
+    pub cursor: Option<f64>,
+    /// The time axis runs from 0 to this, s.
+    pub duration: f64,
+}
+
+/// Reduces a series to at most two points (its minimum and maximum, in time order)
+/// per bucket of the `buckets` equal time slices, so that a line drawn `buckets`
+/// pixels wide looks the same as the full series, peaks included.
+pub fn downsample(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
+    let n = t.len().min(y.len());
+    let buckets = buckets.max(1);
+    if n <= 2 * buckets {
+        return t.iter().zip(y).map(|(a, b)| (*a, *b)).collect();
+    }
+    let mut out = Vec::with_capacity(2 * buckets + 2);
+    let per = n as f64 / buckets as f64;
+    for b in 0..buckets {
+        let lo = (b as f64 * per) as usize;
+        let hi = (((b + 1) as f64 * per) as usize).min(n);
+        if lo >= hi {
+            continue;
+        }
+        let (mut imin, mut imax) = (lo, lo);
+        for i in lo..hi {
+            if y[i] < y[imin] {
+                imin = i;
+            }
+            if y[i] > y[imax] {
+                imax = i;
+            }
+        }
+        let (first, second) = if imin <= imax { (imin, imax) } else { (imax, imin) };
+        out.push((t[first], y[first]));
+        if second != first {
+            out.push((t[second], y[second]));
+        }
+    }
+    // Keep the true end points so the line spans the whole axis.
+    if out.last().map(|p| p.0) != Some(t[n - 1]) {
+        out.push((t[n - 1], y[n - 1]));
+    }
+    if out.first().map(|p| p.0) != Some(t[0]) {
+        out.insert(0, (t[0], y[0]));
+    }
+    out
+}
+
+/// A y range that holds every point, with 8 % headroom, never empty.
+fn y_range(lines: &[Line]) -> (f64, f64) {
+    let (lo, hi) = lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.1))
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    if !lo.is_finite() {
+        return (-1.0, 1.0);
+    }
+    let span = (hi - lo).max(1e-9 * (1.0 + hi.abs().max(lo.abs())));
+    (lo - 0.08 * span, hi + 0.08 * span)
+}
+
+/// Tick labels with as many decimals as the span needs, and never "-0.0".
+fn tick_label(value: f64, span: f64) -> String {
+    let decimals = (2.0 - span.abs().max(1e-12).log10().floor()).clamp(0.0, 6.0) as usize;
+    let text = format!("{value:.decimals$}");
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        return "0".to_string();
+    }
+    text
+}
+
+fn font(px: u32) -> TextStyle<'static> {
+    ("sans-serif", px).into_font().color(&palette::INK)
+}
+
+/// Draws a time chart.
+pub(crate) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    c: &TimeChart,
+    font_px: u32,
+) -> Result<(), PlotError> {
+    area.fill(&WHITE).map_err(fail)?;
+    let (y0, y1) = y_range(&c.lines);
+    let t1 = if c.duration > 0.0 { c.duration } else { 1.0 };
+    let mut chart = ChartBuilder::on(area)
+        .caption(&c.title, font(font_px + 3))
+        .margin(8)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 4)
+        .build_cartesian_2d(0.0..t1, y0..y1)
+        .map_err(fail)?;
+    for [a, b] in &c.shaded {
+        // A run of lost-contact samples is at least one sample wide on screen.
+        let b = if b > a { *b } else { a + t1 / 500.0 };
+        chart
+            .draw_series(std::iter::once(Rectangle::new([(*a, y0), (b, y1)], palette::SHADE.filled())))
+            .map_err(fail)?;
+    }
+    let y_tick = |v: &f64| tick_label(*v, y1 - y0);
+    chart
+        .configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(&c.y_label)
+        .y_label_formatter(&y_tick)
+        .max_light_lines(2)
+        .label_style(font(font_px))
+        .axis_desc_style(font(font_px))
+        .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
+        .draw()
+        .map_err(fail)?;
+    draw_lines(&mut chart, &c.lines)?;
+    if let Some(t) = c.cursor {
+        chart
+            .draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], palette::GREY.stroke_width(1))))
+            .map_err(fail)?;
+    }
+    legend(&mut chart, font_px)
+}
+
+/// Draws an x-y chart of lines with the given x range.
+pub(crate) fn draw_xy<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    lines: &[Line],
+    (x0, x1): (f64, f64),
+    font_px: u32,
+) -> Result<(), PlotError> {
+    area.fill(&WHITE).map_err(fail)?;
+    let (y0, y1) = y_range(lines);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, font(font_px + 3))
+        .margin(8)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 4)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(fail)?;
+    let y_tick = |v: &f64| tick_label(*v, y1 - y0);
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .y_label_formatter(&y_tick)
+        .max_light_lines(2)
+        .label_style(font(font_px))
+        .axis_desc_style(font(font_px))
+        .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
+        .draw()
+        .map_err(fail)?;
+    draw_lines(&mut chart, lines)?;
+    legend(&mut chart, font_px)
+}
+
+type Chart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_fit_the_span_and_have_no_negative_zero() {
+        assert_eq!(tick_label(-0.0000001, 1.6), "0");
+        assert_eq!(tick_label(1.2, 1.6), "1.20");
+        assert_eq!(tick_label(1250.0, 3000.0), "1250");
+        assert_eq!(tick_label(0.00123, 0.004), "0.00123");
+    }
+}
+
+fn draw_lines<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, lines: &[Line]) -> Result<(), PlotError> {
+    for line in lines {
+        let style = line.color.stroke_width(line.width);
+        let color = line.color;
+        let width = line.width;
+        let dashed = line.dashed;
+        if dashed {
+            chart
+                .draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style))
+                .map_err(fail)?
+                .label(&line.label)
+                .legend(move |(x, y)| {
+                    DashedPathElement::new(vec![(x, y), (x + 20, y)], 4, 3, color.stroke_width(width))
+                });
+        } else {
+            chart
+                .draw_series(LineSeries::new(line.points.iter().copied(), style))
+                .map_err(fail)?
+                .label(&line.label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(width)));
+        }
+    }
+    Ok(())
+}
+
+fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, font_px: u32) -> Result<(), PlotError> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(0xCC, 0xCC, 0xCC))
+        .label_font(font(font_px.saturating_sub(1)))
+        .draw()
+        .map_err(fail)
+}
