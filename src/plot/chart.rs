@@ -202,19 +202,6 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
 type Chart<'a, DB> =
     ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
 
-#[cfg(test)]
-mod tests {
-    use super::tick_label;
-
-    #[test]
-    fn tick_labels_fit_the_span_and_have_no_negative_zero() {
-        assert_eq!(tick_label(-0.0000001, 1.6), "0");
-        assert_eq!(tick_label(1.2, 1.6), "1.20");
-        assert_eq!(tick_label(1250.0, 3000.0), "1250");
-        assert_eq!(tick_label(0.00123, 0.004), "0.00123");
-    }
-}
-
 fn draw_lines<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, lines: &[Line]) -> Result<(), PlotError> {
     for line in lines {
         let style = line.color.stroke_width(line.width);
@@ -249,4 +236,17 @@ fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, font_px: u32) 
         .label_font(font(font_px.saturating_sub(1)))
         .draw()
         .map_err(fail)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_fit_the_span_and_have_no_negative_zero() {
+        assert_eq!(tick_label(-0.0000001, 1.6), "0");
+        assert_eq!(tick_label(1.2, 1.6), "1.20");
+        assert_eq!(tick_label(1250.0, 3000.0), "1250");
+        assert_eq!(tick_label(0.00123, 0.004), "0.00123");
+    }
 }

@@ -14,7 +14,7 @@ use crate::model::Results;
 /// largest deflection about a tenth of link 2 on screen; never below 1.
 pub fn auto_exaggeration(r: &Results) -> f64 {
     let max_w = r.diagnostics.max_abs_w;
-    if !(max_w > 0.0) {
+    if max_w.is_nan() || max_w <= 0.0 {
         return 1.0;
     }
     let want = 0.1 * r.params.l2 / max_w;
