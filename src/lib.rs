@@ -7,4 +7,7 @@
 pub mod model;
 pub mod plot;
 
+#[cfg(target_arch = "wasm32")]
+pub mod bindings;
+
 pub use model::{simulate, FlexError, Params, Results};

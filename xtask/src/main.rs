@@ -1,6 +1,9 @@
 //! `cargo xtask <task>`: the project's build and check steps, in Rust (matklad's
 //! cargo-xtask pattern). Every install step a fresh machine needs lives here.
 //!
+//!   cargo xtask serve   build the page (installing what it needs) and serve it on
+//!                       http://127.0.0.1:8080
+//!   cargo xtask web     only build the page into www/pkg/
 //!   cargo xtask test    formatting, lints and every test (what .ci/run runs)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
@@ -11,10 +14,14 @@ use std::process::{Command, ExitCode, Stdio};
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
+        "serve" => serve(),
+        "web" => build_web(),
         "test" => test(),
         "bench" => bench(),
         _ => {
-            eprintln!("usage: cargo xtask <task>\n\n  test    formatting, lints and every test\n  bench   the speed benchmarks");
+            eprintln!(
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+            );
             return ExitCode::from(2);
         }
     };
@@ -93,4 +100,120 @@ fn test() -> Result<(), String> {
 
 fn bench() -> Result<(), String> {
     cargo(&["bench", "--bench", "simulate"])
+}
+
+/// Runs a program in the repository root, echoing the command.
+fn run(program: &str, args: &[&str]) -> Result<(), String> {
+    eprintln!("+ {program} {}", args.join(" "));
+    let status = Command::new(program)
+        .args(args)
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("cannot run {program}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`{program} {}` failed ({status})", args.join(" ")))
+    }
+}
+
+/// The standard output of a program, if it runs and succeeds.
+fn output_of(program: &str, args: &[&str]) -> Option<String> {
+    let out = Command::new(program).args(args).output().ok()?;
+    out.status.success().then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// The version of a package in Cargo.lock.
+fn locked_version(package: &str) -> Result<String, String> {
+    let lock = std::fs::read_to_string(root().join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;
+    let mut lines = lock.lines();
+    while let Some(line) = lines.next() {
+        if line == format!("name = \"{package}\"") {
+            if let Some(v) = lines.next().and_then(|l| l.strip_prefix("version = \"")) {
+                return Ok(v.trim_end_matches('"').to_string());
+            }
+        }
+    }
+    Err(format!("{package} is not in Cargo.lock"))
+}
+
+/// The wasm32 target of the toolchain.
+fn ensure_wasm_target() -> Result<(), String> {
+    let installed = output_of("rustup", &["target", "list", "--installed"]).unwrap_or_default();
+    if installed.lines().any(|l| l.trim() == "wasm32-unknown-unknown") {
+        return Ok(());
+    }
+    run("rustup", &["target", "add", "wasm32-unknown-unknown"])
+}
+
+/// The wasm-bindgen command line of exactly the version in Cargo.lock (it must match
+/// the library, or the generated bindings are refused).
+fn ensure_wasm_bindgen() -> Result<(), String> {
+    let version = locked_version("wasm-bindgen")?;
+    let have = output_of("wasm-bindgen", &["--version"]).unwrap_or_default();
+    if have.split_whitespace().nth(1) == Some(version.as_str()) {
+        return Ok(());
+    }
+    // Without --locked: the CLI's own lock file wants a release the registry lacks.
+    cargo(&["install", "wasm-bindgen-cli", "--version", &format!("={version}")])
+}
+
+/// Debian packages, installed with apt-get when their command is missing.
+fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
+    let missing: Vec<&str> = needs
+        .iter()
+        .filter(|(command, _)| output_of("which", &[command]).is_none())
+        .map(|(_, package)| *package)
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    run("apt-get", &["update", "-q"])?;
+    let mut args = vec!["install", "-y", "-q", "--no-install-recommends"];
+    args.extend(&missing);
+    run("apt-get", &args)
+}
+
+/// The largest wasm file the page may load.
+const WASM_LIMIT_BYTES: u64 = 500 * 1024;
+
+/// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
+/// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
+fn build_web() -> Result<(), String> {
+    ensure_wasm_target()?;
+    ensure_wasm_bindgen()?;
+    ensure_apt(&[("wasm-opt", "binaryen")])?;
+    cargo(&["build", "--release", "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
+    // wasm-opt runs before wasm-bindgen: binaryen 108 (Debian's) mixes up the two
+    // tables of a module that wasm-bindgen has already given an externref table.
+    let wasm = root().join("target/wasm32-unknown-unknown/release/flexarm.wasm");
+    let optimised_dir = root().join("target/wasm-opt");
+    std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
+    let optimised = optimised_dir.join("flexarm.wasm");
+    run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
+    let pkg = root().join("www/pkg");
+    run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&optimised)?])?;
+    let bg = pkg.join("flexarm_bg.wasm");
+    let bg = path_str(&bg)?;
+    let size = std::fs::metadata(bg).map_err(|e| format!("{bg}: {e}"))?.len();
+    println!("wasm: {bg} is {:.1} KB (limit {} KB)", size as f64 / 1024.0, WASM_LIMIT_BYTES / 1024);
+    if size > WASM_LIMIT_BYTES {
+        return Err(format!("the wasm file is {size} bytes, over the {WASM_LIMIT_BYTES}-byte limit"));
+    }
+    Ok(())
+}
+
+/// A path as text, for a command line.
+fn path_str(path: &Path) -> Result<&str, String> {
+    path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
+}
+
+/// Builds the page and serves the repository root on http://127.0.0.1:8080.
+fn serve() -> Result<(), String> {
+    build_web()?;
+    let port = std::env::var("FLEXARM_PORT").ok().and_then(|p| p.parse().ok()).unwrap_or(8080);
+    let server = flexarm_server::StaticServer::start(root(), port).map_err(|e| format!("port {port}: {e}"))?;
+    println!("flexarm is served at {} (Ctrl-C stops it)", server.url());
+    server.wait();
+    Ok(())
 }
