@@ -51,8 +51,8 @@ const CONTROLS = [
   { key: 'surface.alpha_start', group: 'surface', label: 'Surface angle at start', unit: '°', min: 0, max: 360, step: 1, scale: DEG },
   { key: 'surface.alpha_end', group: 'surface', label: 'Surface angle at end', unit: '°', min: 0, max: 360, step: 1, scale: DEG },
   { key: 'path.preload_depth', group: 'surface', label: 'Preload depth d', unit: 'm', min: -0.05, max: 0.1, step: 0.001 },
-  { key: 'path.u_start', group: 'surface', label: 'Path start u', unit: 'm', min: -0.6, max: 1.2, step: 0.01 },
-  { key: 'path.u_end', group: 'surface', label: 'Path end u', unit: 'm', min: -0.6, max: 1.2, step: 0.01 },
+  { key: 'path.u_start', group: 'surface', label: 'Path start u', unit: 'm', min: -1.5, max: 1.2, step: 0.01 },
+  { key: 'path.u_end', group: 'surface', label: 'Path end u', unit: 'm', min: -1.5, max: 1.2, step: 0.01 },
 ];
 
 const getKey = (obj, key) => key.split('.').reduce((o, k) => o[k], obj);

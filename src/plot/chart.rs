@@ -3,6 +3,7 @@
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{fail, palette, PlotError};
 
@@ -161,7 +162,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
             .draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], palette::GREY.stroke_width(1))))
             .map_err(fail)?;
     }
-    legend(&mut chart, font_px)
+    legend(&chart, &c.lines, font_px)
 }
 
 /// Draws an x-y chart of lines with the given x range.
@@ -196,7 +197,7 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
         .draw()
         .map_err(fail)?;
     draw_lines(&mut chart, lines)?;
-    legend(&mut chart, font_px)
+    legend(&chart, lines, font_px)
 }
 
 type Chart<'a, DB> =
@@ -205,37 +206,79 @@ type Chart<'a, DB> =
 fn draw_lines<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, lines: &[Line]) -> Result<(), PlotError> {
     for line in lines {
         let style = line.color.stroke_width(line.width);
-        let color = line.color;
-        let width = line.width;
-        let dashed = line.dashed;
-        if dashed {
-            chart
-                .draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style))
-                .map_err(fail)?
-                .label(&line.label)
-                .legend(move |(x, y)| {
-                    DashedPathElement::new(vec![(x, y), (x + 20, y)], 4, 3, color.stroke_width(width))
-                });
+        if line.dashed {
+            chart.draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style)).map_err(fail)?;
         } else {
-            chart
-                .draw_series(LineSeries::new(line.points.iter().copied(), style))
-                .map_err(fail)?
-                .label(&line.label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(width)));
+            chart.draw_series(LineSeries::new(line.points.iter().copied(), style)).map_err(fail)?;
         }
     }
     Ok(())
 }
 
-fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, font_px: u32) -> Result<(), PlotError> {
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(0xCC, 0xCC, 0xCC))
-        .label_font(font(font_px.saturating_sub(1)))
-        .draw()
-        .map_err(fail)
+fn legend<'a, DB: DrawingBackend + 'a>(chart: &Chart<'a, DB>, lines: &[Line], font_px: u32) -> Result<(), PlotError> {
+    let entries: Vec<LegendEntry> =
+        lines.iter().map(|l| LegendEntry { label: &l.label, color: l.color, dashed: l.dashed, width: l.width }).collect();
+    draw_legend(&chart.plotting_area().strip_coord_spec(), &entries, Corner::UpperLeft, font_px)
+}
+
+/// One row of a legend.
+pub(crate) struct LegendEntry<'a> {
+    pub label: &'a str,
+    pub color: RGBColor,
+    pub dashed: bool,
+    pub width: u32,
+}
+
+/// Where a legend goes inside its area.
+pub(crate) enum Corner {
+    UpperLeft,
+    UpperRight,
+}
+
+/// Draws a legend box in pixel coordinates. Text is measured through the backend
+/// (plotters' own legend measures through the font, which on the web means a styled
+/// DOM element per label, refused by the page's Content-Security-Policy).
+pub(crate) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[LegendEntry],
+    corner: Corner,
+    font_px: u32,
+) -> Result<(), PlotError> {
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let style = font(font_px.saturating_sub(1));
+    let row = (font_px as i32 * 5) / 4;
+    let sample = 2 * font_px as i32;
+    let pad = font_px as i32 / 2;
+    let mut text_w = 0;
+    for e in entries {
+        text_w = text_w.max(area.estimate_text_size(e.label, &style).map_err(fail)?.0 as i32);
+    }
+    let box_w = pad * 3 + sample + text_w;
+    let box_h = pad * 2 + row * entries.len() as i32;
+    let (area_w, _) = area.dim_in_pixel();
+    let x0 = match corner {
+        Corner::UpperLeft => pad,
+        Corner::UpperRight => area_w as i32 - box_w - pad,
+    };
+    let y0 = pad;
+    area.draw(&Rectangle::new([(x0, y0), (x0 + box_w, y0 + box_h)], WHITE.mix(0.85).filled())).map_err(fail)?;
+    area.draw(&Rectangle::new([(x0, y0), (x0 + box_w, y0 + box_h)], RGBColor(0xCC, 0xCC, 0xCC).stroke_width(1)))
+        .map_err(fail)?;
+    let text_style = style.pos(Pos::new(HPos::Left, VPos::Center));
+    for (k, e) in entries.iter().enumerate() {
+        let y = y0 + pad + row * k as i32 + row / 2;
+        let (a, b) = ((x0 + pad, y), (x0 + pad + sample, y));
+        let stroke = e.color.stroke_width(e.width);
+        if e.dashed {
+            area.draw(&DashedPathElement::new(vec![a, b], 5, 3, stroke)).map_err(fail)?;
+        } else {
+            area.draw(&PathElement::new(vec![a, b], stroke)).map_err(fail)?;
+        }
+        area.draw(&Text::new(e.label, (x0 + 2 * pad + sample, y), text_style.clone())).map_err(fail)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

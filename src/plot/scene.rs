@@ -5,6 +5,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::chart::{draw_legend, Corner, LegendEntry};
 use super::{fail, palette, PlotError, View};
 use crate::model::planning::surface_angle;
 use crate::model::surface::Surface;
@@ -102,26 +103,12 @@ pub fn draw_scene<DB: DrawingBackend>(
     let start: Vec<(f64, f64)> = start.into_iter().filter(inside).collect();
     let now: Vec<(f64, f64)> = now.into_iter().filter(inside).collect();
     let grey = palette::GREY.stroke_width(2);
-    chart
-        .draw_series(DashedLineSeries::new(start, 6, 5, grey))
-        .map_err(fail)?
-        .label("surface at start")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey));
-    let green = palette::GREEN.stroke_width(3);
-    chart
-        .draw_series(LineSeries::new(now, green))
-        .map_err(fail)?
-        .label("surface now")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], green));
+    chart.draw_series(DashedLineSeries::new(start, 6, 5, grey)).map_err(fail)?;
+    chart.draw_series(LineSeries::new(now, palette::GREEN.stroke_width(3))).map_err(fail)?;
     chart
         .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), joint], palette::INK.stroke_width(6))))
         .map_err(fail)?;
-    let blue = palette::BLUE.stroke_width(4);
-    chart
-        .draw_series(LineSeries::new(link2, blue))
-        .map_err(fail)?
-        .label("link 2")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], blue));
+    chart.draw_series(LineSeries::new(link2, palette::BLUE.stroke_width(4))).map_err(fail)?;
     chart
         .draw_series([
             Circle::new((0.0, 0.0), 9, palette::INK.filled()),
@@ -137,14 +124,12 @@ pub fn draw_scene<DB: DrawingBackend>(
     chart
         .draw_series(std::iter::once(Text::new(label, (cx - hw * 0.95, cy - hh * 0.85), font(view.font_px))))
         .map_err(fail)?;
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(0xCC, 0xCC, 0xCC))
-        .label_font(font(view.font_px.saturating_sub(1)))
-        .draw()
-        .map_err(fail)
+    let entries = [
+        LegendEntry { label: "surface at start", color: palette::GREY, dashed: true, width: 2 },
+        LegendEntry { label: "surface now", color: palette::GREEN, dashed: false, width: 3 },
+        LegendEntry { label: "link 2", color: palette::BLUE, dashed: false, width: 4 },
+    ];
+    draw_legend(&chart.plotting_area().strip_coord_spec(), &entries, Corner::UpperRight, view.font_px)
 }
 
 /// An arrow from `a` to `b` as three strokes; `head` is the length of the barbs.

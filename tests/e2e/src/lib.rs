@@ -1,1 +1,187 @@
-//! placeholder
+//! The harness of the page tests: serves the repository root on 127.0.0.1, starts
+//! Debian's chromedriver and a headless Chromium session through it, and offers the
+//! few page queries the tests share. `cargo xtask test` builds `www/pkg/` first.
+
+use std::net::TcpListener;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use fantoccini::{Client, ClientBuilder, Locator};
+use flexarm_server::StaticServer;
+use hyper_util::client::legacy::connect::HttpConnector;
+use serde_json::{json, Value};
+
+/// The repository root.
+pub fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("the repository root exists")
+}
+
+/// Chromium's flags for a root user on a machine with no network but loopback.
+pub const CHROME_FLAGS: [&str; 8] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+];
+
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).map(|a| a.port()).expect("a free port")
+}
+
+/// One page test's world: the server, chromedriver and a browser session.
+pub struct Page {
+    /// The WebDriver client.
+    pub client: Client,
+    /// The page's URL.
+    pub url: String,
+    server: StaticServer,
+    driver: Child,
+    profile: PathBuf,
+}
+
+impl Page {
+    /// Serves the repository, starts chromedriver and opens a session with a window of
+    /// `width` x `height` CSS pixels.
+    pub async fn open(width: u32, height: u32) -> Page {
+        let root = repo_root();
+        assert!(
+            root.join("www/pkg/flexarm_bg.wasm").exists(),
+            "www/pkg/ is not built: run `cargo xtask test` (or `cargo xtask web`) first"
+        );
+        let server = StaticServer::start(&root, 0).expect("the static server starts");
+        let port = free_port();
+        let driver_bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".to_string());
+        let driver = Command::new(&driver_bin)
+            .arg(format!("--port={port}"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start {driver_bin}: {e} (cargo xtask test installs it)"));
+        let profile = std::env::temp_dir().join(format!("flexarm-chrome-{}-{port}", std::process::id()));
+        let mut args: Vec<String> = CHROME_FLAGS.iter().map(|s| s.to_string()).collect();
+        args.push(format!("--user-data-dir={}", profile.display()));
+        args.push(format!("--window-size={width},{height}"));
+        let mut caps = serde_json::Map::new();
+        let binary = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_string());
+        caps.insert("goog:chromeOptions".to_string(), json!({ "binary": binary, "args": args }));
+        let webdriver = format!("http://127.0.0.1:{port}");
+        let deadline = Instant::now() + Duration::from_secs(30);
+        let client = loop {
+            match ClientBuilder::new(HttpConnector::new()).capabilities(caps.clone()).connect(&webdriver).await {
+                Ok(client) => break client,
+                Err(e) if Instant::now() > deadline => panic!("no WebDriver session: {e}"),
+                Err(_) => tokio::time::sleep(Duration::from_millis(200)).await,
+            }
+        };
+        let url = server.url();
+        Page { client, url, server, driver, profile }
+    }
+
+    /// Opens the page and waits until its first plots are drawn.
+    pub async fn load(width: u32, height: u32) -> Page {
+        let page = Page::open(width, height).await;
+        page.client.goto(&page.url).await.expect("the page opens");
+        page.wait_state("ready").await;
+        page
+    }
+
+    /// Runs a script and returns its value.
+    pub async fn js(&self, script: &str) -> Value {
+        self.client.execute(script, vec![]).await.unwrap_or_else(|e| panic!("script failed: {e}\n{script}"))
+    }
+
+    /// document.body.dataset.state.
+    pub async fn state(&self) -> String {
+        self.js("return document.body.dataset.state").await.as_str().unwrap_or_default().to_string()
+    }
+
+    /// Waits (up to 20 s) until the page state is `want`.
+    pub async fn wait_state(&self, want: &str) {
+        let deadline = Instant::now() + Duration::from_secs(20);
+        loop {
+            let state = self.state().await;
+            if state == want {
+                return;
+            }
+            assert!(Instant::now() < deadline, "page state stayed {state:?}, wanted {want:?}; errors: {:?}", self.errors().await);
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    }
+
+    /// The errors the page collected (console.error, uncaught errors, CSP violations).
+    pub async fn errors(&self) -> Vec<String> {
+        let v = self.js("return window.flexarmErrors || ['the page script never ran']").await;
+        v.as_array().map(|a| a.iter().map(|e| e.as_str().unwrap_or_default().to_string()).collect()).unwrap_or_default()
+    }
+
+    /// A fingerprint of each of the four canvases' pixels.
+    pub async fn canvas_prints(&self) -> Vec<String> {
+        let v = self
+            .js(
+                "return ['torque','force','beam','scene'].map(id => {
+                    const c = document.getElementById(id + '-canvas');
+                    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+                    let h = 2166136261 >>> 0, ink = 0;
+                    for (let i = 0; i < d.length; i += 4) {
+                        const v = d[i] * 65536 + d[i + 1] * 256 + d[i + 2];
+                        if (v !== 0xffffff) ink += 1;
+                        h = Math.imul(h ^ v, 16777619) >>> 0;
+                    }
+                    return h.toString(16) + ':' + ink;
+                })",
+            )
+            .await;
+        v.as_array().expect("four prints").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
+    }
+
+    /// The text of an element.
+    pub async fn text(&self, css: &str) -> String {
+        self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}")).text().await.unwrap()
+    }
+
+    /// Focuses an element and types keys into it (real keyboard events).
+    pub async fn keys(&self, css: &str, keys: &str) {
+        let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+        el.send_keys(keys).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+    }
+
+    /// Clicks an element.
+    pub async fn click(&self, css: &str) {
+        let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+        el.click().await.unwrap_or_else(|e| panic!("{css}: {e}"));
+    }
+
+    /// Saves a PNG screenshot of the window under the workspace's `target/`.
+    pub async fn screenshot(&self, name: &str) -> PathBuf {
+        let png = self.client.screenshot().await.expect("a screenshot");
+        let dir = repo_root().join("target/screenshots");
+        std::fs::create_dir_all(&dir).expect("target/screenshots");
+        let path = dir.join(name);
+        std::fs::write(&path, png).expect("the screenshot is written");
+        path
+    }
+
+    /// Ends the session and stops chromedriver and the server.
+    pub async fn close(mut self) {
+        let _ = self.client.clone().close().await;
+        let _ = self.driver.kill();
+        let _ = self.driver.wait();
+        let _ = std::fs::remove_dir_all(&self.profile);
+        drop(self.server);
+    }
+}
+
+/// Keys as WebDriver spells them.
+pub mod key {
+    /// End: a slider's maximum, the last option.
+    pub const END: &str = "\u{e010}";
+    /// Home: a slider's minimum, the first option.
+    pub const HOME: &str = "\u{e011}";
+    /// Arrow down: the next option of a select.
+    pub const DOWN: &str = "\u{e015}";
+}

@@ -5,9 +5,10 @@
 //! out as a [`Simulation`] whose series are `Float64Array`s; a refused input throws a
 //! JS `Error` whose `message` is the solver's and whose `param` names the parameter.
 
+mod canvas;
+
 use js_sys::{Error, Float64Array, Reflect};
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -96,9 +97,9 @@ fn view_from_js(value: JsValue) -> Result<View, JsValue> {
 /// Draws on a canvas with `draw`, turning any failure into a JS error.
 fn on_canvas(
     canvas: HtmlCanvasElement,
-    draw: impl FnOnce(&DrawingArea<CanvasBackend, plotters::coord::Shift>) -> Result<(), plot::PlotError>,
+    draw: impl FnOnce(&DrawingArea<canvas::MeasuredCanvas, plotters::coord::Shift>) -> Result<(), plot::PlotError>,
 ) -> Result<(), JsValue> {
-    let backend = CanvasBackend::with_canvas_object(canvas).ok_or_else(|| Error::new("no 2D context on the canvas"))?;
+    let backend = canvas::MeasuredCanvas::new(canvas).ok_or_else(|| Error::new("no 2D context on the canvas"))?;
     let area = backend.into_drawing_area();
     draw(&area).map_err(|e| Error::new(&e.to_string()))?;
     area.present().map_err(|e| Error::new(&format!("{e:?}")).into())

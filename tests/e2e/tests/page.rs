@@ -1,0 +1,186 @@
+//! The served page in headless Chromium, driven through chromedriver.
+
+use flexarm_e2e::{key, Page};
+
+/// Every slider and choice of the page, by solver key.
+const CONTROLS: [&str; 18] = [
+    "joint_profile",
+    "surface.profile",
+    "planning",
+    "formulation",
+    "contact",
+    "duration",
+    "modes",
+    "m3_start",
+    "m3_growth",
+    "gyration_radius",
+    "rho2",
+    "ei2",
+    "ks",
+    "surface.alpha_start",
+    "surface.alpha_end",
+    "path.preload_depth",
+    "path.u_start",
+    "path.u_end",
+];
+
+fn css_of(key: &str) -> String {
+    format!("#ctl-{}", key.replace('.', "-"))
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
+    let page = Page::load(1280, 1000).await;
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    for print in page.canvas_prints().await {
+        let ink: usize = print.split(':').nth(1).unwrap().parse().unwrap();
+        assert!(ink > 2000, "a canvas is nearly blank: {print}");
+    }
+    let timing = page.text("#timing").await;
+    assert!(timing.starts_with("computed in ") && timing.contains(" ms, drawn in "), "{timing}");
+    let figures = page.text("#figures").await;
+    assert!(figures.contains("Natural frequency ω1") && figures.contains("52.9 rad/s"), "{figures}");
+    assert!(figures.contains("Peak normal force") && figures.contains("1.6369 N"), "{figures}");
+    // Every control is labelled with its current value and unit.
+    assert_eq!(page.text("#ctl-ks-value").await, "10.0 N/m");
+    assert_eq!(page.text("#ctl-surface-alpha_start-value").await, "120 °");
+    let no_external = page
+        .js("return performance.getEntriesByType('resource').every(e => e.name.startsWith(location.origin))")
+        .await;
+    assert_eq!(no_external, true, "a request left the page's origin");
+    let csp = page.js("return document.querySelector('meta[http-equiv=\"Content-Security-Policy\"]').content").await;
+    assert!(csp.as_str().unwrap().contains("'wasm-unsafe-eval'") && !csp.as_str().unwrap().contains("unsafe-inline"));
+    let shot = page.screenshot("default-view.png").await;
+    assert!(std::fs::metadata(&shot).unwrap().len() > 10_000);
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_control_changes_the_plots_and_the_readouts() {
+    let page = Page::load(1280, 1000).await;
+    for control in CONTROLS {
+        page.click("#reset").await;
+        page.wait_state("ready").await;
+        if control == "contact" {
+            // Unilateral contact differs from bilateral only where the gap opens.
+            page.keys(&css_of("path.preload_depth"), key::HOME).await;
+            page.wait_state("ready").await;
+        }
+        let before_prints = page.canvas_prints().await;
+        let before_text = format!("{} {}", page.text("#figures").await, page.text("#controls").await);
+        let css = css_of(control);
+        // Keyboard only: the last option or the slider's maximum, else the first or the minimum.
+        let mut changed = false;
+        for keys in [key::END, key::HOME] {
+            page.keys(&css, keys).await;
+            if page.state().await == "error" {
+                continue;
+            }
+            page.wait_state("ready").await;
+            let prints = page.canvas_prints().await;
+            let text = format!("{} {}", page.text("#figures").await, page.text("#controls").await);
+            if prints != before_prints && text != before_text {
+                changed = true;
+                break;
+            }
+        }
+        assert!(changed, "{control}: neither its maximum nor its minimum changed the plots and readouts");
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn view_toggles_change_the_plots() {
+    let page = Page::load(1280, 1000).await;
+    for id in ["#view-motor", "#view-wrist", "#view-compare"] {
+        let before = page.canvas_prints().await;
+        page.click(id).await;
+        page.wait_state("ready").await;
+        let after = page.canvas_prints().await;
+        assert_ne!(before[..2], after[..2], "{id} did not change the time plots");
+        page.click(id).await;
+    }
+    page.click("#view-compare").await;
+    page.wait_state("ready").await;
+    let figures = page.text("#figures").await;
+    for profile in ["stationary", "sine", "polynomial", "gaussian", "parabolic"] {
+        assert!(figures.contains(&format!("Peaks, {profile} surface")), "{figures}");
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_bad_value_shows_the_message_keeps_the_plots_greyed_and_recovers() {
+    let page = Page::load(1280, 1000).await;
+    let good = page.canvas_prints().await;
+    // The path end at -1.5 m along the surface is out of the arm's reach.
+    page.keys("#ctl-path-u_end", key::HOME).await;
+    page.wait_state("error").await;
+    let message = page.text("#ctl-path-u_end-error").await;
+    assert!(message.contains("out of reach") && message.contains("path.u_end"), "{message}");
+    let stale = page.js("return document.getElementById('plots').classList.contains('stale')").await;
+    assert_eq!(stale, true);
+    assert_eq!(page.canvas_prints().await, good, "the last good plots must stay");
+    let invalid = page.js("return document.getElementById('ctl-path-u_end').getAttribute('aria-invalid')").await;
+    assert_eq!(invalid, "true");
+    // Back in reach (+1.2 m): the message goes and the plots come back.
+    page.keys("#ctl-path-u_end", key::END).await;
+    page.wait_state("ready").await;
+    assert_eq!(page.text("#ctl-path-u_end-error").await, "");
+    let stale = page.js("return document.getElementById('plots').classList.contains('stale')").await;
+    assert_eq!(stale, false);
+    assert_ne!(page.canvas_prints().await, good);
+    assert_eq!(page.errors().await, Vec::<String>::new(), "a refused input is not a page error");
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_animation_moves_the_cursor_and_the_scene() {
+    let page = Page::load(1280, 1000).await;
+    let before = page.canvas_prints().await;
+    let start: f64 = page.js("return Number(document.getElementById('time').value)").await.as_f64().unwrap();
+    page.click("#play").await;
+    tokio::time::sleep(std::time::Duration::from_millis(800)).await;
+    page.click("#play").await;
+    let end: f64 = page.js("return Number(document.getElementById('time').value)").await.as_f64().unwrap();
+    assert!(end > start, "the time did not advance: {start} -> {end}");
+    let after = page.canvas_prints().await;
+    assert_ne!(before[0], after[0], "the torque plot's cursor did not move");
+    assert_ne!(before[3], after[3], "the scene did not move");
+    assert_eq!(page.text("#play").await, "Play");
+    // The scrubber moves the scene too, by keyboard.
+    page.keys("#time", key::END).await;
+    let label = page.text("#time-value").await;
+    assert_eq!(label, "5.00 s");
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+/// The frame-time benchmark of the issue: drags the ks slider through 100 values and
+/// prints the p95 of solve plus redraw, and the time to the first plots. Run by
+/// `cargo xtask bench`; a benchmark, not a timed test.
+#[tokio::test(flavor = "multi_thread")]
+#[ignore = "benchmark: run by cargo xtask bench"]
+async fn page_benchmark() {
+    let page = Page::load(1280, 1000).await;
+    let first = page.js("return window.flexarmFirstReady").await.as_f64().unwrap();
+    let wasm = page
+        .js("return performance.getEntriesByType('resource').filter(e => e.name.endsWith('.wasm')).map(e => e.decodedBodySize)[0]")
+        .await;
+    let _warm = page.js("return window.flexarmBench(20)").await;
+    let result = page.js("return window.flexarmBench(100)").await;
+    println!("page: first plots {first:.0} ms after navigation start; wasm {wasm} bytes");
+    println!(
+        "page: ks slider through 100 values, solve + redraw per input event: p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms",
+        result["p50"].as_f64().unwrap(),
+        result["p95"].as_f64().unwrap(),
+        result["max"].as_f64().unwrap()
+    );
+    page.click("#view-compare").await;
+    page.wait_state("ready").await;
+    let compare = page.js("return window.flexarmBench(30)").await;
+    println!("page: compare mode (five runs), p95 {:.1} ms", compare["p95"].as_f64().unwrap());
+    page.close().await;
+}
