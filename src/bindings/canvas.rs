@@ -99,9 +99,14 @@ impl DrawingBackend for MeasuredCanvas {
     }
 
     /// Width from `measureText` in the font `draw_text` uses; height 1.2 em.
-    fn estimate_text_size<S: BackendTextStyle>(&self, text: &str, style: &S) -> Result<(u32, u32), DrawingErrorKind<Error>> {
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<Error>> {
         self.context.set_font(&format!("{} {}px {}", style.style().as_str(), style.size(), style.family().as_str()));
-        let width = self.context.measure_text(text).map(|m| m.width()).unwrap_or(0.6 * style.size() * text.len() as f64);
+        let width =
+            self.context.measure_text(text).map(|m| m.width()).unwrap_or(0.6 * style.size() * text.len() as f64);
         Ok((width.ceil() as u32, (1.2 * style.size()).round() as u32))
     }
 

@@ -22,6 +22,13 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
+/// Panics on purpose, so the page tests can check that a panic inside the solver
+/// shows the error banner instead of leaving a blank or frozen page.
+#[wasm_bindgen(js_name = panicForTesting)]
+pub fn panic_for_testing() {
+    panic!("a deliberate panic, for the page tests");
+}
+
 /// A JS `Error` carrying the solver's message and, as `param`, the parameter's name.
 fn js_error(e: &FlexError) -> JsValue {
     let error = Error::new(&e.to_string());

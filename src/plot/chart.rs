@@ -216,8 +216,10 @@ fn draw_lines<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, lines: &[L
 }
 
 fn legend<'a, DB: DrawingBackend + 'a>(chart: &Chart<'a, DB>, lines: &[Line], font_px: u32) -> Result<(), PlotError> {
-    let entries: Vec<LegendEntry> =
-        lines.iter().map(|l| LegendEntry { label: &l.label, color: l.color, dashed: l.dashed, width: l.width }).collect();
+    let entries: Vec<LegendEntry> = lines
+        .iter()
+        .map(|l| LegendEntry { label: &l.label, color: l.color, dashed: l.dashed, width: l.width })
+        .collect();
     draw_legend(&chart.plotting_area().strip_coord_spec(), &entries, Corner::UpperLeft, font_px)
 }
 

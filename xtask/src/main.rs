@@ -89,17 +89,50 @@ fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), String> 
     }
 }
 
+/// Debian's Chromium and its WebDriver, for the browser tests.
+fn ensure_browser() -> Result<(), String> {
+    ensure_apt(&[("chromium", "chromium"), ("chromedriver", "chromium-driver")])
+}
+
 fn test() -> Result<(), String> {
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    build_web()?;
+    cargo(&[
+        "clippy",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--lib",
+        "--test",
+        "web",
+        "--no-default-features",
+        "--",
+        "-D",
+        "warnings",
+    ])?;
+    ensure_browser()?;
+    std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     let mut totals = (0, 0);
-    let outcome = cargo_test(&["test", "--workspace"], &mut totals);
+    let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
+        // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
+        .and_then(|()| {
+            cargo_test(
+                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "web"],
+                &mut totals,
+            )
+        })
+        // The served page, end to end, two browsers at a time on two cores.
+        .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
 }
 
 fn bench() -> Result<(), String> {
-    cargo(&["bench", "--bench", "simulate"])
+    cargo(&["bench", "--bench", "simulate"])?;
+    build_web()?;
+    ensure_browser()?;
+    std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
+    cargo(&["test", "-p", "flexarm-e2e", "--release", "--", "--ignored", "--nocapture", "page_benchmark"])
 }
 
 /// Runs a program in the repository root, echoing the command.

@@ -108,7 +108,11 @@ impl Page {
             if state == want {
                 return;
             }
-            assert!(Instant::now() < deadline, "page state stayed {state:?}, wanted {want:?}; errors: {:?}", self.errors().await);
+            assert!(
+                Instant::now() < deadline,
+                "page state stayed {state:?}, wanted {want:?}; errors: {:?}",
+                self.errors().await
+            );
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
     }
@@ -122,8 +126,7 @@ impl Page {
     /// A fingerprint of each of the four canvases' pixels.
     pub async fn canvas_prints(&self) -> Vec<String> {
         let v = self
-            .js(
-                "return ['torque','force','beam','scene'].map(id => {
+            .js("return ['torque','force','beam','scene'].map(id => {
                     const c = document.getElementById(id + '-canvas');
                     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
                     let h = 2166136261 >>> 0, ink = 0;
@@ -133,8 +136,7 @@ impl Page {
                         h = Math.imul(h ^ v, 16777619) >>> 0;
                     }
                     return h.toString(16) + ':' + ink;
-                })",
-            )
+                })")
             .await;
         v.as_array().expect("four prints").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
     }

@@ -44,9 +44,8 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     // Every control is labelled with its current value and unit.
     assert_eq!(page.text("#ctl-ks-value").await, "10.0 N/m");
     assert_eq!(page.text("#ctl-surface-alpha_start-value").await, "120 °");
-    let no_external = page
-        .js("return performance.getEntriesByType('resource').every(e => e.name.startsWith(location.origin))")
-        .await;
+    let no_external =
+        page.js("return performance.getEntriesByType('resource').every(e => e.name.startsWith(location.origin))").await;
     assert_eq!(no_external, true, "a request left the page's origin");
     let csp = page.js("return document.querySelector('meta[http-equiv=\"Content-Security-Policy\"]').content").await;
     assert!(csp.as_str().unwrap().contains("'wasm-unsafe-eval'") && !csp.as_str().unwrap().contains("unsafe-inline"));
@@ -155,6 +154,29 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
     let label = page.text("#time-value").await;
     assert_eq!(label, "5.00 s");
     assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_panic_in_the_solver_shows_the_error_banner() {
+    let page = Page::load(1280, 1000).await;
+    assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
+    page.js("import('./www/pkg/flexarm.js').then(m => setTimeout(() => m.panicForTesting(), 0)); return 0").await;
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    while page.js("return document.getElementById('banner').hidden").await == true {
+        assert!(std::time::Instant::now() < deadline, "no banner after a panic");
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+    let banner = page.text("#banner").await;
+    assert!(banner.contains("Something went wrong inside flexarm"), "{banner}");
+    let errors = page.errors().await.join("\n");
+    assert!(
+        errors.contains("a deliberate panic, for the page tests"),
+        "the panic message reaches the console: {errors}"
+    );
+    // The last plots stay on screen.
+    let ink: usize = page.canvas_prints().await[0].split(':').nth(1).unwrap().parse().unwrap();
+    assert!(ink > 2000);
     page.close().await;
 }
 

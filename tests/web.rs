@@ -1,0 +1,117 @@
+//! The bindings in a real browser (wasm-bindgen-test in headless Chromium): params in,
+//! typed arrays out, errors as JS errors naming the parameter, charts on a canvas.
+#![cfg(target_arch = "wasm32")]
+
+use flexarm::bindings::{default_params, simulate, Simulation};
+use js_sys::{Error, Object, Reflect, JSON};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn set(obj: &JsValue, key: &str, value: JsValue) {
+    Reflect::set(obj, &key.into(), &value).unwrap();
+}
+
+fn run(params: &JsValue) -> Simulation {
+    simulate(params.clone()).unwrap_or_else(|e| panic!("{:?}", e))
+}
+
+#[wasm_bindgen_test]
+fn params_round_trip_through_the_bindings() {
+    let params = default_params().unwrap();
+    assert_eq!(Reflect::get(&params, &"ks".into()).unwrap(), 10.0);
+    let sim = run(&params);
+    assert_eq!(sim.samples(), 2001);
+    let t = sim.series("t").unwrap().to_vec();
+    assert_eq!((t[0], t[2000]), (0.0, 5.0));
+    // At t = 0 the tip sits the preload depth inside the surface: fn = ks d exactly.
+    let f = sim.series("fn").unwrap().to_vec();
+    assert!((f[0] - 10.0 * 0.02).abs() < 1e-12, "{}", f[0]);
+    assert_eq!(sim.beam_x().length(), 41);
+    assert_eq!(sim.w().length(), 2001 * 41);
+    assert_eq!(sim.zeta().length(), 2001 * 3);
+    assert_eq!(sim.omega().length(), 3);
+    // A changed key reaches the solver: twice the stiffness, twice the preload force.
+    set(&params, "ks", 20.0.into());
+    let surface = Reflect::get(&params, &"surface".into()).unwrap();
+    set(&surface, "profile", "gaussian".into());
+    let sim = run(&params);
+    assert!((sim.series("fn").unwrap().get_index(0) - 0.4).abs() < 1e-12);
+    let json = JSON::parse(&sim.to_json().unwrap()).unwrap();
+    let used = Reflect::get(&json, &"params".into()).unwrap();
+    let used_surface = Reflect::get(&used, &"surface".into()).unwrap();
+    assert_eq!(Reflect::get(&used_surface, &"profile".into()).unwrap(), "gaussian");
+    assert!(Reflect::has(&json, &"diagnostics".into()).unwrap());
+    // Partial input: an empty object is the defaults.
+    let empty = run(&Object::new().into());
+    assert_eq!(empty.series("fn").unwrap().get_index(0), f[0]);
+}
+
+fn error_of(params: JsValue) -> (String, String) {
+    let err = match simulate(params) {
+        Ok(_) => panic!("the input should be refused"),
+        Err(e) => e,
+    };
+    let err: Error = err.dyn_into().expect("a JS Error");
+    let param = Reflect::get(&err, &"param".into()).unwrap().as_string().unwrap_or_default();
+    (String::from(err.message()), param)
+}
+
+#[wasm_bindgen_test]
+fn refused_input_throws_a_js_error_naming_the_parameter() {
+    let params = default_params().unwrap();
+    set(&params, "ks", (-1.0).into());
+    let (message, param) = error_of(params);
+    assert_eq!(param, "ks");
+    assert!(message.contains("ks = -1 is out of range: allowed 0 to 1000000 N/m"), "{message}");
+
+    let unknown: JsValue = Object::new().into();
+    set(&unknown, "kss", 1.0.into());
+    let (message, param) = error_of(unknown);
+    assert_eq!(param, "kss");
+    assert!(message.contains("unknown field"), "{message}");
+
+    let far = default_params().unwrap();
+    let path = Reflect::get(&far, &"path".into()).unwrap();
+    set(&path, "u_end", (-1.5).into());
+    let (message, param) = error_of(far);
+    assert_eq!(param, "path.u_end");
+    assert!(message.contains("out of reach"), "{message}");
+}
+
+fn canvas(width: u32, height: u32) -> HtmlCanvasElement {
+    let document = web_sys::window().unwrap().document().unwrap();
+    let canvas: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    canvas.set_width(width);
+    canvas.set_height(height);
+    document.body().unwrap().append_child(&canvas).unwrap();
+    canvas
+}
+
+/// Pixels that are neither white nor transparent.
+fn ink(canvas: &HtmlCanvasElement) -> usize {
+    let ctx: CanvasRenderingContext2d = canvas.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
+    let data = ctx.get_image_data(0.0, 0.0, canvas.width() as f64, canvas.height() as f64).unwrap().data();
+    data.chunks_exact(4).filter(|p| p[3] != 0 && (p[0], p[1], p[2]) != (255, 255, 255)).count()
+}
+
+#[wasm_bindgen_test]
+fn charts_drawn_on_a_canvas_are_not_blank() {
+    let sim = run(&default_params().unwrap());
+    let view: JsValue = Object::new().into();
+    set(&view, "timeIndex", 1000.into());
+    for (name, draw) in [
+        ("torques", Simulation::draw_torques as fn(&Simulation, HtmlCanvasElement, JsValue) -> Result<(), JsValue>),
+        ("forces", Simulation::draw_forces),
+        ("beam", Simulation::draw_beam),
+        ("scene", Simulation::draw_scene),
+    ] {
+        let c = canvas(480, 360);
+        assert_eq!(ink(&c), 0, "a fresh canvas is blank");
+        draw(&sim, c.clone(), view.clone()).unwrap();
+        let drawn = ink(&c);
+        assert!(drawn > 3000, "{name}: only {drawn} pixels drawn");
+    }
+}
