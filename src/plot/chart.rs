@@ -130,13 +130,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     area.fill(&WHITE).map_err(fail)?;
     let (y0, y1) = y_range(&c.lines);
     let t1 = if c.duration > 0.0 { c.duration } else { 1.0 };
-    let mut chart = ChartBuilder::on(area)
-        .caption(&c.title, font(font_px + 3))
-        .margin(8)
-        .x_label_area_size(font_px * 3)
-        .y_label_area_size(font_px * 4)
-        .build_cartesian_2d(0.0..t1, y0..y1)
-        .map_err(fail)?;
+    let mut chart = build(area, &c.title, (0.0, t1), (y0, y1), font_px)?;
     for [a, b] in &c.shaded {
         // A run of lost-contact samples is at least one sample wide on screen.
         let b = if b > a { *b } else { a + t1 / 500.0 };
@@ -144,18 +138,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
             .draw_series(std::iter::once(Rectangle::new([(*a, y0), (b, y1)], palette::SHADE.filled())))
             .map_err(fail)?;
     }
-    let y_tick = |v: &f64| tick_label(*v, y1 - y0);
-    chart
-        .configure_mesh()
-        .x_desc("time (s)")
-        .y_desc(&c.y_label)
-        .y_label_formatter(&y_tick)
-        .max_light_lines(2)
-        .label_style(font(font_px))
-        .axis_desc_style(font(font_px))
-        .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
-        .draw()
-        .map_err(fail)?;
+    mesh(&mut chart, "time (s)", &c.y_label, y1 - y0, font_px)?;
     draw_lines(&mut chart, &c.lines)?;
     if let Some(t) = c.cursor {
         chart
@@ -177,14 +160,38 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
     let (y0, y1) = y_range(lines);
-    let mut chart = ChartBuilder::on(area)
+    let mut chart = build(area, title, (x0, x1), (y0, y1), font_px)?;
+    mesh(&mut chart, x_label, y_label, y1 - y0, font_px)?;
+    draw_lines(&mut chart, lines)?;
+    legend(&chart, lines, font_px)
+}
+
+/// A chart with a caption and room for the axis labels.
+fn build<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    font_px: u32,
+) -> Result<Chart<'a, DB>, PlotError> {
+    ChartBuilder::on(area)
         .caption(title, font(font_px + 3))
         .margin(8)
         .x_label_area_size(font_px * 3)
         .y_label_area_size(font_px * 4)
         .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(fail)?;
-    let y_tick = |v: &f64| tick_label(*v, y1 - y0);
+        .map_err(fail)
+}
+
+/// The grid, the axes and their descriptions.
+fn mesh<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    x_label: &str,
+    y_label: &str,
+    y_span: f64,
+    font_px: u32,
+) -> Result<(), PlotError> {
+    let y_tick = |v: &f64| tick_label(*v, y_span);
     chart
         .configure_mesh()
         .x_desc(x_label)
@@ -195,9 +202,7 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
         .axis_desc_style(font(font_px))
         .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
         .draw()
-        .map_err(fail)?;
-    draw_lines(&mut chart, lines)?;
-    legend(&chart, lines, font_px)
+        .map_err(fail)
 }
 
 type Chart<'a, DB> =

@@ -41,17 +41,7 @@ fn root() -> PathBuf {
 
 /// Runs `cargo` with the given arguments in the repository root, echoing the command.
 fn cargo(args: &[&str]) -> Result<(), String> {
-    eprintln!("+ cargo {}", args.join(" "));
-    let status = Command::new(env!("CARGO"))
-        .args(args)
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
-    }
+    run(env!("CARGO"), args)
 }
 
 /// Runs a `cargo test` command, passing its output through, and adds up its
