@@ -2,15 +2,16 @@
 //!
 //! flexarm defaults                  the full default params as JSON
 //! flexarm simulate [--params FILE|-] [--set key=value]... [--format json|csv] [--out FILE]
+//! flexarm figures --out DIR         the paper's figure set (Figs 4 to 9) as SVG files
 //!
 //! Invalid input: a message on stderr, exit code 2, nothing on stdout.
 
 use std::io::{Read, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use flexarm::{simulate, Params, Results};
+use flexarm::{simulate, Params};
 use serde_json::{Map, Value};
 
 /// Inverse dynamics of a rigid-flexible two-link arm pressing on a rotating parabolic surface.
@@ -27,6 +28,12 @@ enum Command {
     Defaults,
     /// Run one simulation and print its results.
     Simulate(SimulateArgs),
+    /// Write the paper's figure set (Figs 4 to 9) as SVG files, one per figure.
+    Figures {
+        /// The folder to write fig4.svg .. fig9.svg into (created if missing).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
 }
 
 #[derive(clap::Args)]
@@ -65,6 +72,7 @@ fn main() -> ExitCode {
             .map_err(|e| Failure::Output(e.to_string()))
             .and_then(|text| emit(None, format!("{text}\n").as_bytes())),
         Command::Simulate(args) => run_simulate(&args),
+        Command::Figures { out } => write_figures(&out),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
@@ -91,9 +99,42 @@ fn run_simulate(args: &SimulateArgs) -> Result<(), Failure> {
     let results = simulate(&params).map_err(|e| Failure::Input(e.to_string()))?;
     let bytes = match args.format {
         Format::Json => serde_json::to_vec(&results).map_err(|e| Failure::Output(e.to_string()))?,
-        Format::Csv => to_csv(&results).map_err(Failure::Output)?,
+        Format::Csv => results.to_csv().into_bytes(),
     };
     emit(args.out.as_ref(), &bytes)
+}
+
+/// Simulates every case of the paper's figures and writes one SVG per figure.
+fn write_figures(dir: &Path) -> Result<(), Failure> {
+    use flexarm::model::presets::{cases_of, FIGURES};
+    use flexarm::plot::figures::{draw_figure, figure_size};
+    use plotters::prelude::{IntoDrawingArea, SVGBackend};
+
+    std::fs::create_dir_all(dir).map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+    for figure in FIGURES {
+        let mut cases = Vec::new();
+        for preset in cases_of(figure) {
+            let results = simulate(&preset.params()).map_err(|e| Failure::Input(e.to_string()))?;
+            cases.push((preset, results));
+        }
+        let title = match cases.as_slice() {
+            [(only, _)] => only.title.to_string(),
+            _ => format!(
+                "Fig. {}: {}",
+                &figure[3..],
+                cases.iter().map(|(p, _)| &p.title[7..]).collect::<Vec<_>>().join(", ")
+            ),
+        };
+        let path = dir.join(format!("{figure}.svg"));
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, figure_size(cases.len())).into_drawing_area();
+            draw_figure(&area, &title, &cases).map_err(|e| Failure::Output(e.to_string()))?;
+        }
+        std::fs::write(&path, svg).map_err(|e| Failure::Output(format!("{}: {e}", path.display())))?;
+        println!("{}", path.display());
+    }
+    Ok(())
 }
 
 /// Reads the params JSON from a file, or from standard input for "-".
@@ -137,17 +178,6 @@ fn set_key(root: &mut Value, assignment: &str) -> Result<(), String> {
         node = map.entry(part.to_string()).or_insert_with(|| Value::Object(Map::new()));
     }
     Ok(())
-}
-
-/// One CSV row per time sample with the scalar series as columns.
-fn to_csv(results: &Results) -> Result<Vec<u8>, String> {
-    let columns = results.scalar_columns();
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(columns.iter().map(|(name, _)| *name)).map_err(|e| e.to_string())?;
-    for i in 0..results.t.len() {
-        writer.write_record(columns.iter().map(|(_, col)| col[i].to_string())).map_err(|e| e.to_string())?;
-    }
-    writer.into_inner().map_err(|e| e.to_string())
 }
 
 /// Writes the bytes to the file, or to standard output.

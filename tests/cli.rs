@@ -76,8 +76,9 @@ fn simulate_json_has_exactly_the_model_keys_and_the_library_numbers() {
     let mut want = KEYS.to_vec();
     want.sort();
     assert_eq!(keys, want);
-    let diag: Vec<&String> = obj["diagnostics"].as_object().unwrap().keys().collect();
-    assert_eq!(diag.len(), 4);
+    let mut diag: Vec<&str> = obj["diagnostics"].as_object().unwrap().keys().map(String::as_str).collect();
+    diag.sort();
+    assert_eq!(diag, ["contact_lost_intervals", "max_abs_w", "max_abs_w_over_l2", "peak_penetration", "warnings"]);
     assert_eq!(obj["params"]["surface"]["profile"], "gaussian");
     assert_eq!(obj["t"].as_array().unwrap().len(), 101);
     assert_eq!(obj["w"].as_array().unwrap()[7].as_array().unwrap().len(), 41);
@@ -95,19 +96,47 @@ fn simulate_csv_has_one_row_per_sample() {
     let out = flexarm(&["simulate", "--format", "csv", "--set", "steps=50"], None);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
+    let r = simulate(&Params { steps: 50, ..Params::default() }).unwrap();
+    assert_eq!(text, r.to_csv(), "the command line writes the library's CSV");
+    // Comment lines first: the diagnostics, the peak penetration, any warnings.
+    assert!(text.starts_with("# max_abs_w = "));
+    assert!(text.contains(&format!("# peak_penetration = {} m\n", r.diagnostics.peak_penetration)));
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 52);
     let header: Vec<&str> = lines[0].split(',').collect();
     assert_eq!(header.len(), 26);
     assert_eq!(&header[..3], &["t", "theta1", "theta2"]);
     assert!(header.contains(&"fn") && header.contains(&"w_mid") && header.contains(&"in_contact"));
-    let r = simulate(&Params { steps: 50, ..Params::default() }).unwrap();
     let col = header.iter().position(|h| *h == "tau1").unwrap();
     for (i, line) in lines[1..].iter().enumerate() {
         let cells: Vec<&str> = line.split(',').collect();
         assert_eq!(cells.len(), 26);
         assert_eq!(cells[col].parse::<f64>().unwrap(), r.tau1[i]);
     }
+}
+
+#[test]
+fn figures_writes_the_papers_figure_set_as_svg() {
+    let dir = std::env::temp_dir().join(format!("flexarm-figures-{}", std::process::id()));
+    let out = flexarm(&["figures", "--out", dir.to_str().unwrap()], None);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for (figure, rows, caption) in [
+        ("fig4", 1, "Fig. 4 Sinusoidal profile joint motion on stationary surface"),
+        ("fig5", 4, "Fig. 5d Parabolic-Sine"),
+        ("fig6", 1, "Fig. 6 Polynomial profile joint motion on stationary surface"),
+        ("fig7", 4, "Fig. 7a Sine-Polynomial"),
+        ("fig8", 1, "Fig. 8 Gaussian profile joint motion on stationary surface"),
+        ("fig9", 4, "Fig. 9b Gauss.-Gauss."),
+    ] {
+        let svg = std::fs::read_to_string(dir.join(format!("{figure}.svg"))).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{figure}");
+        assert!(svg.contains(caption), "{figure} lacks {caption}");
+        assert_eq!(svg.matches(": joint torques").count(), rows, "{figure}");
+        assert_eq!(svg.matches(": contact force").count(), rows, "{figure}");
+        // Each row: four torque lines and three force lines.
+        assert!(svg.matches("<polyline").count() >= 7 * rows, "{figure}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -10,6 +10,7 @@ pub mod flexible;
 pub mod kinematics;
 pub mod params;
 pub mod planning;
+pub mod presets;
 pub mod profiles;
 pub mod results;
 pub mod rigid;

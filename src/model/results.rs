@@ -94,6 +94,8 @@ pub struct Diagnostics {
     pub max_abs_w_over_l2: f64,
     /// [t_first, t_last] of each run of samples with gap > 0, s.
     pub contact_lost_intervals: Vec<[f64; 2]>,
+    /// Deepest penetration of the tip into the surface spring, max(0, -gap), m.
+    pub peak_penetration: f64,
     /// Plain sentences where the results leave the model's assumptions.
     pub warnings: Vec<String>,
 }
@@ -169,6 +171,33 @@ pub struct Results {
 }
 
 impl Results {
+    /// The CSV export: `# ` comment lines with the diagnostics and warnings, a header
+    /// of the scalar series' names, then one row per time sample (the command line's
+    /// `--format csv` and the page's export are this text).
+    pub fn to_csv(&self) -> String {
+        let columns = self.scalar_columns();
+        let d = &self.diagnostics;
+        let mut out = String::with_capacity(self.t.len() * columns.len() * 20);
+        out.push_str(&format!("# max_abs_w = {} m; max_abs_w_over_l2 = {}\n", d.max_abs_w, d.max_abs_w_over_l2));
+        out.push_str(&format!("# peak_penetration = {} m\n", d.peak_penetration));
+        for w in &d.warnings {
+            out.push_str(&format!("# warning: {w}\n"));
+        }
+        let names: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
+        out.push_str(&names.join(","));
+        out.push('\n');
+        for i in 0..self.t.len() {
+            for (k, (_, column)) in columns.iter().enumerate() {
+                if k > 0 {
+                    out.push(',');
+                }
+                out.push_str(&column[i].to_string());
+            }
+            out.push('\n');
+        }
+        out
+    }
+
     /// The scalar series in the order of MODEL.md section 8, with their names
     /// (`in_contact` as 1 or 0): the columns of a CSV export.
     pub fn scalar_columns(&self) -> Vec<(&'static str, Cow<'_, [f64]>)> {

@@ -376,7 +376,8 @@ fn diagnose(p: &Params, t: &[f64], gap: &[f64], max_abs_w: f64) -> Diagnostics {
     for [a, b] in &intervals {
         warnings.push(format!("contact lost from t = {a:.3} s to t = {b:.3} s"));
     }
-    Diagnostics { max_abs_w, max_abs_w_over_l2: ratio, contact_lost_intervals: intervals, warnings }
+    let peak_penetration = gap.iter().fold(0.0f64, |m, g| m.max(-g));
+    Diagnostics { max_abs_w, max_abs_w_over_l2: ratio, contact_lost_intervals: intervals, peak_penetration, warnings }
 }
 
 /// The largest |v| (0 for none), with four running maxima so that the chain of

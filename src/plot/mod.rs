@@ -6,6 +6,7 @@
 //! result, and the compare views that overlay the five surface profiles.
 
 mod chart;
+pub mod figures;
 mod scene;
 
 use plotters::coord::Shift;
