@@ -4,7 +4,9 @@
 // choices. The page sets document.body.dataset.state to "ready" after each successful
 // draw and to "error" when the solver refused the input.
 
-import init, { defaultParams, simulate, simulateAllSurfaces } from './pkg/flexarm.js';
+// BEGIN module import (the offline single file replaces this block)
+import init, * as flexarm from './pkg/flexarm.js';
+// END module import
 
 // --- errors: collected for the tests, shown in a banner for people -------------
 const pageErrors = [];
@@ -181,6 +183,7 @@ function showSolverError(e) {
     solverError.textContent = message;
   }
   plots.classList.add('stale');
+  writeHash();
   document.body.dataset.state = 'error';
 }
 
@@ -189,8 +192,8 @@ function recompute() {
   let next;
   let nextComparison = null;
   try {
-    next = simulate(params);
-    if (view.compare) nextComparison = simulateAllSurfaces(params);
+    next = flexarm.simulate(params);
+    if (view.compare) nextComparison = flexarm.simulateAllSurfaces(params);
   } catch (e) {
     if (next) next.free();
     if (e instanceof Error && typeof e.param === 'string') {
@@ -212,6 +215,7 @@ function recompute() {
   showFigures();
   const drawn = performance.now();
   timing.textContent = `computed in ${(computed - start).toFixed(1)} ms, drawn in ${(drawn - computed).toFixed(1)} ms`;
+  writeHash();
   document.body.dataset.state = 'ready';
   if (window.flexarmFirstReady === undefined) window.flexarmFirstReady = performance.now();
 }
@@ -251,6 +255,7 @@ function showFigures() {
   }
   const d = sim.diagnostics();
   rows.push(['Largest deflection', `max |w| = ${(1e3 * d.max_abs_w).toFixed(2)} mm = ${(100 * d.max_abs_w_over_l2).toFixed(2)} % of l2`]);
+  rows.push(['Peak penetration', `${(1e3 * d.peak_penetration).toFixed(2)} mm into the surface spring`]);
   rows.push(['Contact lost', d.contact_lost_intervals.length === 0 ? 'never'
     : d.contact_lost_intervals.map(([a, b]) => `${a.toFixed(2)} s to ${b.toFixed(2)} s`).join('; ')]);
   figures.replaceChildren(...rows.flatMap(([k, v]) => {
@@ -261,7 +266,7 @@ function showFigures() {
     return [dt, dd];
   }));
   const warnings = document.getElementById('warnings');
-  const items = d.warnings.length ? d.warnings : ['none: the results stay within the model\'s assumptions'];
+  const items = d.warnings.length ? d.warnings.map(plainWarning) : ['none: the results stay within the model\'s assumptions'];
   warnings.replaceChildren(...items.map((w) => {
     const li = document.createElement('li');
     li.textContent = w;
@@ -298,6 +303,223 @@ function resetAll() {
   recompute();
 }
 
+// --- the state in the URL hash ---------------------------------------------------
+// Only what differs from the defaults, in the controls' own units (degrees for
+// angles): #ks=20&surface.profile=gaussian&motor=1&t=1500
+const VIEW_KEYS = ['motor', 'wrist', 'compare'];
+const notice = document.getElementById('notice');
+
+function controlText(c, raw) {
+  if (c.options) return raw;
+  const shown = c.scale ? raw / c.scale : raw;
+  return String(Number(shown.toFixed(decimals(c.step) + 3)));
+}
+
+function encodeState() {
+  const parts = [];
+  for (const c of CONTROLS) {
+    const now = controlText(c, getKey(params, c.key));
+    if (now !== controlText(c, getKey(defaults, c.key))) parts.push(`${c.key}=${encodeURIComponent(now)}`);
+  }
+  for (const k of VIEW_KEYS) if (view[k]) parts.push(`${k}=1`);
+  if (view.timeIndex > 0) parts.push(`t=${view.timeIndex}`);
+  return parts.join('&');
+}
+
+function writeHash() {
+  if (applyingHash) return;
+  const hash = encodeState();
+  const url = `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
+  if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
+  syncPreset();
+}
+
+/// Applies a hash to the state: unknown keys and bad values are ignored, numbers out
+/// of a control's range are clamped, and a notice lists what was changed.
+let applyingHash = false;
+function readHash(hash) {
+  params = structuredClone(defaults);
+  for (const k of VIEW_KEYS) view[k] = false;
+  view.timeIndex = 0;
+  const problems = [];
+  const text = hash.replace(/^#/, '');
+  for (const part of text ? text.split('&') : []) {
+    const eq = part.indexOf('=');
+    const key = decodeURIComponent(eq < 0 ? part : part.slice(0, eq));
+    let value;
+    try {
+      value = decodeURIComponent(eq < 0 ? '' : part.slice(eq + 1));
+    } catch {
+      problems.push(`${key}: the value is not readable, ignored`);
+      continue;
+    }
+    const c = CONTROLS.find((x) => x.key === key);
+    if (c && c.options) {
+      if (c.options.includes(value)) setKey(params, key, value);
+      else problems.push(`${key} = ${value} is not one of ${c.options.join(', ')}, ignored`);
+    } else if (c) {
+      const n = Number(value);
+      if (value === '' || !Number.isFinite(n)) {
+        problems.push(`${key} = ${value} is not a number, ignored`);
+        continue;
+      }
+      const clamped = Math.min(c.max, Math.max(c.min, n));
+      if (clamped !== n) problems.push(`${key} = ${value} is outside ${c.min} to ${c.max}${c.unit ? ` ${c.unit}` : ''}, set to ${clamped}`);
+      setKey(params, key, clamped * (c.scale ?? 1));
+    } else if (VIEW_KEYS.includes(key)) {
+      view[key] = value === '1' || value === 'true';
+    } else if (key === 't') {
+      const n = Number(value);
+      if (Number.isInteger(n) && n >= 0) view.timeIndex = n;
+      else problems.push(`t = ${value} is not a sample number, ignored`);
+    } else {
+      problems.push(`${key} is not a setting of this page, ignored`);
+    }
+  }
+  for (const c of CONTROLS) showControlValue(c);
+  for (const [id, k] of [['view-motor', 'motor'], ['view-wrist', 'wrist'], ['view-compare', 'compare']]) {
+    document.getElementById(id).checked = view[k];
+  }
+  notice.hidden = problems.length === 0;
+  notice.textContent = problems.length ? `Some settings of the link could not be used: ${problems.join('; ')}.` : '';
+  return problems;
+}
+
+function loadFromHash() {
+  applyingHash = true;
+  try {
+    readHash(location.hash);
+    recompute();
+  } finally {
+    applyingHash = false;
+  }
+  writeHash();
+}
+
+// --- presets: the paper's cases --------------------------------------------------
+const presetSelect = document.getElementById('preset');
+let presetList = [];
+function buildPresets() {
+  presetList = flexarm.presets();
+  let group = null;
+  for (const p of presetList) {
+    if (!group || group.dataset.figure !== p.figure) {
+      group = document.createElement('optgroup');
+      group.label = `Fig. ${p.figure.slice(3)}`;
+      group.dataset.figure = p.figure;
+      presetSelect.append(group);
+    }
+    group.append(new Option(p.title, p.id));
+  }
+  presetSelect.addEventListener('input', () => {
+    const id = presetSelect.value;
+    if (!id) return;
+    params = structuredClone(defaults);
+    const p = presetList.find((x) => x.id === id);
+    if (p) {
+      params.joint_profile = p.joint_profile;
+      params.surface.profile = p.surface_profile;
+    }
+    for (const c of CONTROLS) showControlValue(c);
+    recompute();
+  });
+}
+
+/// Shows which paper case the state is, if it is one.
+function syncPreset() {
+  const hash = encodeState();
+  if (!hash) {
+    presetSelect.value = 'defaults';
+    return;
+  }
+  const match = presetList.find((p) => {
+    const probe = structuredClone(defaults);
+    probe.joint_profile = p.joint_profile;
+    probe.surface.profile = p.surface_profile;
+    return CONTROLS.every((c) => controlText(c, getKey(probe, c.key)) === controlText(c, getKey(params, c.key)));
+  });
+  presetSelect.value = match ? match.id : '';
+}
+
+// --- sharing and export ----------------------------------------------------------
+const linkOutput = document.getElementById('link-output');
+async function copyLink() {
+  const url = location.href;
+  linkOutput.textContent = url;
+  try {
+    await navigator.clipboard.writeText(url);
+    linkOutput.textContent = `copied: ${url}`;
+  } catch {
+    linkOutput.textContent = `copy this link: ${url}`;
+  }
+}
+
+/// The text or image of an export, as the download buttons save it.
+window.flexarmExport = (kind) => {
+  if (!sim) return null;
+  if (kind === 'csv') return sim.toCsv();
+  if (kind === 'json') return sim.toJson();
+  if (kind in canvases) return canvases[kind].toDataURL('image/png');
+  return null;
+};
+
+function download(name, blob) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
+
+function wireExport() {
+  document.getElementById('copy-link').addEventListener('click', copyLink);
+  document.getElementById('export-csv').addEventListener('click', () => {
+    if (sim) download('flexarm.csv', new Blob([sim.toCsv()], { type: 'text/csv' }));
+  });
+  document.getElementById('export-json').addEventListener('click', () => {
+    if (sim) download('flexarm.json', new Blob([sim.toJson()], { type: 'application/json' }));
+  });
+  document.getElementById('export-png').addEventListener('click', () => {
+    for (const [name, canvas] of Object.entries(canvases)) {
+      canvas.toBlob((blob) => blob && download(`flexarm-${name}.png`, blob), 'image/png');
+    }
+  });
+}
+
+// --- about: the defaults table ---------------------------------------------------
+function buildAbout() {
+  const body = document.querySelector('#about-defaults tbody');
+  const rows = [];
+  const walk = (obj, prefix) => {
+    for (const [k, v] of Object.entries(obj)) {
+      const key = prefix ? `${prefix}.${k}` : k;
+      if (v && typeof v === 'object' && !Array.isArray(v)) walk(v, key);
+      else rows.push([key, Array.isArray(v) ? `[${v.join(', ')}]` : String(v)]);
+    }
+  };
+  walk(defaults, '');
+  body.replaceChildren(...rows.map(([k, v]) => {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = k;
+    const td = document.createElement('td');
+    td.textContent = v;
+    tr.append(th, td);
+    return tr;
+  }));
+}
+
+/// The solver's warnings, with what they mean for a student.
+function plainWarning(w) {
+  if (w.startsWith('max |w|/l2')) return `${w}. The beam bends so much that the model's small-deflection assumption no longer holds.`;
+  if (w.startsWith('contact lost')) return `${w}: the tip leaves the surface, so the contact force there is only the spring's pull (bilateral) or zero (unilateral).`;
+  return w;
+}
+
 function wireView() {
   for (const [id, key] of [['view-motor', 'motor'], ['view-wrist', 'wrist'], ['view-compare', 'compare']]) {
     const box = document.getElementById(id);
@@ -305,14 +527,20 @@ function wireView() {
       view[key] = box.checked;
       if (key === 'compare') recompute();
       else if (sim) drawAll();
+      writeHash();
     });
   }
   scrubber.addEventListener('input', () => {
     view.timeIndex = Number(scrubber.value);
     if (sim) drawAll();
+    writeHash();
   });
   playButton.addEventListener('click', () => setPlaying(!view.playing));
-  document.getElementById('reset').addEventListener('click', resetAll);
+  document.getElementById('reset').addEventListener('click', () => {
+    for (const k of VIEW_KEYS) view[k] = false;
+    for (const id of ['view-motor', 'view-wrist', 'view-compare']) document.getElementById(id).checked = false;
+    resetAll();
+  });
   let pending = false;
   window.addEventListener('resize', () => {
     if (pending || !sim) return;
@@ -344,10 +572,14 @@ window.flexarmBench = (count = 100, key = 'ks') => {
 
 async function main() {
   await init();
-  defaults = defaultParams();
+  defaults = flexarm.defaultParams();
   buildControls();
+  buildPresets();
+  buildAbout();
   wireView();
-  resetAll();
+  wireExport();
+  window.addEventListener('hashchange', loadFromHash);
+  loadFromHash();
 }
 
 main().catch((e) => {

@@ -19,13 +19,24 @@ pub struct StaticServer {
 impl StaticServer {
     /// Serves `root` on 127.0.0.1:`port` (0 picks a free port) in a background thread.
     pub fn start(root: impl Into<PathBuf>, port: u16) -> io::Result<Self> {
+        Self::start_under(root, port, "/")
+    }
+
+    /// Serves `root` under the URL path `prefix` (e.g. "/flexarm/"), as a static host
+    /// serving a site from a sub-path does; other paths are not found.
+    pub fn start_under(root: impl Into<PathBuf>, port: u16, prefix: &str) -> io::Result<Self> {
         let root = root.into();
+        let prefix = format!("/{}", prefix.trim_matches('/'));
+        let prefix = if prefix == "/" { prefix } else { format!("{prefix}/") };
         let server = Arc::new(Server::http(("127.0.0.1", port)).map_err(io::Error::other)?);
         let port = server.server_addr().to_ip().map(|a| a.port()).unwrap_or(port);
         let worker = Arc::clone(&server);
         let thread = std::thread::spawn(move || {
             for request in worker.incoming_requests() {
-                let response = respond(&root, request.method(), request.url());
+                let response = match request.url().strip_prefix(prefix.as_str()) {
+                    Some(rest) => respond(&root, request.method(), &format!("/{rest}")),
+                    None => Response::from_string("not found").with_status_code(404),
+                };
                 // A client that went away is not the server's problem.
                 let _ = request.respond(response);
             }
@@ -155,6 +166,19 @@ mod tests {
         assert!(get("/../Cargo.toml").starts_with("HTTP/1.0 403"));
         assert!(get("/missing.js").starts_with("HTTP/1.0 404"));
         drop(server);
+        let under = StaticServer::start_under(&dir, 0, "/flexarm/").unwrap();
+        let get = |path: &str| {
+            use std::io::{Read, Write};
+            let mut s = std::net::TcpStream::connect(("127.0.0.1", under.port())).unwrap();
+            write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").unwrap();
+            let mut out = String::new();
+            s.read_to_string(&mut out).ok();
+            out
+        };
+        assert!(get("/flexarm/").contains("<p>hi</p>"));
+        assert!(get("/flexarm/pkg/a.wasm").contains("application/wasm"));
+        assert!(get("/index.html").starts_with("HTTP/1.0 404"));
+        drop(under);
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -55,6 +55,30 @@ pub fn default_params() -> Result<JsValue, JsValue> {
     to_js(&Params::default())
 }
 
+/// The paper's cases (Figs 4 to 9) as [{id, figure, title, joint_profile, surface_profile}].
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Case {
+        id: &'static str,
+        figure: &'static str,
+        title: &'static str,
+        joint_profile: crate::model::JointProfile,
+        surface_profile: crate::model::SurfaceProfile,
+    }
+    let cases: Vec<Case> = crate::model::presets::PRESETS
+        .iter()
+        .map(|p| Case {
+            id: p.id,
+            figure: p.figure,
+            title: p.title,
+            joint_profile: p.joint,
+            surface_profile: p.surface,
+        })
+        .collect();
+    to_js(&cases)
+}
+
 /// Runs one simulation; throws the solver's error for refused input.
 #[wasm_bindgen]
 pub fn simulate(params: JsValue) -> Result<Simulation, JsValue> {
@@ -177,6 +201,12 @@ impl Simulation {
     #[wasm_bindgen(js_name = toJson)]
     pub fn to_json(&self) -> Result<String, JsValue> {
         serde_json::to_string(&self.results).map_err(|e| Error::new(&e.to_string()).into())
+    }
+
+    /// The CSV export, the same text as `flexarm simulate --format csv`.
+    #[wasm_bindgen(js_name = toCsv)]
+    pub fn to_csv(&self) -> String {
+        self.results.to_csv()
     }
 
     /// The deflection magnification the scene uses when the view sets none.

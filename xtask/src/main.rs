@@ -4,6 +4,8 @@
 //!   cargo xtask serve   build the page (installing what it needs) and serve it on
 //!                       http://127.0.0.1:8080
 //!   cargo xtask web     only build the page into www/pkg/
+//!   cargo xtask dist    the page for any static host in dist/, and the single file
+//!                       dist/flexarm-offline.html that works from disk
 //!   cargo xtask test    formatting, lints and every test (what .ci/run runs)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
@@ -16,11 +18,12 @@ fn main() -> ExitCode {
     let result = match task.as_str() {
         "serve" => serve(),
         "web" => build_web(),
+        "dist" => dist(),
         "test" => test(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -239,4 +242,83 @@ fn serve() -> Result<(), String> {
     println!("flexarm is served at {} (Ctrl-C stops it)", server.url());
     server.wait();
     Ok(())
+}
+
+/// The page for a static host: `dist/` with relative paths only (works at a domain's
+/// root or under a sub-path), and `dist/flexarm-offline.html`, one self-contained file
+/// (wasm embedded as base64, no module imports) that works from file://.
+fn dist() -> Result<(), String> {
+    build_web()?;
+    let root = root();
+    let dist = root.join("dist");
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
+    }
+    for file in ["index.html", "www/app.js", "www/style.css", "www/pkg/flexarm.js", "www/pkg/flexarm_bg.wasm"] {
+        let to = dist.join(file);
+        std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
+        std::fs::copy(root.join(file), &to).map_err(|e| format!("{file}: {e}"))?;
+    }
+    let offline = offline_page()?;
+    let path = dist.join("flexarm-offline.html");
+    std::fs::write(&path, &offline).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!(
+        "dist: {} (static site), {} ({:.0} KB, opens from disk)",
+        dist.display(),
+        path.display(),
+        offline.len() as f64 / 1024.0
+    );
+    Ok(())
+}
+
+/// sha256 of a text, as a CSP source: 'sha256-...'.
+fn csp_hash(text: &str) -> String {
+    use base64::Engine;
+    use sha2::Digest;
+    format!("'sha256-{}'", base64::engine::general_purpose::STANDARD.encode(sha2::Sha256::digest(text.as_bytes())))
+}
+
+/// Builds the single-file page: the no-modules bindings, the wasm as base64 passed to
+/// `initSync`, app.js with its module import swapped for them, the CSS inline, and a
+/// Content-Security-Policy that allows exactly that script and style (by hash) and wasm.
+fn offline_page() -> Result<String, String> {
+    use base64::Engine;
+    let root = root();
+    let out = root.join("target/offline");
+    let optimised = root.join("target/wasm-opt/flexarm.wasm");
+    run("wasm-bindgen", &["--target", "no-modules", "--out-dir", path_str(&out)?, path_str(&optimised)?])?;
+    let read = |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
+    let glue = read(out.join("flexarm.js"))?;
+    let wasm = std::fs::read(out.join("flexarm_bg.wasm")).map_err(|e| e.to_string())?;
+    let app = read(root.join("www/app.js"))?;
+    let css = read(root.join("www/style.css"))?;
+    let html = read(root.join("index.html"))?;
+    let begin = "// BEGIN module import";
+    let end = "// END module import";
+    let (head, rest) = app.split_once(begin).ok_or("www/app.js lacks its module import markers")?;
+    let (_, tail) = rest.split_once(end).ok_or("www/app.js lacks its module import end marker")?;
+    let encoded = base64::engine::general_purpose::STANDARD.encode(&wasm);
+    let script = format!(
+        "{glue}\n{head}// The offline file: the wasm is embedded and compiled synchronously.\nconst flexarm = wasm_bindgen;\nconst init = async () => {{\n  const text = atob('{encoded}');\n  const bytes = new Uint8Array(text.length);\n  for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);\n  wasm_bindgen.initSync({{ module: bytes }});\n}};{tail}"
+    );
+    if script.contains("</script") {
+        return Err("the inline script would end early".to_string());
+    }
+    let csp = format!(
+        "default-src 'none'; script-src {} 'wasm-unsafe-eval'; style-src {}; img-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'",
+        csp_hash(&script),
+        csp_hash(&css)
+    );
+    let start = html.find("<meta http-equiv=\"Content-Security-Policy\"").ok_or("index.html lacks its CSP")?;
+    let stop = start + html[start..].find('>').ok_or("unterminated CSP tag")? + 1;
+    let page =
+        format!("{}<meta http-equiv=\"Content-Security-Policy\" content=\"{csp}\">{}", &html[..start], &html[stop..])
+            .replace("<link rel=\"stylesheet\" href=\"www/style.css\">", &format!("<style>{css}</style>"))
+            // A classic script runs where it stands (a module script is deferred): after the body.
+            .replace("<script type=\"module\" src=\"www/app.js\"></script>", "")
+            .replace("</body>", &format!("<script>{script}</script>\n</body>"));
+    if page.contains("www/app.js") || page.contains("www/style.css") {
+        return Err("index.html's script or style tag changed: update offline_page".to_string());
+    }
+    Ok(page)
 }
