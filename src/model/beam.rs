@@ -115,7 +115,7 @@ impl Beam {
             q: gram.column(n + 1).rows(0, n).iter().copied().collect(),
             v: area.rows(0, n).iter().copied().collect(),
         };
-        let omega = (1..=n).map(|k| (k as f64 * PI / length).powi(2) * (ei / rho).sqrt()).collect();
+        let omega = (1..=n).map(|k| { let b = k as f64 * PI / length; b * b } * (ei / rho).sqrt()).collect();
         Beam {
             modes: n,
             length,
@@ -149,7 +149,7 @@ impl Beam {
 
 /// Mass-orthonormal mode v_k(x) = sqrt(2 / (rho l)) sin(k pi x / l) (eq. 12).
 pub fn mode_shape(k: usize, x: f64, l: f64, rho: f64) -> f64 {
-    (2.0 / (rho * l)).sqrt() * (k as f64 * PI * x / l).sin()
+    (2.0 / (rho * l)).sqrt() * libm::sin(k as f64 * PI * x / l)
 }
 
 /// Writes (v_1(x)..v_n(x), h(x), q(x)) into `out`.
@@ -169,7 +169,7 @@ fn basis_slopes(x: f64, l: f64, rho: f64, n: usize) -> DVector<f64> {
         (1..=n)
             .map(|k| {
                 let beta = k as f64 * PI / l;
-                amp * beta * (beta * x).cos()
+                amp * beta * libm::cos(beta * x)
             })
             .chain([shift_h_slope(x, l), shift_q_slope(x, l)]),
     )

@@ -19,7 +19,7 @@ pub struct Oscillator {
 impl Oscillator {
     /// The oscillator of angular frequency `omega` (> 0, rad/s) stepped by `dt` (s).
     pub fn new(omega: f64, dt: f64) -> Self {
-        let (sin, cos) = (omega * dt).sin_cos();
+        let (sin, cos) = libm::sincos(omega * dt);
         Oscillator { omega, dt, cos, sin }
     }
 

@@ -28,12 +28,12 @@ pub struct Arm {
 
 /// Unit vector e = (cos theta, sin theta).
 pub fn unit(theta: f64) -> Vector2<f64> {
-    Vector2::new(theta.cos(), theta.sin())
+    Vector2::new(libm::cos(theta), libm::sin(theta))
 }
 
 /// Perpendicular unit vector e_perp = (-sin theta, cos theta).
 pub fn unit_perp(theta: f64) -> Vector2<f64> {
-    Vector2::new(-theta.sin(), theta.cos())
+    Vector2::new(-libm::sin(theta), libm::cos(theta))
 }
 
 /// Wraps an angle difference into [-pi, pi).
@@ -118,7 +118,7 @@ impl Arm {
 
     /// J-dot theta-dot = -l1 theta1-dot^2 e1 - l2 theta2-dot^2 e2.
     fn centripetal(&self, f: &Frames, s: &JointState) -> Vector2<f64> {
-        -self.l1 * s.rate[0].powi(2) * f.e1 - self.l2 * s.rate[1].powi(2) * f.e2
+        -self.l1 * s.rate[0] * s.rate[0] * f.e1 - self.l2 * s.rate[1] * s.rate[1] * f.e2
     }
 
     /// Inverse kinematics: the absolute angles that put the tip at `p` on the given
@@ -133,10 +133,10 @@ impl Arm {
         }
         let cos_rel = ((r * r - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
         let rel = match elbow {
-            Elbow::Up => -cos_rel.acos(),
-            Elbow::Down => cos_rel.acos(),
+            Elbow::Up => -libm::acos(cos_rel),
+            Elbow::Down => libm::acos(cos_rel),
         };
-        let theta1 = p.y.atan2(p.x) - (l2 * rel.sin()).atan2(l1 + l2 * rel.cos());
+        let theta1 = libm::atan2(p.y, p.x) - libm::atan2(l2 * libm::sin(rel), l1 + l2 * libm::cos(rel));
         Some(Vector2::new(theta1, theta1 + rel))
     }
 

@@ -256,7 +256,7 @@ impl Params {
 
     /// Inertia of link 2 about joint 2, I2 = rho2 l2^3 / 3, kg m^2.
     pub fn link2_inertia(&self) -> f64 {
-        self.rho2 * self.l2.powi(3) / 3.0
+        self.rho2 * self.l2 * self.l2 * self.l2 / 3.0
     }
 
     /// Hub 2 inertia Ih2 = hub2_factor I2, kg m^2.

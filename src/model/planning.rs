@@ -109,14 +109,15 @@ fn plan_task(p: &Params, t: &[f64], alpha: &[Motion]) -> Result<Vec<JointState>,
             None => raw,
         };
         let rel = theta[1] - theta[0];
-        let state = if rel.sin().abs() >= SINGULAR_SIN { arm.rates_for(theta, target.vel, target.acc) } else { None };
+        let state =
+            if libm::sin(rel).abs() >= SINGULAR_SIN { arm.rates_for(theta, target.vel, target.acc) } else { None };
         let Some(state) = state else {
-            let pose = if rel.cos() > 0.0 { "stretched straight" } else { "folded back" };
+            let pose = if libm::cos(rel) > 0.0 { "stretched straight" } else { "folded back" };
             return Err(FlexError::Singular {
                 param: blame_for_path(p, ti, u.pos).to_string(),
                 t: ti,
                 pose: pose.to_string(),
-                sin_rel: rel.sin(),
+                sin_rel: libm::sin(rel),
             });
         };
         joints.push(state);
@@ -132,7 +133,7 @@ fn blame_for_path(p: &Params, t: f64, u: f64) -> &'static str {
         return "path.u_start";
     }
     let still = planned_point(p, u);
-    let fine = arm(p).inverse(still, p.elbow).is_some_and(|th| (th[1] - th[0]).sin().abs() >= SINGULAR_SIN);
+    let fine = arm(p).inverse(still, p.elbow).is_some_and(|th| libm::sin(th[1] - th[0]).abs() >= SINGULAR_SIN);
     if p.planning == Planning::Track && fine {
         "surface.alpha_end"
     } else {

@@ -22,7 +22,7 @@ impl Shape {
 
 /// Cycloidal profile: P = sigma - sin(2 pi sigma) / (2 pi).
 fn cycloidal(sigma: f64) -> Shape {
-    let (sin, cos) = (2.0 * PI * sigma).sin_cos();
+    let (sin, cos) = libm::sincos(2.0 * PI * sigma);
     Shape { value: sigma - sin / (2.0 * PI), rate: 1.0 - cos, accel: 2.0 * PI * sin }
 }
 
@@ -47,12 +47,12 @@ fn quintic(sigma: f64) -> Shape {
 /// and C makes P(1) = 1.
 fn gaussian(sigma: f64, s: f64) -> Shape {
     let root2 = std::f64::consts::SQRT_2;
-    let edge = (-1.0 / (8.0 * s * s)).exp();
+    let edge = libm::exp(-1.0 / (8.0 * s * s));
     let half_erf = libm::erf(1.0 / (2.0 * s * root2));
     let area = |sig: f64| s * (PI / 2.0).sqrt() * (libm::erf((sig - 0.5) / (s * root2)) + half_erf);
     let scale = 1.0 / (area(1.0) - edge);
     let centred = sigma - 0.5;
-    let bell = (-centred * centred / (2.0 * s * s)).exp();
+    let bell = libm::exp(-centred * centred / (2.0 * s * s));
     Shape {
         value: scale * (area(sigma) - edge * sigma),
         rate: scale * (bell - edge),
@@ -77,7 +77,7 @@ pub fn surface_shape(profile: SurfaceProfile, sigma: f64, gaussian_sigma: f64) -
         SurfaceProfile::Stationary => Shape::ZERO,
         SurfaceProfile::Sine => {
             let w = PI / 2.0;
-            let (sin, cos) = (w * sigma).sin_cos();
+            let (sin, cos) = libm::sincos(w * sigma);
             Shape { value: sin, rate: w * cos, accel: -w * w * sin }
         }
         SurfaceProfile::Polynomial => quintic(sigma),

@@ -44,7 +44,7 @@ pub struct PathPoint {
 
 /// Rotation R(alpha) = [t(alpha) n(alpha)] from the surface frame to the base frame.
 fn rotation(alpha: f64) -> Matrix2<f64> {
-    let (s, c) = alpha.sin_cos();
+    let (s, c) = libm::sincos(alpha);
     Matrix2::new(c, -s, s, c)
 }
 

@@ -53,7 +53,12 @@ impl Page {
             root.join("www/pkg/flexarm_bg.wasm").exists(),
             "www/pkg/ is not built: run `cargo xtask test` (or `cargo xtask web`) first"
         );
-        let server = StaticServer::start(&root, 0).expect("the static server starts");
+        Page::open_serving(&root, "/", width, height).await
+    }
+
+    /// As `open`, serving the folder `root` under the URL path `prefix`.
+    pub async fn open_serving(root: &Path, prefix: &str, width: u32, height: u32) -> Page {
+        let server = StaticServer::start_under(root, 0, prefix).expect("the static server starts");
         let port = free_port();
         let driver_bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".to_string());
         let driver = Command::new(&driver_bin)
@@ -78,16 +83,34 @@ impl Page {
                 Err(_) => tokio::time::sleep(Duration::from_millis(200)).await,
             }
         };
-        let url = server.url();
+        let url = format!("{}{}", server.url(), prefix.trim_start_matches('/'));
         Page { client, url, server, driver, profile }
     }
 
     /// Opens the page and waits until its first plots are drawn.
     pub async fn load(width: u32, height: u32) -> Page {
         let page = Page::open(width, height).await;
-        page.client.goto(&page.url).await.expect("the page opens");
-        page.wait_state("ready").await;
+        page.goto(&page.url.clone()).await;
         page
+    }
+
+    /// Goes to a URL and waits until its plots are drawn.
+    pub async fn goto(&self, url: &str) {
+        self.client.goto(url).await.unwrap_or_else(|e| panic!("{url}: {e}"));
+        self.wait_state("ready").await;
+    }
+
+    /// The page's current URL.
+    pub async fn href(&self) -> String {
+        self.js("return location.href").await.as_str().unwrap_or_default().to_string()
+    }
+
+    /// Sets a select's value and fires its input event (as choosing an option does).
+    pub async fn choose(&self, css: &str, value: &str) {
+        self.js(&format!(
+            "const s = document.querySelector('{css}'); s.value = '{value}'; s.dispatchEvent(new Event('input')); return s.value"
+        ))
+        .await;
     }
 
     /// Runs a script and returns its value.
