@@ -177,6 +177,7 @@ fn build<'a, DB: DrawingBackend>(
     ChartBuilder::on(area)
         .caption(title, font(font_px + 3))
         .margin(8)
+        .margin_right(8 + font_px)
         .x_label_area_size(font_px * 3)
         .y_label_area_size(font_px * 4)
         .build_cartesian_2d(x0..x1, y0..y1)

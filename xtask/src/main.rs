@@ -254,7 +254,14 @@ fn dist() -> Result<(), String> {
     if dist.exists() {
         std::fs::remove_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
     }
-    for file in ["index.html", "www/app.js", "www/style.css", "www/favicon.svg", "www/pkg/flexarm.js", "www/pkg/flexarm_bg.wasm"] {
+    for file in [
+        "index.html",
+        "www/app.js",
+        "www/style.css",
+        "www/favicon.svg",
+        "www/pkg/flexarm.js",
+        "www/pkg/flexarm_bg.wasm",
+    ] {
         let to = dist.join(file);
         std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
         std::fs::copy(root.join(file), &to).map_err(|e| format!("{file}: {e}"))?;
@@ -314,7 +321,7 @@ fn offline_page() -> Result<String, String> {
     let page =
         format!("{}<meta http-equiv=\"Content-Security-Policy\" content=\"{csp}\">{}", &html[..start], &html[stop..])
             .replace("<link rel=\"stylesheet\" href=\"www/style.css\">", &format!("<style>{css}</style>"))
-        .replace("<link rel=\"icon\" href=\"www/favicon.svg\" type=\"image/svg+xml\">", "")
+            .replace("<link rel=\"icon\" href=\"www/favicon.svg\" type=\"image/svg+xml\">", "")
             // A classic script runs where it stands (a module script is deferred): after the body.
             .replace("<script type=\"module\" src=\"www/app.js\"></script>", "")
             .replace("</body>", &format!("<script>{script}</script>\n</body>"));

@@ -48,7 +48,12 @@ async fn a_link_with_bad_entries_still_opens_and_lists_them() {
     let url = format!("{}#bogus=1&ks=500&surface.profile=wobbly&modes=abc&m3_start=0.3", page.url);
     page.goto(&url).await;
     let notice = page.text("#notice").await;
-    for part in ["bogus is not a setting", "ks = 500 is outside 0 to 100 N/m, set to 100", "wobbly is not one of", "modes = abc is not a number"] {
+    for part in [
+        "bogus is not a setting",
+        "ks = 500 is outside 0 to 100 N/m, set to 100",
+        "wobbly is not one of",
+        "modes = abc is not a number",
+    ] {
         assert!(notice.contains(part), "{part} missing from the notice: {notice}");
     }
     assert_eq!(page.text("#ctl-ks-value").await, "100.0 N/m");
@@ -63,9 +68,15 @@ async fn a_link_with_bad_entries_still_opens_and_lists_them() {
 #[tokio::test(flavor = "multi_thread")]
 async fn presets_set_the_papers_cases_and_the_url() {
     let page = Page::load(1280, 1000).await;
-    let options = page.js("return Array.from(document.querySelectorAll('#preset option')).map(o => o.textContent)").await;
+    let options =
+        page.js("return Array.from(document.querySelectorAll('#preset option')).map(o => o.textContent)").await;
     let options: Vec<&str> = options.as_array().unwrap().iter().map(|o| o.as_str().unwrap()).collect();
-    for name in ["defaults", "Fig. 4 Sinusoidal profile joint motion on stationary surface", "Fig. 7a Sine-Polynomial", "Fig. 9b Gauss.-Gauss."] {
+    for name in [
+        "defaults",
+        "Fig. 4 Sinusoidal profile joint motion on stationary surface",
+        "Fig. 7a Sine-Polynomial",
+        "Fig. 9b Gauss.-Gauss.",
+    ] {
         assert!(options.contains(&name), "{name} missing from {options:?}");
     }
     assert_eq!(options.len(), 17, "custom, defaults and 15 cases");
@@ -109,22 +120,28 @@ async fn exports_give_the_command_lines_numbers_and_each_plot_as_png() {
         assert!(png.len() > 5000, "{plot}: {} bytes", png.len());
     }
     // The buttons download files, offline, from blob URLs.
-    page.js(
-        "window.downloads = [];
+    page.js("window.downloads = [];
          HTMLAnchorElement.prototype.click = function () { window.downloads.push([this.download, this.href]); };
-         return 0",
-    )
-    .await;
+         return 0")
+        .await;
     for id in ["#export-csv", "#export-json", "#export-png"] {
         page.click(id).await;
     }
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
-    while page.js("return window.downloads.length").await.as_u64().unwrap() < 6 && std::time::Instant::now() < deadline {
+    while page.js("return window.downloads.length").await.as_u64().unwrap() < 6 && std::time::Instant::now() < deadline
+    {
         tokio::time::sleep(std::time::Duration::from_millis(100)).await;
     }
     let downloads = page.js("return window.downloads").await;
     let names: Vec<&str> = downloads.as_array().unwrap().iter().map(|d| d[0].as_str().unwrap()).collect();
-    for name in ["flexarm.csv", "flexarm.json", "flexarm-torque.png", "flexarm-force.png", "flexarm-beam.png", "flexarm-scene.png"] {
+    for name in [
+        "flexarm.csv",
+        "flexarm.json",
+        "flexarm-torque.png",
+        "flexarm-force.png",
+        "flexarm-beam.png",
+        "flexarm-scene.png",
+    ] {
         assert!(names.contains(&name), "{name} not downloaded: {names:?}");
     }
     assert!(downloads.as_array().unwrap().iter().all(|d| d[1].as_str().unwrap().starts_with("blob:")));
