@@ -194,6 +194,8 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
     if missing.is_empty() {
         return Ok(());
     }
+    // CI has no terminal: no package may stop to ask a question.
+    std::env::set_var("DEBIAN_FRONTEND", "noninteractive");
     run("apt-get", &["update", "-q"])?;
     let mut args = vec!["install", "-y", "-q", "--no-install-recommends"];
     args.extend(&missing);
