@@ -145,6 +145,16 @@ mod tests {
         assert_eq!(content_type(Path::new("a/flexarm_bg.wasm")), "application/wasm");
     }
 
+    /// A raw HTTP/1.0 GET, the whole response as text.
+    fn http_get(port: u16, path: &str) -> String {
+        use std::io::{Read, Write};
+        let mut s = std::net::TcpStream::connect(("127.0.0.1", port)).unwrap();
+        write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").unwrap();
+        let mut out = String::new();
+        s.read_to_string(&mut out).ok();
+        out
+    }
+
     #[test]
     fn serves_files_with_their_types_and_refuses_escapes() {
         let dir = std::env::temp_dir().join(format!("flexarm-server-{}", std::process::id()));
@@ -152,14 +162,7 @@ mod tests {
         std::fs::write(dir.join("index.html"), "<p>hi</p>").unwrap();
         std::fs::write(dir.join("pkg/a.wasm"), [0u8, 97, 115, 109]).unwrap();
         let server = StaticServer::start(&dir, 0).unwrap();
-        let get = |path: &str| {
-            use std::io::{Read, Write};
-            let mut s = std::net::TcpStream::connect(("127.0.0.1", server.port())).unwrap();
-            write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").unwrap();
-            let mut out = String::new();
-            s.read_to_string(&mut out).ok();
-            out
-        };
+        let get = |path: &str| http_get(server.port(), path);
         let index = get("/");
         assert!(index.starts_with("HTTP/1.0 200") && index.contains("<p>hi</p>"), "{index}");
         assert!(get("/pkg/a.wasm").contains("Content-Type: application/wasm"));
@@ -167,14 +170,7 @@ mod tests {
         assert!(get("/missing.js").starts_with("HTTP/1.0 404"));
         drop(server);
         let under = StaticServer::start_under(&dir, 0, "/flexarm/").unwrap();
-        let get = |path: &str| {
-            use std::io::{Read, Write};
-            let mut s = std::net::TcpStream::connect(("127.0.0.1", under.port())).unwrap();
-            write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").unwrap();
-            let mut out = String::new();
-            s.read_to_string(&mut out).ok();
-            out
-        };
+        let get = |path: &str| http_get(under.port(), path);
         assert!(get("/flexarm/").contains("<p>hi</p>"));
         assert!(get("/flexarm/pkg/a.wasm").contains("application/wasm"));
         assert!(get("/index.html").starts_with("HTTP/1.0 404"));
