@@ -137,8 +137,13 @@ const canvases = {
   beam: document.getElementById('beam-canvas'),
   scene: document.getElementById('scene-canvas'),
 };
+// Reading a canvas's CSS size forces a layout, so sizes are read once and again only
+// after a resize, not on every redraw.
+let sized = false;
 function sizeCanvases() {
   const ratio = window.devicePixelRatio || 1;
+  if (sized) return ratio;
+  sized = true;
   for (const canvas of Object.values(canvases)) {
     const w = Math.max(200, Math.round(canvas.clientWidth * ratio));
     const h = Math.max(150, Math.round(canvas.clientHeight * ratio));
@@ -187,6 +192,8 @@ function showSolverError(e) {
   document.body.dataset.state = 'error';
 }
 
+let lastTiming = { compute: 0, draw: 0 };
+
 function recompute() {
   const start = performance.now();
   let next;
@@ -215,6 +222,7 @@ function recompute() {
   showFigures();
   const drawn = performance.now();
   timing.textContent = `computed in ${(computed - start).toFixed(1)} ms, drawn in ${(drawn - computed).toFixed(1)} ms`;
+  lastTiming = { compute: computed - start, draw: drawn - computed };
   writeHash();
   document.body.dataset.state = 'ready';
   if (window.flexarmFirstReady === undefined) window.flexarmFirstReady = performance.now();
@@ -547,6 +555,7 @@ function wireView() {
     pending = true;
     requestAnimationFrame(() => {
       pending = false;
+      sized = false;
       drawAll();
     });
   });
@@ -559,15 +568,28 @@ window.flexarmBench = (count = 100, key = 'ks') => {
   const lo = Number(input.min);
   const hi = Number(input.max);
   const times = [];
+  const compute = [];
+  const draw = [];
   for (let i = 0; i < count; i += 1) {
     input.value = String(lo + ((hi - lo) * (i + 1)) / count);
     const t0 = performance.now();
     input.dispatchEvent(new Event('input'));
     times.push(performance.now() - t0);
+    compute.push(lastTiming.compute);
+    draw.push(lastTiming.draw);
   }
-  times.sort((a, b) => a - b);
-  const at = (q) => times[Math.min(times.length - 1, Math.ceil(q * times.length) - 1)];
-  return { count, p50: at(0.5), p95: at(0.95), max: times[times.length - 1] };
+  const at = (list, q) => {
+    const sorted = [...list].sort((a, b) => a - b);
+    return sorted[Math.min(sorted.length - 1, Math.ceil(q * sorted.length) - 1)];
+  };
+  return {
+    count,
+    p50: at(times, 0.5),
+    p95: at(times, 0.95),
+    max: at(times, 1),
+    computeP95: at(compute, 0.95),
+    drawP95: at(draw, 0.95),
+  };
 };
 
 async function main() {

@@ -39,7 +39,8 @@ pub struct Page {
     pub client: Client,
     /// The page's URL.
     pub url: String,
-    server: StaticServer,
+    /// Serves the page for as long as the page lives (stops when dropped).
+    _server: StaticServer,
     driver: Child,
     profile: PathBuf,
 }
@@ -84,7 +85,7 @@ impl Page {
             }
         };
         let url = format!("{}{}", server.url(), prefix.trim_start_matches('/'));
-        Page { client, url, server, driver, profile }
+        Page { client, url, _server: server, driver, profile }
     }
 
     /// Opens the page and waits until its first plots are drawn.
@@ -191,13 +192,19 @@ impl Page {
         path
     }
 
-    /// Ends the session and stops chromedriver and the server.
-    pub async fn close(mut self) {
+    /// Ends the session; dropping the page then stops chromedriver and the server.
+    pub async fn close(self) {
         let _ = self.client.clone().close().await;
-        let _ = self.driver.kill();
+    }
+}
+
+impl Drop for Page {
+    /// Stops chromedriver, also when a test fails before `close`: on SIGTERM it ends
+    /// the browsers it started.
+    fn drop(&mut self) {
+        let _ = Command::new("kill").args(["-TERM", &self.driver.id().to_string()]).status();
         let _ = self.driver.wait();
         let _ = std::fs::remove_dir_all(&self.profile);
-        drop(self.server);
     }
 }
 

@@ -195,10 +195,12 @@ async fn page_benchmark() {
     let result = page.js("return window.flexarmBench(100)").await;
     println!("page: first plots {first:.0} ms after navigation start; wasm {wasm} bytes");
     println!(
-        "page: ks slider through 100 values, solve + redraw per input event: p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms",
+        "page: ks slider through 100 values, solve + redraw per input event: p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms (p95 of the solve {:.1} ms, of the drawing {:.1} ms)",
         result["p50"].as_f64().unwrap(),
         result["p95"].as_f64().unwrap(),
-        result["max"].as_f64().unwrap()
+        result["max"].as_f64().unwrap(),
+        result["computeP95"].as_f64().unwrap(),
+        result["drawP95"].as_f64().unwrap()
     );
     page.click("#view-compare").await;
     page.wait_state("ready").await;
