@@ -323,11 +323,32 @@ function controlText(c, raw) {
   return String(Number(shown.toFixed(decimals(c.step) + 3)));
 }
 
+/// Every parameter without a control of its own (l1, steps, surface.pivot, ...),
+/// as dotted keys: a link can still set them, and they round-trip.
+function otherKeys() {
+  const keys = [];
+  const walk = (obj, prefix) => {
+    for (const [k, v] of Object.entries(obj)) {
+      const key = prefix ? `${prefix}.${k}` : k;
+      if (v && typeof v === 'object' && !Array.isArray(v)) walk(v, key);
+      else if (!CONTROLS.some((c) => c.key === key)) keys.push(key);
+    }
+  };
+  walk(defaults, '');
+  return keys;
+}
+
+const plainText = (v) => (Array.isArray(v) ? v.join(',') : String(v));
+
 function encodeState() {
   const parts = [];
   for (const c of CONTROLS) {
     const now = controlText(c, getKey(params, c.key));
     if (now !== controlText(c, getKey(defaults, c.key))) parts.push(`${c.key}=${encodeURIComponent(now)}`);
+  }
+  for (const key of otherKeys()) {
+    const now = plainText(getKey(params, key));
+    if (now !== plainText(getKey(defaults, key))) parts.push(`${key}=${encodeURIComponent(now)}`);
   }
   for (const k of VIEW_KEYS) if (view[k]) parts.push(`${k}=1`);
   if (view.timeIndex > 0) parts.push(`t=${view.timeIndex}`);
@@ -374,6 +395,20 @@ function readHash(hash) {
       const clamped = Math.min(c.max, Math.max(c.min, n));
       if (clamped !== n) problems.push(`${key} = ${value} is outside ${c.min} to ${c.max}${c.unit ? ` ${c.unit}` : ''}, set to ${clamped}`);
       setKey(params, key, clamped * (c.scale ?? 1));
+    } else if (otherKeys().includes(key)) {
+      // No control: the solver checks the value and names it if it refuses.
+      const base = getKey(defaults, key);
+      if (Array.isArray(base)) {
+        const list = value.split(',').map(Number);
+        if (list.length === base.length && list.every(Number.isFinite)) setKey(params, key, list);
+        else problems.push(`${key} = ${value} is not ${base.length} numbers, ignored`);
+      } else if (typeof base === 'number') {
+        const n = Number(value);
+        if (value !== '' && Number.isFinite(n)) setKey(params, key, n);
+        else problems.push(`${key} = ${value} is not a number, ignored`);
+      } else {
+        setKey(params, key, value);
+      }
     } else if (VIEW_KEYS.includes(key)) {
       view[key] = value === '1' || value === 'true';
     } else if (key === 't') {
