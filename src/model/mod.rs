@@ -14,6 +14,7 @@ pub mod presets;
 pub mod profiles;
 pub mod results;
 pub mod rigid;
+mod series;
 pub mod simulate;
 pub mod surface;
 pub mod validate;

@@ -2,18 +2,19 @@
 //! (i) theta(t) from the profiles; (ii) rigid tau gives tau2_root; (iii) the modes
 //! give w, w-dot, w-ddot; (iv) the contact force and the flexible tau.
 
-use nalgebra::{DVector, Vector2};
+use nalgebra::DVector;
 
 use crate::model::beam::Beam;
 use crate::model::duhamel::Oscillator;
 use crate::model::error::FlexError;
 use crate::model::finite_diff::{first_derivative, second_derivative};
 use crate::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
-use crate::model::kinematics::{Frames, JointState};
+use crate::model::kinematics::Frames;
 use crate::model::params::Params;
 use crate::model::planning::plan;
 use crate::model::results::{Diagnostics, Results, Table};
 use crate::model::rigid::{Payload, RigidArm};
+use crate::model::series::Series;
 use crate::model::surface::{contact_force, Surface};
 use crate::model::validate::validate;
 
@@ -161,133 +162,6 @@ fn payload(p: &Params, t: f64) -> Payload {
 fn linspace(length: f64, count: usize) -> Vec<f64> {
     let last = (count - 1).max(1) as f64;
     (0..count).map(|j| length * j as f64 / last).collect()
-}
-
-/// The per-sample series gathered during the pass.
-struct Series {
-    t: Vec<f64>,
-    theta: [Vec<f64>; 2],
-    rate: [Vec<f64>; 2],
-    accel: [Vec<f64>; 2],
-    alpha: Vec<f64>,
-    tip: [Vec<f64>; 2],
-    contact: [Vec<f64>; 2],
-    gap: Vec<f64>,
-    force: [Vec<f64>; 2],
-    normal: Vec<f64>,
-    wrist: [Vec<f64>; 2],
-    rigid: [Vec<f64>; 2],
-    tau1: Vec<f64>,
-    tau2: Vec<f64>,
-    motor1: Vec<f64>,
-    motor2: Vec<f64>,
-    w_mid: Vec<f64>,
-}
-
-impl Series {
-    fn with_capacity(n: usize) -> Self {
-        let v = || Vec::with_capacity(n);
-        Series {
-            t: v(),
-            theta: [v(), v()],
-            rate: [v(), v()],
-            accel: [v(), v()],
-            alpha: v(),
-            tip: [v(), v()],
-            contact: [v(), v()],
-            gap: v(),
-            force: [v(), v()],
-            normal: v(),
-            wrist: [v(), v()],
-            rigid: [v(), v()],
-            tau1: v(),
-            tau2: v(),
-            motor1: v(),
-            motor2: v(),
-            w_mid: v(),
-        }
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn push_sample(
-        &mut self,
-        t: f64,
-        s: &JointState,
-        alpha: f64,
-        tip: Vector2<f64>,
-        cp: &crate::model::surface::ClosestPoint,
-        force: Vector2<f64>,
-        wrist: Vector2<f64>,
-        tau_rigid: Vector2<f64>,
-    ) {
-        self.t.push(t);
-        for j in 0..2 {
-            self.theta[j].push(s.theta[j]);
-            self.rate[j].push(s.rate[j]);
-            self.accel[j].push(s.accel[j]);
-            self.tip[j].push(tip[j]);
-            self.contact[j].push(cp.point[j]);
-            self.force[j].push(force[j]);
-            self.wrist[j].push(wrist[j]);
-            self.rigid[j].push(tau_rigid[j]);
-        }
-        self.alpha.push(alpha);
-        self.gap.push(cp.gap);
-        self.normal.push(-force.dot(&cp.normal));
-    }
-
-    fn finish(
-        self,
-        beam_x: Vec<f64>,
-        w: Table,
-        zeta: Table,
-        omega: Vec<f64>,
-        diagnostics: Diagnostics,
-        params: Params,
-    ) -> Results {
-        let [theta1, theta2] = self.theta;
-        let [dtheta1, dtheta2] = self.rate;
-        let [ddtheta1, ddtheta2] = self.accel;
-        let [tip_x, tip_y] = self.tip;
-        let [contact_x, contact_y] = self.contact;
-        let [fx, fy] = self.force;
-        let [wrist_fx, wrist_fy] = self.wrist;
-        let [tau1_rigid, tau2_rigid] = self.rigid;
-        Results {
-            in_contact: self.gap.iter().map(|&g| g <= 0.0).collect(),
-            t: self.t,
-            theta1,
-            theta2,
-            dtheta1,
-            dtheta2,
-            ddtheta1,
-            ddtheta2,
-            alpha: self.alpha,
-            tip_x,
-            tip_y,
-            contact_x,
-            contact_y,
-            gap: self.gap,
-            fx,
-            fy,
-            f_normal: self.normal,
-            wrist_fx,
-            wrist_fy,
-            tau1: self.tau1,
-            tau2: self.tau2,
-            tau1_rigid,
-            tau2_rigid,
-            motor1: self.motor1,
-            motor2: self.motor2,
-            w_mid: self.w_mid,
-            beam_x,
-            w,
-            zeta,
-            omega,
-            diagnostics,
-            params,
-        }
-    }
 }
 
 /// Points along the beam with the basis values at each, to evaluate w(x) = phi(x) . c.

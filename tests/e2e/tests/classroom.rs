@@ -45,7 +45,10 @@ async fn a_share_link_restores_exactly_that_state_and_stays_short() {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_link_with_bad_entries_still_opens_and_lists_them() {
     let page = Page::open(1280, 1000).await;
-    let url = format!("{}#bogus=1&ks=500&surface.profile=wobbly&modes=abc&m3_start=0.3&l1=0.55&surface.pivot=0.9,0.25&steps=x", page.url);
+    let url = format!(
+        "{}#bogus=1&ks=500&surface.profile=wobbly&modes=abc&m3_start=0.3&l1=0.55&surface.pivot=0.9,0.25&steps=x",
+        page.url
+    );
     page.goto(&url).await;
     let notice = page.text("#notice").await;
     for part in [
@@ -63,7 +66,8 @@ async fn a_link_with_bad_entries_still_opens_and_lists_them() {
     assert!(!href.contains("bogus") && href.contains("ks=100") && href.contains("m3_start=0.3"), "{href}");
     // Parameters without a control of their own are set by a link too, and kept in it.
     assert!(href.contains("l1=0.55") && href.contains("surface.pivot=0.9%2C0.25"), "{href}");
-    let json: Value = serde_json::from_str(page.js("return window.flexarmExport('json')").await.as_str().unwrap()).unwrap();
+    let json: Value =
+        serde_json::from_str(page.js("return window.flexarmExport('json')").await.as_str().unwrap()).unwrap();
     assert_eq!(json["params"]["l1"], 0.55);
     assert_eq!(json["params"]["surface"]["pivot"], serde_json::json!([0.9, 0.25]));
     assert_eq!(page.errors().await, Vec::<String>::new());
