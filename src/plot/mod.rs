@@ -189,16 +189,15 @@ pub fn draw_time_chart<DB: DrawingBackend>(
 /// The beam shape w(x) at six evenly spaced times and at the view's time, in mm.
 pub fn draw_beam<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, r: &Results, view: &View) -> Result<(), PlotError> {
     let samples = r.t.len();
+    let shape_mm = |i: usize| r.beam_x.iter().zip(&r.w[i]).map(|(x, w)| (*x, 1e3 * w)).collect();
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
     for (j, color) in colors.iter().enumerate() {
         let i = j * (samples - 1) / 5;
-        let points = r.beam_x.iter().zip(&r.w[i]).map(|(x, w)| (*x, 1e3 * w)).collect();
-        lines.push(Line::solid(&format!("t = {:.2} s", r.t[i]), *color, points));
+        lines.push(Line::solid(&format!("t = {:.2} s", r.t[i]), *color, shape_mm(i)));
     }
     let now = view.time_index.min(samples - 1);
-    let points = r.beam_x.iter().zip(&r.w[now]).map(|(x, w)| (*x, 1e3 * w)).collect();
-    let mut current = Line::solid(&format!("now {:.2} s", r.t[now]), palette::INK, points);
+    let mut current = Line::solid(&format!("now {:.2} s", r.t[now]), palette::INK, shape_mm(now));
     current.width = 3;
     lines.push(current);
     chart::draw_xy(area, "Beam shape w(x)", "x along link 2 (m)", "w (mm)", &lines, (0.0, r.params.l2), view.font_px)
