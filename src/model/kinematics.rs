@@ -31,11 +31,6 @@ pub fn unit(theta: f64) -> Vector2<f64> {
     Vector2::new(libm::cos(theta), libm::sin(theta))
 }
 
-/// Perpendicular unit vector e_perp = (-sin theta, cos theta).
-pub fn unit_perp(theta: f64) -> Vector2<f64> {
-    Vector2::new(-libm::sin(theta), libm::cos(theta))
-}
-
 /// Wraps an angle difference into [-pi, pi).
 pub fn wrap_pi(angle: f64) -> f64 {
     use std::f64::consts::PI;
@@ -98,11 +93,6 @@ impl Arm {
     /// The Jacobian from the link frames.
     pub fn jacobian_at(&self, f: &Frames) -> Matrix2<f64> {
         Matrix2::from_columns(&[self.l1 * perp(f.e1), self.l2 * perp(f.e2)])
-    }
-
-    /// Tip velocity J theta-dot.
-    pub fn tip_velocity(&self, s: &JointState) -> Vector2<f64> {
-        self.jacobian(s.theta) * s.rate
     }
 
     /// Tip acceleration p-ddot = J theta-ddot + J-dot theta-dot
