@@ -323,20 +323,18 @@ function controlText(c, raw) {
   return String(Number(shown.toFixed(decimals(c.step) + 3)));
 }
 
-/// Every parameter without a control of its own (l1, steps, surface.pivot, ...),
-/// as dotted keys: a link can still set them, and they round-trip.
-function otherKeys() {
-  const keys = [];
-  const walk = (obj, prefix) => {
-    for (const [k, v] of Object.entries(obj)) {
-      const key = prefix ? `${prefix}.${k}` : k;
-      if (v && typeof v === 'object' && !Array.isArray(v)) walk(v, key);
-      else if (!CONTROLS.some((c) => c.key === key)) keys.push(key);
-    }
-  };
-  walk(defaults, '');
-  return keys;
+/// Every leaf of a params object as [dotted key, value] (nested objects flattened).
+function flatEntries(obj, prefix = '') {
+  return Object.entries(obj).flatMap(([k, v]) => {
+    const key = prefix ? `${prefix}.${k}` : k;
+    return v && typeof v === 'object' && !Array.isArray(v) ? flatEntries(v, key) : [[key, v]];
+  });
 }
+
+/// Every parameter without a control of its own (l1, steps, surface.pivot, ...),
+/// as dotted keys: a link can still set them, and they round-trip. Set once the
+/// defaults are known.
+let OTHER_KEYS = [];
 
 const plainText = (v) => (Array.isArray(v) ? v.join(',') : String(v));
 
@@ -346,7 +344,7 @@ function encodeState() {
     const now = controlText(c, getKey(params, c.key));
     if (now !== controlText(c, getKey(defaults, c.key))) parts.push(`${c.key}=${encodeURIComponent(now)}`);
   }
-  for (const key of otherKeys()) {
+  for (const key of OTHER_KEYS) {
     const now = plainText(getKey(params, key));
     if (now !== plainText(getKey(defaults, key))) parts.push(`${key}=${encodeURIComponent(now)}`);
   }
@@ -395,7 +393,7 @@ function readHash(hash) {
       const clamped = Math.min(c.max, Math.max(c.min, n));
       if (clamped !== n) problems.push(`${key} = ${value} is outside ${c.min} to ${c.max}${c.unit ? ` ${c.unit}` : ''}, set to ${clamped}`);
       setKey(params, key, clamped * (c.scale ?? 1));
-    } else if (otherKeys().includes(key)) {
+    } else if (OTHER_KEYS.includes(key)) {
       // No control: the solver checks the value and names it if it refuses.
       const base = getKey(defaults, key);
       if (Array.isArray(base)) {
@@ -457,15 +455,19 @@ function buildPresets() {
   presetSelect.addEventListener('input', () => {
     const id = presetSelect.value;
     if (!id) return;
-    params = structuredClone(defaults);
     const p = presetList.find((x) => x.id === id);
-    if (p) {
-      params.joint_profile = p.joint_profile;
-      params.surface.profile = p.surface_profile;
-    }
+    params = p ? presetParams(p) : structuredClone(defaults);
     for (const c of CONTROLS) showControlValue(c);
     recompute();
   });
+}
+
+/// The defaults with a paper case's two profiles.
+function presetParams(p) {
+  const out = structuredClone(defaults);
+  out.joint_profile = p.joint_profile;
+  out.surface.profile = p.surface_profile;
+  return out;
 }
 
 /// Shows which paper case the state is, if it is one.
@@ -476,9 +478,7 @@ function syncPreset() {
     return;
   }
   const match = presetList.find((p) => {
-    const probe = structuredClone(defaults);
-    probe.joint_profile = p.joint_profile;
-    probe.surface.profile = p.surface_profile;
+    const probe = presetParams(p);
     return CONTROLS.every((c) => controlText(c, getKey(probe, c.key)) === controlText(c, getKey(params, c.key)));
   });
   presetSelect.value = match ? match.id : '';
@@ -535,15 +535,7 @@ function wireExport() {
 // --- about: the defaults table ---------------------------------------------------
 function buildAbout() {
   const body = document.querySelector('#about-defaults tbody');
-  const rows = [];
-  const walk = (obj, prefix) => {
-    for (const [k, v] of Object.entries(obj)) {
-      const key = prefix ? `${prefix}.${k}` : k;
-      if (v && typeof v === 'object' && !Array.isArray(v)) walk(v, key);
-      else rows.push([key, Array.isArray(v) ? `[${v.join(', ')}]` : String(v)]);
-    }
-  };
-  walk(defaults, '');
+  const rows = flatEntries(defaults).map(([k, v]) => [k, Array.isArray(v) ? `[${v.join(', ')}]` : String(v)]);
   body.replaceChildren(...rows.map(([k, v]) => {
     const tr = document.createElement('tr');
     const th = document.createElement('th');
@@ -630,6 +622,7 @@ window.flexarmBench = (count = 100, key = 'ks') => {
 async function main() {
   await init();
   defaults = flexarm.defaultParams();
+  OTHER_KEYS = flatEntries(defaults).map(([k]) => k).filter((k) => !CONTROLS.some((c) => c.key === k));
   buildControls();
   buildPresets();
   buildAbout();
