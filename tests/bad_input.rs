@@ -92,36 +92,33 @@ fn unreachable_end_points_are_refused_with_the_reach_of_the_arm() {
     p.path.u_end = 0.3;
     p.surface.pivot = [2.0, 0.0];
     assert_eq!(error_of(&p).param(), "path.u_start");
-    // A task-space path that leaves the reach in the middle.
-    let mut p = Params::default();
-    p.planning = Planning::Task;
-    // A straight line x = 0.1: its ends are in reach, its middle is inside the
-    // innermost reach of 0.25 m.
-    p.surface.a = 0.0;
-    p.surface.pivot = [0.1, 0.0];
-    p.surface.alpha_start = std::f64::consts::FRAC_PI_2;
-    p.path.preload_depth = 0.0;
-    p.path.u_start = -0.5;
-    p.path.u_end = 0.5;
-    let e = error_of(&p);
+    // A task-space path that leaves the reach in the middle: the straight line x = 0.1,
+    // whose ends are in reach and whose middle is inside the innermost reach of 0.25 m.
+    let e = error_of(&vertical_task_path(0.0, 0.1, 0.5));
     assert!(matches!(e, FlexError::Unreachable { .. }), "{e:?}");
     assert_eq!(e.param(), "path.u_end");
     assert!(e.to_string().contains("planned tip point at t = "), "{e}");
+}
+
+/// "task" planning along a surface through (x, 0) with a vertical tangent there,
+/// curvature coefficient `a`, no preload, from u = -half to u = +half.
+fn vertical_task_path(a: f64, x: f64, half: f64) -> Params {
+    let mut p = Params::default();
+    p.planning = Planning::Task;
+    p.surface.a = a;
+    p.surface.pivot = [x, 0.0];
+    p.surface.alpha_start = std::f64::consts::FRAC_PI_2;
+    p.path.preload_depth = 0.0;
+    p.path.u_start = -half;
+    p.path.u_end = half;
+    p
 }
 
 #[test]
 fn a_task_path_through_a_straight_arm_is_singular() {
     // A parabola inside the reach that touches the outer reach circle at (1.25, 0):
     // at mid-motion the arm is stretched straight.
-    let mut p = Params::default();
-    p.planning = Planning::Task;
-    p.surface.a = 2.0;
-    p.surface.pivot = [1.25, 0.0];
-    p.surface.alpha_start = std::f64::consts::FRAC_PI_2;
-    p.path.preload_depth = 0.0;
-    p.path.u_start = -0.1;
-    p.path.u_end = 0.1;
-    let e = error_of(&p);
+    let e = error_of(&vertical_task_path(2.0, 1.25, 0.1));
     assert!(matches!(e, FlexError::Singular { .. }), "{e:?}");
     assert!(e.to_string().contains("stretched straight"), "{e}");
 }
