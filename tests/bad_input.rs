@@ -2,6 +2,7 @@
 //! parameter set, in range or not, panics or yields a non-finite number.
 
 use flexarm::model::params::{Contact, Elbow, Formulation, JointProfile, Planning, SurfaceProfile};
+use flexarm::model::validate::hold_steps;
 use flexarm::{simulate, FlexError, Params};
 use proptest::prelude::*;
 
@@ -203,14 +204,17 @@ fn finite_or_refused(p: Params) -> Result<(), TestCaseError> {
     match simulate(&p) {
         Ok(r) => {
             SIMULATED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            for (name, column) in r.scalar_columns() {
-                prop_assert!(column.iter().all(|v| v.is_finite()), "{name} not finite");
-                prop_assert_eq!(column.len(), p.steps + 1);
+            for (column, values) in r.columns() {
+                prop_assert!(values.iter().all(|v| v.is_finite()), "{} not finite", column.name);
+                prop_assert_eq!(values.len(), p.steps + hold_steps(&p) + 1);
             }
             prop_assert!(r.w.as_slice().iter().chain(r.zeta.as_slice()).all(|v| v.is_finite()));
-            prop_assert!(r.diagnostics.max_abs_w.is_finite());
-            let json = serde_json::to_string(&r).unwrap();
-            prop_assert!(!json.contains("null"), "a non-finite number reached the JSON");
+            let d = &r.diagnostics;
+            prop_assert!(d.max_abs_w.is_finite() && d.motor_energy.is_finite() && d.motor_energy_rigid.is_finite());
+            prop_assert!([d.residual_vibration, d.mode_change].iter().flatten().all(|v| v.is_finite()));
+            let mut json = serde_json::to_value(&r).unwrap();
+            json.as_object_mut().unwrap().remove("diagnostics");
+            prop_assert!(!json.to_string().contains("null"), "a non-finite number reached the JSON");
         }
         Err(e) => {
             prop_assert!(!e.param().is_empty());

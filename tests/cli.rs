@@ -78,7 +78,21 @@ fn simulate_json_has_exactly_the_model_keys_and_the_library_numbers() {
     assert_eq!(keys, want);
     let mut diag: Vec<&str> = obj["diagnostics"].as_object().unwrap().keys().map(String::as_str).collect();
     diag.sort();
-    assert_eq!(diag, ["contact_lost_intervals", "max_abs_w", "max_abs_w_over_l2", "peak_penetration", "warnings"]);
+    assert_eq!(
+        diag,
+        [
+            "contact_lost_intervals",
+            "max_abs_w",
+            "max_abs_w_over_l2",
+            "mode_change",
+            "motor_energy",
+            "motor_energy_rigid",
+            "peak_penetration",
+            "residual_vibration",
+            "residual_vibration_over_l2",
+            "warnings"
+        ]
+    );
     assert_eq!(obj["params"]["surface"]["profile"], "gaussian");
     assert_eq!(obj["t"].as_array().unwrap().len(), 101);
     assert_eq!(obj["w"].as_array().unwrap()[7].as_array().unwrap().len(), 41);

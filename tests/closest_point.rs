@@ -21,7 +21,7 @@ proptest! {
         let params = SurfaceParams { a, b, c, alpha_start: alpha, ..SurfaceParams::default() };
         let surface = Surface::new(&params);
         let tip = Vector2::new(tip_x, tip_y);
-        let cp = surface.closest_point(tip, alpha, guess);
+        let cp = surface.closest_point(tip, alpha, guess, true);
         prop_assert!(cp.u.is_finite() && cp.gap.is_finite());
         // Orthogonality: (p - S(u*)) . S_u(u*) = 0, S_u by a central difference.
         let h = 1e-6;
@@ -49,8 +49,8 @@ fn gap_sign_is_negative_inside_and_positive_on_the_arm_side() {
     let n = surface.normal(0.1, alpha);
     // n points to the arm's side (towards the base at the origin) for the defaults.
     assert!(n.dot(&(-on)) > 0.0);
-    let inside = surface.closest_point(on - 0.01 * n, alpha, 0.0);
-    let outside = surface.closest_point(on + 0.01 * n, alpha, 0.0);
+    let inside = surface.closest_point(on - 0.01 * n, alpha, 0.0, true);
+    let outside = surface.closest_point(on + 0.01 * n, alpha, 0.0, true);
     assert!((inside.gap + 0.01).abs() < 1e-12 && (inside.u - 0.1).abs() < 1e-9);
     assert!((outside.gap - 0.01).abs() < 1e-12);
 }

@@ -2,6 +2,7 @@
 //! the geometric invariants of MODEL.md sections 3 and 4 hold in each.
 
 use flexarm::model::params::{Contact, Elbow, Formulation, JointProfile, Params, Planning, SurfaceProfile};
+use flexarm::model::WarningKind;
 use flexarm::{simulate, Results};
 
 const JOINT: [JointProfile; 3] = [JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian];
@@ -119,7 +120,9 @@ fn unilateral_contact_reports_the_lost_intervals() {
             }
         }
         let sentence = format!("contact lost from t = {a:.3} s to t = {b:.3} s");
-        assert!(r.diagnostics.warnings.contains(&sentence), "{:?}", r.diagnostics.warnings);
+        let warning = r.diagnostics.warnings.iter().find(|w| w.kind == WarningKind::ContactLost && w.from == Some(*a));
+        let warning = warning.unwrap_or_else(|| panic!("no warning for {a}: {:?}", r.diagnostics.warnings));
+        assert_eq!((warning.text.as_str(), warning.to, warning.value), (sentence.as_str(), Some(*b), None));
     }
     // Every sample with an open gap lies in an interval.
     let covered = |t: f64| lost.iter().any(|[a, b]| t >= *a && t <= *b);
@@ -136,5 +139,7 @@ fn a_large_deflection_is_flagged_as_beyond_small_deflection_theory() {
     assert!((ratio - r.diagnostics.max_abs_w / 0.75).abs() < 1e-15);
     let grid_max = r.w.as_slice().iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(r.diagnostics.max_abs_w >= grid_max && r.diagnostics.max_abs_w < grid_max * 1.01);
-    assert!(r.diagnostics.warnings.iter().any(|w| w.contains("beyond small-deflection theory")));
+    let warning = r.diagnostics.warnings.iter().find(|w| w.kind == WarningKind::LargeDeflection).unwrap();
+    assert!(warning.text.contains("beyond small-deflection theory"));
+    assert_eq!((warning.from, warning.to, warning.value), (None, None, Some(ratio)));
 }

@@ -153,17 +153,17 @@ impl Simulation {
     /// One scalar series of MODEL.md section 8 by name (`t`, `tau1`, `fn`, ...).
     pub fn series(&self, name: &str) -> Result<Float64Array, JsValue> {
         self.results
-            .scalar_columns()
+            .columns()
             .into_iter()
-            .find(|(key, _)| *key == name)
-            .map(|(_, column)| Float64Array::from(&column[..]))
+            .find(|(column, _)| column.name == name)
+            .map(|(_, values)| Float64Array::from(&values[..]))
             .ok_or_else(|| Error::new(&format!("no series named `{name}`")).into())
     }
 
     /// The names of the scalar series, in order.
     #[wasm_bindgen(js_name = seriesNames)]
     pub fn series_names(&self) -> Vec<String> {
-        self.results.scalar_columns().into_iter().map(|(k, _)| k.to_string()).collect()
+        crate::model::results::COLUMNS.iter().map(|c| c.name.to_string()).collect()
     }
 
     /// w(x, t), row after row (samples x beam_points values), m.

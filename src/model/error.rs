@@ -2,6 +2,8 @@
 
 use thiserror::Error;
 
+use crate::model::choice::{cut, QUOTE_LIMIT};
+
 /// Why a simulation was refused. Every variant names the offending parameter
 /// (see [`FlexError::param`]) and its message says what is allowed.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -57,6 +59,28 @@ pub enum FlexError {
         /// sin(theta2 - theta1) at that time.
         sin_rel: f64,
     },
+    /// The run's outputs would exceed the size budget (docs/model.md §2, "Limits").
+    #[error("this run would produce {numbers} output numbers ({what}), more than the limit of {limit}: lower {lower}")]
+    TooLarge {
+        /// The parameter that contributes most.
+        param: String,
+        /// How many numbers the outputs would hold.
+        numbers: usize,
+        /// How they are counted.
+        what: String,
+        /// The budget.
+        limit: usize,
+        /// The parameters that can be lowered, in words.
+        lower: String,
+    },
+    /// A request around the simulation (a sweep, an option) is malformed.
+    #[error("{param}: {message}")]
+    Request {
+        /// The argument or key at fault, e.g. `--n` or `ks`.
+        param: String,
+        /// What is wrong and what is allowed.
+        message: String,
+    },
     /// The computation left the range of finite numbers (guards the no-NaN promise).
     #[error(
         "the result {what} is not a finite number at t = {t:.3} s; the parameters are too extreme for this model (change {param})"
@@ -79,6 +103,8 @@ impl FlexError {
             | FlexError::OutOfRange { param, .. }
             | FlexError::Unreachable { param, .. }
             | FlexError::Singular { param, .. }
+            | FlexError::TooLarge { param, .. }
+            | FlexError::Request { param, .. }
             | FlexError::NonFinite { param, .. } => param,
         }
     }
@@ -90,12 +116,13 @@ impl FlexError {
 
     /// Turns a deserialisation error at `path` into a `Parse` error naming the key.
     ///
-    /// For an unknown key serde reports the enclosing object, so the key itself is
-    /// appended to the path.
+    /// For an unknown or duplicate key serde reports the enclosing object, so the key
+    /// itself is appended to the path. Quoted input in the message and the key are cut
+    /// to [`QUOTE_LIMIT`] characters.
     pub(crate) fn from_path_error(path: &str, message: &str) -> Self {
         let mut param = if path.is_empty() || path == "." { String::new() } else { path.to_string() };
-        if let Some(rest) = message.strip_prefix("unknown field `") {
-            if let Some(key) = rest.split('`').next() {
+        for prefix in ["unknown field `", "duplicate field `"] {
+            if let Some(key) = message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()) {
                 if !param.ends_with(key) {
                     if !param.is_empty() {
                         param.push('.');
@@ -107,7 +134,38 @@ impl FlexError {
         if param.is_empty() {
             param = "params".to_string();
         }
-        let message = message.split(" at line ").next().unwrap_or(message).to_string();
-        FlexError::Parse { param, message }
+        let message = message.split(" at line ").next().unwrap_or(message);
+        FlexError::Parse { param: cut(&param), message: cut_quotes(message) }
+    }
+}
+
+/// The message with every quoted part ("..." or `...`) cut to [`QUOTE_LIMIT`] characters.
+pub(crate) fn cut_quotes(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4 * QUOTE_LIMIT));
+    let mut rest = message;
+    while let Some(open) = rest.find(['"', '`']) {
+        let quote = rest[open..].chars().next().unwrap_or('"');
+        out.push_str(&rest[..=open]);
+        let inner = &rest[open + 1..];
+        let close = inner.find(quote).unwrap_or(inner.len());
+        out.push_str(&cut(&inner[..close]));
+        rest = &inner[close..];
+        if let Some(after) = rest.strip_prefix(quote) {
+            out.push(quote);
+            rest = after;
+        }
+    }
+    out.push_str(rest);
+    if out.len() > 16 * QUOTE_LIMIT {
+        out = cut_long(&out);
+    }
+    out
+}
+
+/// Any text cut to 16 quote lengths (a message never grows with its input).
+fn cut_long(text: &str) -> String {
+    match text.char_indices().nth(16 * QUOTE_LIMIT) {
+        Some((end, _)) => format!("{}...", &text[..end]),
+        None => text.to_string(),
     }
 }

@@ -1,8 +1,12 @@
-//! The physics core: MODEL.md sections 1 to 8. It takes [`Params`] and returns
+//! The physics core: docs/model.md §1 to §10. It takes [`Params`] and returns
 //! [`Results`] or a [`FlexError`]; it knows nothing of the web, files, the command
 //! line or plotting, and never panics on any `Params` value.
 
 pub mod beam;
+mod beam_grid;
+pub mod choice;
+pub mod columns;
+pub mod diagnostics;
 pub mod duhamel;
 pub mod error;
 pub mod finite_diff;
@@ -14,14 +18,15 @@ pub mod presets;
 pub mod profiles;
 pub mod results;
 pub mod rigid;
-mod series;
 pub mod simulate;
+pub mod spec;
 pub mod surface;
 pub mod validate;
 
+pub use choice::Choice;
 pub use error::FlexError;
 pub use params::{
-    Contact, Elbow, Formulation, JointProfile, Params, PathParams, Planning, SurfaceParams, SurfaceProfile,
+    Contact, Elbow, Formulation, JointProfile, Params, PathParams, Planning, Replay, SurfaceParams, SurfaceProfile,
 };
-pub use results::{Diagnostics, Results, Table};
+pub use results::{Diagnostics, Results, Table, Warning, WarningKind};
 pub use simulate::simulate;

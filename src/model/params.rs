@@ -7,76 +7,89 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::choice::choice;
 use crate::model::error::FlexError;
 
-/// Rest-to-rest joint motion profile P(sigma) (MODEL.md section 4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum JointProfile {
-    /// Cycloidal: P = sigma - sin(2 pi sigma) / (2 pi).
-    Sine,
-    /// Quintic minimum jerk: P = 10 sigma^3 - 15 sigma^4 + 6 sigma^5.
-    Polynomial,
-    /// Gaussian velocity bell, shifted so that the velocity is zero at both ends.
-    Gaussian,
+choice! {
+    /// Rest-to-rest joint motion profile P(sigma) (MODEL.md section 4).
+    JointProfile ("joint motion profile") {
+        /// Cycloidal: P = sigma - sin(2 pi sigma) / (2 pi).
+        Sine = "sine",
+        /// Quintic minimum jerk: P = 10 sigma^3 - 15 sigma^4 + 6 sigma^5.
+        Polynomial = "polynomial",
+        /// Gaussian velocity bell, shifted so that the velocity is zero at both ends.
+        Gaussian = "gaussian",
+    }
 }
 
-/// Surface rotation profile Q(sigma), alpha = alpha_start + (alpha_end - alpha_start) Q.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum SurfaceProfile {
-    /// Q = 0: the surface stays at alpha_start.
-    Stationary,
-    /// Q = sin(pi sigma / 2).
-    Sine,
-    /// Q = the quintic of the joint profiles.
-    Polynomial,
-    /// Q = the Gaussian joint profile.
-    Gaussian,
-    /// Q = sigma^2.
-    Parabolic,
+choice! {
+    /// Surface rotation profile Q(sigma), alpha = alpha_start + (alpha_end - alpha_start) Q.
+    SurfaceProfile ("surface rotation profile") {
+        /// Q = 0: the surface stays at alpha_start.
+        Stationary = "stationary",
+        /// Q = sin(pi sigma / 2).
+        Sine = "sine",
+        /// Q = the quintic of the joint profiles.
+        Polynomial = "polynomial",
+        /// Q = the Gaussian joint profile.
+        Gaussian = "gaussian",
+        /// Q = sigma^2.
+        Parabolic = "parabolic",
+    }
 }
 
-/// How theta1(t), theta2(t) are prescribed (MODEL.md section 4, "Planning").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Planning {
-    /// The paper: joint-space interpolation between the planned end points.
-    Joint,
-    /// The tip follows the offset curve of the stationary surface.
-    Task,
-    /// As `Task`, but on the moving surface.
-    Track,
+choice! {
+    /// How theta1(t), theta2(t) are prescribed (MODEL.md section 4, "Planning").
+    Planning ("planning") {
+        /// The paper: joint-space interpolation between the planned end points.
+        Joint = "joint",
+        /// The tip follows the offset curve of the stationary surface.
+        Task = "task",
+        /// As `Task`, but on the moving surface.
+        Track = "track",
+    }
 }
 
-/// Inverse-kinematics branch. "up" means sin(theta2 - theta1) < 0.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Elbow {
-    /// sin(theta2 - theta1) < 0.
-    Up,
-    /// sin(theta2 - theta1) > 0.
-    Down,
+choice! {
+    /// Inverse-kinematics branch. "up" means sin(theta2 - theta1) < 0.
+    Elbow ("elbow branch") {
+        /// sin(theta2 - theta1) < 0.
+        Up = "up",
+        /// sin(theta2 - theta1) > 0.
+        Down = "down",
+    }
 }
 
-/// Which set of equations gives the torques (MODEL.md section 7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Formulation {
-    /// Dimensionally and physically consistent (the fixes of MODEL.md).
-    Consistent,
-    /// The paper's equations as printed, where they can be computed at all.
-    Paper,
+choice! {
+    /// Which set of equations gives the torques (MODEL.md section 7).
+    Formulation ("formulation") {
+        /// Dimensionally and physically consistent (the fixes of MODEL.md).
+        Consistent = "consistent",
+        /// The paper's equations as printed, where they can be computed at all.
+        Paper = "paper",
+    }
 }
 
-/// Whether the contact spring also pulls when the tip leaves the surface.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Contact {
-    /// The paper: F = ks (p - r) always.
-    Bilateral,
-    /// No force where the gap is open (g > 0).
-    Unilateral,
+choice! {
+    /// Whether the contact spring also pulls when the tip leaves the surface.
+    Contact ("contact law") {
+        /// The paper: F = ks (p - r) always.
+        Bilateral = "bilateral",
+        /// No force where the gap is open (g > 0).
+        Unilateral = "unilateral",
+    }
+}
+
+choice! {
+    /// Which torques the forward model of docs/model.md §11 replays, if any.
+    Replay ("replay") {
+        /// No replay (nothing of it is computed).
+        None = "none",
+        /// The torques of the run's formulation, u1 = tau1 + tau2, u2 = tau2.
+        Flexible = "flexible",
+        /// The rigid torques, u1 = tau1_rigid + tau2_rigid, u2 = tau2_rigid.
+        Rigid = "rigid",
+    }
 }
 
 /// The parabolic surface S(u, alpha) = C + u t(alpha) + (a u^2 + b u + c) n(alpha)
@@ -162,6 +175,9 @@ pub struct Params {
     pub ks: f64,
     /// Duration T of the motion, s.
     pub duration: f64,
+    /// The hold after the motion, s: the arm and the surface stay still while the
+    /// beam goes on vibrating (docs/model.md §10.1).
+    pub dwell: f64,
     /// Number of time intervals; samples t_i = i T / steps, i = 0..=steps.
     pub steps: usize,
     /// Number n of assumed modes.
@@ -182,6 +198,8 @@ pub struct Params {
     pub formulation: Formulation,
     /// Bilateral or unilateral contact spring.
     pub contact: Contact,
+    /// Replay the torques through the forward model (docs/model.md §11).
+    pub replay: Replay,
     /// Number of x samples of w(x, t) in the output.
     pub beam_points: usize,
 }
@@ -202,6 +220,7 @@ impl Default for Params {
             gyration_radius: 0.05,
             ks: 10.0,
             duration: 5.0,
+            dwell: 0.0,
             steps: 2000,
             modes: 3,
             joint_profile: JointProfile::Sine,
@@ -212,6 +231,7 @@ impl Default for Params {
             path: PathParams::default(),
             formulation: Formulation::Consistent,
             contact: Contact::Bilateral,
+            replay: Replay::None,
             beam_points: 41,
         }
     }
@@ -220,28 +240,27 @@ impl Default for Params {
 impl Params {
     /// Parses params from JSON text; missing keys take their defaults.
     ///
-    /// Unknown keys and wrongly typed values give [`FlexError::Parse`], whose message
-    /// names the key. Ranges are not checked here (see `validate`).
+    /// Unknown keys, duplicate keys, wrongly typed values, numbers beyond the range of
+    /// finite numbers and names that are not options give [`FlexError::Parse`], whose
+    /// message names the dotted key. Ranges are not checked here (see `validate`).
     pub fn from_json(text: &str) -> Result<Self, FlexError> {
+        // Read as a stream first: only then do duplicate keys and numbers beyond f64
+        // reach serde with the key they belong to (a `Value` keeps the last duplicate
+        // and fails on 1e309 before it knows the key).
+        let mut de = serde_json::Deserializer::from_str(text);
+        let params: Params = serde_path_to_error::deserialize(&mut de).map_err(|e| parse_error(&e))?;
+        de.end().map_err(|e| FlexError::from_path_error("", &format!("not valid JSON: {e}")))?;
+        // serde also reads a struct from an array, by position: refuse that as `from_value` does.
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|e| FlexError::from_path_error("", &format!("not valid JSON: {e}")))?;
-        Self::from_value(value)
+        check_objects(&value)?;
+        Ok(params)
     }
 
     /// Parses params from a JSON value; missing keys take their defaults.
     pub fn from_value(value: serde_json::Value) -> Result<Self, FlexError> {
-        // serde would also read a struct from an array, by position: only objects have keys.
-        for (param, part) in [("params", Some(&value)), ("surface", value.get("surface")), ("path", value.get("path"))]
-        {
-            if part.is_some_and(|v| !v.is_object()) {
-                return Err(FlexError::Parse {
-                    param: param.to_string(),
-                    message: "expected an object of named values, e.g. {\"ks\": 20}".to_string(),
-                });
-            }
-        }
-        serde_path_to_error::deserialize(value)
-            .map_err(|e| FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string()))
+        check_objects(&value)?;
+        serde_path_to_error::deserialize(value).map_err(|e| parse_error(&e))
     }
 
     /// Hub 1 inertia Ih1 = hub1_factor I1, kg m^2.
@@ -273,4 +292,22 @@ impl Params {
     pub fn tip_inertia(&self, sigma: f64) -> f64 {
         self.tip_mass(sigma) * self.gyration_radius * self.gyration_radius
     }
+}
+
+/// A deserialisation error as a [`FlexError::Parse`] naming the dotted key.
+fn parse_error<E: std::fmt::Display>(e: &serde_path_to_error::Error<E>) -> FlexError {
+    FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string())
+}
+
+/// serde would also read a struct from an array, by position: only objects have keys.
+fn check_objects(value: &serde_json::Value) -> Result<(), FlexError> {
+    for (param, part) in [("params", Some(value)), ("surface", value.get("surface")), ("path", value.get("path"))] {
+        if part.is_some_and(|v| !v.is_object()) {
+            return Err(FlexError::Parse {
+                param: param.to_string(),
+                message: "expected an object of named values, e.g. {\"ks\": 20}".to_string(),
+            });
+        }
+    }
+    Ok(())
 }

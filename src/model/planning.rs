@@ -8,11 +8,13 @@ use crate::model::kinematics::{wrap_pi, Arm, JointState};
 use crate::model::params::{Params, Planning};
 use crate::model::profiles::{joint_shape, surface_shape, Motion};
 use crate::model::surface::Surface;
+use crate::model::validate::hold_steps;
 
 /// Below this |sin(theta2 - theta1)| a task-space path is refused as singular.
 pub const SINGULAR_SIN: f64 = 1e-3;
 
-/// The prescribed motion at every sample t_i = i T / steps.
+/// The prescribed motion at every sample t_i = i T / steps, i = 0..steps + N_d: the
+/// motion and then the hold (docs/model.md §10.1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
     /// Sample times, s.
@@ -21,24 +23,58 @@ pub struct Trajectory {
     pub joints: Vec<JointState>,
     /// Surface angle alpha(t), with rate and acceleration.
     pub alpha: Vec<Motion>,
+    /// The index of the sample at t = T, where the motion stops (= steps).
+    pub stop: usize,
 }
 
-/// The surface angle alpha(t) = alpha_start + (alpha_end - alpha_start) Q(t/T).
+/// The surface angle alpha(t) = alpha_start + (alpha_end - alpha_start) Q(t/T)
+/// during the motion (docs/model.md §4).
 pub fn surface_angle(p: &Params, t: f64) -> Motion {
     let shape = surface_shape(p.surface.profile, t / p.duration, p.gaussian_sigma);
     Motion::from_shape(shape, p.surface.alpha_start, p.surface.alpha_end, p.duration)
 }
 
-/// Plans the whole motion, or says which planned point cannot be reached.
+/// The surface angle at any time, the hold included: after T it stays at alpha(T),
+/// still (docs/model.md §10.1).
+pub fn held_surface_angle(p: &Params, t: f64) -> Motion {
+    if t > p.duration {
+        Motion { pos: surface_angle(p, p.duration).pos, vel: 0.0, acc: 0.0 }
+    } else {
+        surface_angle(p, t)
+    }
+}
+
+/// sigma = t/T for the payload's growth, held at 1 after the motion: m3 = m3(T) in
+/// the hold (docs/model.md §10.1).
+pub fn held_sigma(p: &Params, t: f64) -> f64 {
+    if t > p.duration {
+        1.0
+    } else {
+        t / p.duration
+    }
+}
+
+/// Plans the whole motion and the hold after it, or says which planned point cannot
+/// be reached.
+///
+/// The hold is decided by the sample index (i > steps), not by comparing t_i with T,
+/// which rounding could put on either side at i = steps.
 pub fn plan(p: &Params) -> Result<Trajectory, FlexError> {
     let dt = p.duration / p.steps as f64;
-    let t: Vec<f64> = (0..=p.steps).map(|i| i as f64 * dt).collect();
-    let alpha: Vec<Motion> = t.iter().map(|&ti| surface_angle(p, ti)).collect();
-    let joints = match p.planning {
-        Planning::Joint => plan_joint(p, &t)?,
-        Planning::Task | Planning::Track => plan_task(p, &t, &alpha)?,
+    let samples = p.steps + hold_steps(p) + 1;
+    let t: Vec<f64> = (0..samples).map(|i| i as f64 * dt).collect();
+    let motion = &t[..=p.steps];
+    let mut alpha: Vec<Motion> = motion.iter().map(|&ti| surface_angle(p, ti)).collect();
+    let mut joints = match p.planning {
+        Planning::Joint => plan_joint(p, motion)?,
+        Planning::Task | Planning::Track => plan_task(p, motion, &alpha)?,
     };
-    Ok(Trajectory { t, joints, alpha })
+    // The hold: the arm and the surface stay where the motion ended, still.
+    let end = alpha[p.steps];
+    alpha.resize(samples, Motion { pos: end.pos, vel: 0.0, acc: 0.0 });
+    let last = joints[p.steps];
+    joints.resize(samples, JointState { theta: last.theta, rate: Vector2::zeros(), accel: Vector2::zeros() });
+    Ok(Trajectory { t, joints, alpha, stop: p.steps })
 }
 
 /// The arm of the params.

@@ -1,9 +1,12 @@
-//! `Results`: every output of one simulation (MODEL.md section 8).
+//! `Results`: every output of one simulation (docs/model.md §8 and §10), and the CSV
+//! export.
 
-use std::borrow::Cow;
+use std::io::{self, Write};
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::model::choice::choice;
+pub use crate::model::columns::{Column, Sample, Series, COLUMNS};
 use crate::model::params::Params;
 
 /// A matrix stored row after row in one flat buffer, one row per time sample.
@@ -53,6 +56,11 @@ impl Table {
         self.values.chunks_exact(self.columns.max(1))
     }
 
+    /// Row `i`, if there is one.
+    pub fn row(&self, i: usize) -> Option<&[f64]> {
+        self.values.get(i * self.columns..(i + 1) * self.columns)
+    }
+
     /// All values, row after row.
     pub fn as_slice(&self) -> &[f64] {
         &self.values
@@ -85,7 +93,47 @@ impl<'de> Deserialize<'de> for Table {
     }
 }
 
-/// Whole-run figures and plain-language warnings (MODEL.md section 8).
+choice! {
+    /// What a validity check found (docs/model.md §10.4), in the order warnings are listed.
+    WarningKind ("warning kind") {
+        /// max |w| / l2 above 5 %: beyond small-deflection theory.
+        LargeDeflection = "large_deflection",
+        /// The gap opens: the tip leaves the surface.
+        ContactLost = "contact_lost",
+        /// The torques change by more than 1 % when one mode is dropped.
+        ModesNotConverged = "modes_not_converged",
+        /// The tip is beyond the parabola's evolute: two surface points are locally nearest.
+        ContactPointAmbiguous = "contact_point_ambiguous",
+    }
+}
+
+/// One finding of the validity checks (docs/model.md §10.4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Warning {
+    /// Which check.
+    pub kind: WarningKind,
+    /// One plain sentence.
+    pub text: String,
+    /// Start of the time span it concerns, s (null for the whole run).
+    pub from: Option<f64>,
+    /// End of the time span, s.
+    pub to: Option<f64>,
+    /// The figure checked, if there is one.
+    pub value: Option<f64>,
+}
+
+/// The replay's figures (docs/model.md §11), present only when the replay runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReplayDiagnostics {
+    /// max |p_replay - p_plan| over the replayed samples, m.
+    pub replay_tip_error: f64,
+    /// max |fn_replay - fn| / max |fn| over the replayed samples (null if fn is 0 throughout).
+    pub replay_force_error: Option<f64>,
+    /// Time the replay stopped, more than 0.1 m off the plan, s (null if it did not).
+    pub replay_stopped_at: Option<f64>,
+}
+
+/// Whole-run figures and validity warnings (docs/model.md §8 and §10).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Diagnostics {
     /// Largest |w(x, t)| over all samples, on a dense x grid refined at the maximum, m.
@@ -96,66 +144,66 @@ pub struct Diagnostics {
     pub contact_lost_intervals: Vec<[f64; 2]>,
     /// Deepest penetration of the tip into the surface spring, max(0, -gap), m.
     pub peak_penetration: f64,
-    /// Plain sentences where the results leave the model's assumptions.
-    pub warnings: Vec<String>,
+    /// Largest |sum v_k zeta_k| in the hold (from sample steps + 2), m; null for a hold
+    /// of fewer than 4 samples.
+    pub residual_vibration: Option<f64>,
+    /// residual_vibration / l2.
+    pub residual_vibration_over_l2: Option<f64>,
+    /// Trapezoid rule of |u1 theta1-dot| + |u2 (theta2-dot - theta1-dot)| over all samples, J.
+    pub motor_energy: f64,
+    /// The same with the rigid torques, J.
+    pub motor_energy_rigid: f64,
+    /// Largest relative change of a joint torque over the motion when one mode is
+    /// dropped; null for one mode.
+    pub mode_change: Option<f64>,
+    /// The replay's figures, when it runs.
+    #[serde(flatten, default, skip_serializing_if = "Option::is_none")]
+    pub replay: Option<ReplayDiagnostics>,
+    /// What the validity checks found, ordered by kind and then by start time.
+    pub warnings: Vec<Warning>,
 }
 
-/// The time series of one simulation, one value per sample t_i unless noted.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Results {
+/// The replayed motion on the time grid up to its stop (docs/model.md §11).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct ReplaySeries {
     /// Sample times, s.
     pub t: Vec<f64>,
-    /// Angle of link 1, rad.
+    /// Replayed theta1, rad.
     pub theta1: Vec<f64>,
-    /// Angle of the virtual link 2 (chord), rad.
+    /// Replayed theta2 (the chord), rad.
     pub theta2: Vec<f64>,
-    /// Rate of theta1, rad/s.
-    pub dtheta1: Vec<f64>,
-    /// Rate of theta2, rad/s.
-    pub dtheta2: Vec<f64>,
-    /// Acceleration of theta1, rad/s^2.
-    pub ddtheta1: Vec<f64>,
-    /// Acceleration of theta2, rad/s^2.
-    pub ddtheta2: Vec<f64>,
-    /// Surface angle, rad.
-    pub alpha: Vec<f64>,
-    /// Tip position x, m.
+    /// Replayed tip position x, m.
     pub tip_x: Vec<f64>,
-    /// Tip position y, m.
+    /// Replayed tip position y, m.
     pub tip_y: Vec<f64>,
-    /// Closest surface point x, m.
-    pub contact_x: Vec<f64>,
-    /// Closest surface point y, m.
-    pub contact_y: Vec<f64>,
-    /// Signed gap (negative: penetration), m.
-    pub gap: Vec<f64>,
-    /// gap <= 0.
-    pub in_contact: Vec<bool>,
-    /// Contact force on the surface, x, N.
-    pub fx: Vec<f64>,
-    /// Contact force on the surface, y, N.
-    pub fy: Vec<f64>,
-    /// Normal force, positive pushing into the surface, N.
+    /// Normal contact force at the replayed tip, N.
     #[serde(rename = "fn")]
     pub f_normal: Vec<f64>,
-    /// Force of the link on the payload, F + m3 p-ddot, x, N.
-    pub wrist_fx: Vec<f64>,
-    /// Force of the link on the payload, y, N.
-    pub wrist_fy: Vec<f64>,
-    /// Joint torque conjugate to theta1, with the flexible terms, N m.
-    pub tau1: Vec<f64>,
-    /// Joint torque conjugate to theta2, with the flexible terms, N m.
-    pub tau2: Vec<f64>,
-    /// tau1 of the rigid model (w = 0), N m.
-    pub tau1_rigid: Vec<f64>,
-    /// tau2 of the rigid model (w = 0), N m.
-    pub tau2_rigid: Vec<f64>,
-    /// Motor 1 torque u1 = tau1 + tau2, N m.
-    pub motor1: Vec<f64>,
-    /// Motor 2 torque u2 = tau2, N m.
-    pub motor2: Vec<f64>,
-    /// Deflection at mid-span w(l2/2), m.
-    pub w_mid: Vec<f64>,
+}
+
+impl ReplaySeries {
+    /// The CSV columns the replay adds, named with the prefix `replay_`.
+    pub const CSV_COLUMNS: [&'static str; 5] =
+        ["replay_theta1", "replay_theta2", "replay_tip_x", "replay_tip_y", "replay_fn"];
+
+    fn row(&self, i: usize) -> Option<[f64; 5]> {
+        Some([
+            *self.theta1.get(i)?,
+            *self.theta2.get(i)?,
+            *self.tip_x.get(i)?,
+            *self.tip_y.get(i)?,
+            *self.f_normal.get(i)?,
+        ])
+    }
+}
+
+/// Every output of one simulation: the per-sample series (see [`COLUMNS`]; read them
+/// as `results.tau1` and so on), the beam shape, the modes and the diagnostics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Results {
+    /// The per-sample series.
+    #[serde(flatten)]
+    pub series: Series,
     /// The beam_points x positions of the rows of w, m.
     pub beam_x: Vec<f64>,
     /// w(x, t): one row of beam_points values per sample, m.
@@ -164,72 +212,107 @@ pub struct Results {
     pub zeta: Table,
     /// Natural frequencies omega_k, rad/s (n values).
     pub omega: Vec<f64>,
+    /// The replayed motion, when `replay` is not "none".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replay: Option<ReplaySeries>,
     /// Whole-run figures and warnings.
     pub diagnostics: Diagnostics,
     /// The full params of this run.
     pub params: Params,
 }
 
+impl std::ops::Deref for Results {
+    type Target = Series;
+
+    /// The series, so that `results.tau1` reads a column.
+    fn deref(&self) -> &Series {
+        &self.series
+    }
+}
+
+/// Writes a number as JSON does (shortest text that reads back to the same bits).
+pub(crate) fn write_number(out: &mut Vec<u8>, buffer: &mut ryu::Buffer, value: f64) {
+    if value.is_finite() {
+        out.extend_from_slice(buffer.format_finite(value).as_bytes());
+    } else {
+        out.extend_from_slice(b"null");
+    }
+}
+
 impl Results {
     /// The CSV export: `# ` comment lines with the diagnostics and warnings, a header
-    /// of the scalar series' names, then one row per time sample (the command line's
-    /// `--format csv` and the page's export are this text).
+    /// of the column names, then one row per time sample (the command line's
+    /// `--format csv` and the page's export are this text). Numbers are written as
+    /// in JSON; `in_contact` as 1 or 0; with a replay, its columns (prefixed
+    /// `replay_`) follow, empty after the replay's stop.
     pub fn to_csv(&self) -> String {
-        let columns = self.scalar_columns();
-        let d = &self.diagnostics;
-        let mut out = String::with_capacity(self.t.len() * columns.len() * 20);
-        out.push_str(&format!("# max_abs_w = {} m; max_abs_w_over_l2 = {}\n", d.max_abs_w, d.max_abs_w_over_l2));
-        out.push_str(&format!("# peak_penetration = {} m\n", d.peak_penetration));
-        for w in &d.warnings {
-            out.push_str(&format!("# warning: {w}\n"));
-        }
-        let names: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
-        out.push_str(&names.join(","));
-        out.push('\n');
-        for i in 0..self.t.len() {
-            for (k, (_, column)) in columns.iter().enumerate() {
-                if k > 0 {
-                    out.push(',');
-                }
-                out.push_str(&column[i].to_string());
-            }
-            out.push('\n');
-        }
-        out
+        let mut out = Vec::with_capacity(self.t.len() * COLUMNS.len() * 20);
+        self.write_csv(&mut out).expect("writing to memory cannot fail");
+        String::from_utf8(out).expect("the CSV is ASCII")
     }
 
-    /// The scalar series in the order of MODEL.md section 8, with their names
-    /// (`in_contact` as 1 or 0): the columns of a CSV export.
-    pub fn scalar_columns(&self) -> Vec<(&'static str, Cow<'_, [f64]>)> {
-        let flag: Vec<f64> = self.in_contact.iter().map(|&c| if c { 1.0 } else { 0.0 }).collect();
-        vec![
-            ("t", Cow::Borrowed(&self.t)),
-            ("theta1", Cow::Borrowed(&self.theta1)),
-            ("theta2", Cow::Borrowed(&self.theta2)),
-            ("dtheta1", Cow::Borrowed(&self.dtheta1)),
-            ("dtheta2", Cow::Borrowed(&self.dtheta2)),
-            ("ddtheta1", Cow::Borrowed(&self.ddtheta1)),
-            ("ddtheta2", Cow::Borrowed(&self.ddtheta2)),
-            ("alpha", Cow::Borrowed(&self.alpha)),
-            ("tip_x", Cow::Borrowed(&self.tip_x)),
-            ("tip_y", Cow::Borrowed(&self.tip_y)),
-            ("contact_x", Cow::Borrowed(&self.contact_x)),
-            ("contact_y", Cow::Borrowed(&self.contact_y)),
-            ("gap", Cow::Borrowed(&self.gap)),
-            ("in_contact", Cow::Owned(flag)),
-            ("fx", Cow::Borrowed(&self.fx)),
-            ("fy", Cow::Borrowed(&self.fy)),
-            ("fn", Cow::Borrowed(&self.f_normal)),
-            ("wrist_fx", Cow::Borrowed(&self.wrist_fx)),
-            ("wrist_fy", Cow::Borrowed(&self.wrist_fy)),
-            ("tau1", Cow::Borrowed(&self.tau1)),
-            ("tau2", Cow::Borrowed(&self.tau2)),
-            ("tau1_rigid", Cow::Borrowed(&self.tau1_rigid)),
-            ("tau2_rigid", Cow::Borrowed(&self.tau2_rigid)),
-            ("motor1", Cow::Borrowed(&self.motor1)),
-            ("motor2", Cow::Borrowed(&self.motor2)),
-            ("w_mid", Cow::Borrowed(&self.w_mid)),
-        ]
+    /// Writes the CSV export to `w`, in chunks.
+    pub fn write_csv<W: Write>(&self, w: &mut W) -> io::Result<()> {
+        let d = &self.diagnostics;
+        let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| x.to_string());
+        writeln!(w, "# max_abs_w = {} m; max_abs_w_over_l2 = {}", d.max_abs_w, d.max_abs_w_over_l2)?;
+        writeln!(w, "# peak_penetration = {} m", d.peak_penetration)?;
+        writeln!(
+            w,
+            "# residual_vibration = {} m; residual_vibration_over_l2 = {}",
+            opt(d.residual_vibration),
+            opt(d.residual_vibration_over_l2)
+        )?;
+        writeln!(w, "# motor_energy = {} J; motor_energy_rigid = {} J", d.motor_energy, d.motor_energy_rigid)?;
+        writeln!(w, "# mode_change = {}", opt(d.mode_change))?;
+        if let Some(r) = &d.replay {
+            writeln!(
+                w,
+                "# replay_tip_error = {} m; replay_force_error = {}; replay_stopped_at = {}",
+                r.replay_tip_error,
+                opt(r.replay_force_error),
+                opt(r.replay_stopped_at)
+            )?;
+        }
+        for warning in &d.warnings {
+            writeln!(w, "# warning: {}: {}", warning.kind, warning.text)?;
+        }
+        let mut header: Vec<&str> = COLUMNS.iter().map(|c| c.name).collect();
+        if self.replay.is_some() {
+            header.extend(ReplaySeries::CSV_COLUMNS);
+        }
+        writeln!(w, "{}", header.join(","))?;
+        let columns = self.columns();
+        let flag = COLUMNS.iter().position(|c| c.name == "in_contact");
+        let mut buffer = ryu::Buffer::new();
+        let mut line = Vec::with_capacity(64 * 1024);
+        for i in 0..self.t.len() {
+            for (k, (_, values)) in columns.iter().enumerate() {
+                if k > 0 {
+                    line.push(b',');
+                }
+                if Some(k) == flag {
+                    line.push(if values[i] > 0.0 { b'1' } else { b'0' });
+                } else {
+                    write_number(&mut line, &mut buffer, values[i]);
+                }
+            }
+            if let Some(replay) = &self.replay {
+                let row = replay.row(i);
+                for k in 0..ReplaySeries::CSV_COLUMNS.len() {
+                    line.push(b',');
+                    if let Some(row) = row {
+                        write_number(&mut line, &mut buffer, row[k]);
+                    }
+                }
+            }
+            line.push(b'\n');
+            if line.len() > 60 * 1024 {
+                w.write_all(&line)?;
+                line.clear();
+            }
+        }
+        w.write_all(&line)
     }
 }
 
@@ -244,6 +327,7 @@ mod tests {
         t.push_zeroed_row()[1] = 5.0;
         assert_eq!((t.len(), t.columns()), (2, 3));
         assert_eq!(&t[1], &[0.0, 5.0, 0.0]);
+        assert_eq!(t.row(2), None);
         let json = serde_json::to_string(&t).unwrap();
         assert_eq!(json, "[[1.0,2.0,3.0],[0.0,5.0,0.0]]");
         assert_eq!(serde_json::from_str::<Table>(&json).unwrap(), t);

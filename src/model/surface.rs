@@ -127,33 +127,88 @@ impl Surface {
         }
     }
 
+    /// The tip in the surface frame, q = R(alpha)^T (tip - C).
+    fn local(&self, tip: Vector2<f64>, rot: &Matrix2<f64>) -> Vector2<f64> {
+        rot.transpose() * (tip - self.pivot)
+    }
+
     /// The point of the surface at angle `alpha` closest to the tip `tip`
-    /// (MODEL.md section 3, "Contact point").
+    /// (docs/model.md §3, "Contact point", and the tie rule of §10.5).
     ///
     /// Solves the orthogonality condition f(u) = (q - (u, phi(u))) . (1, phi'(u)) = 0,
-    /// q the tip in the surface frame, a cubic in u. Newton's method starts from
-    /// `u_guess` (the previous step's u*); the result is kept only if it is the
-    /// distance minimum, and where the cubic can have three real roots all of them
-    /// are bracketed between its turning points and the nearest is taken, so the
-    /// answer is the global closest point even where Newton would stop at another one.
-    pub fn closest_point(&self, tip: Vector2<f64>, alpha: f64, u_guess: f64) -> ClosestPoint {
+    /// q the tip in the surface frame, a cubic in u. Newton's method from `u_prev` (the
+    /// previous sample's u*) gives a candidate; where the cubic can have three real
+    /// roots, every one of them is bracketed between its turning points and checked
+    /// (roots within 1e-9 (1 + |u|) of Newton's are Newton's), and the nearest point
+    /// wins: the global closest point. Two candidates at the same distance (within
+    /// 1e-12 of it): the one nearer `u_prev`; also equally near it (within
+    /// 1e-9 (1 + |u_prev|)): the larger u if `larger_on_tie` (path.u_end >= u_start),
+    /// else the smaller.
+    pub fn closest_point(&self, tip: Vector2<f64>, alpha: f64, u_prev: f64, larger_on_tie: bool) -> ClosestPoint {
         let rot = rotation(alpha);
-        let q = rot.transpose() * (tip - self.pivot);
+        let q = self.local(tip, &rot);
         let (a, b) = (self.a, self.b);
         let qy = q.y - self.c;
         // f(u) = c3 u^3 + c2 u^2 + c1 u + c0.
         let cubic = [q.x + b * qy, 2.0 * a * qy - b * b - 1.0, -3.0 * a * b, -2.0 * a * a];
-        let dist2 = |u: f64| (q - Vector2::new(u, self.height(u))).norm_squared();
-        let u = match newton(&cubic, u_guess) {
+        let distance = |u: f64| (q - Vector2::new(u, self.height(u))).norm();
+        let newton_root = newton(&cubic, u_prev);
+        let u = match newton_root {
             Some(u) if !may_have_three_roots(&cubic) => u,
-            newton_root => {
-                let candidates = newton_root.into_iter().chain(bracketed_roots(&cubic));
-                candidates.min_by(|a, b| dist2(*a).total_cmp(&dist2(*b))).unwrap_or(u_guess)
+            _ => {
+                let mut candidates: Vec<f64> = newton_root.into_iter().collect();
+                for root in bracketed_roots(&cubic) {
+                    if !candidates.iter().any(|c| (c - root).abs() <= 1e-9 * (1.0 + c.abs())) {
+                        candidates.push(root);
+                    }
+                }
+                let mut best: Option<(f64, f64)> = None;
+                for u in candidates {
+                    let d = distance(u);
+                    best = match best {
+                        None => Some((u, d)),
+                        Some((bu, bd)) => {
+                            Some(if nearer(u, d, bu, bd, u_prev, larger_on_tie) { (u, d) } else { (bu, bd) })
+                        }
+                    };
+                }
+                best.map_or(u_prev, |(u, _)| u)
             }
         };
         let point = self.point_in(u, &rot);
         let normal = self.normal_in(u, &rot);
         ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal) }
+    }
+
+    /// True where |p - S(u)|^2 has two local minima in u, so the closest point can
+    /// jump (docs/model.md §10.4, `contact_point_ambiguous`): with the tip at (P1, P2)
+    /// in the surface frame, A = 2 a (P2 - c) + b^2 / 2 - 1 and B = a P1 + b / 2, where
+    /// 2 A^3 > 27 B^2 (a != 0), i.e. the orthogonality cubic has three distinct real roots.
+    pub fn two_local_minima(&self, tip: Vector2<f64>, alpha: f64) -> bool {
+        if self.a == 0.0 {
+            return false;
+        }
+        let q = self.local(tip, &rotation(alpha));
+        let big_a = 2.0 * self.a * (q.y - self.c) + self.b * self.b / 2.0 - 1.0;
+        let big_b = self.a * q.x + self.b / 2.0;
+        2.0 * big_a * big_a * big_a > 27.0 * big_b * big_b
+    }
+}
+
+/// The tie rule of docs/model.md §10.5: is candidate (u, d) better than the best so
+/// far (bu, bd)?
+fn nearer(u: f64, d: f64, bu: f64, bd: f64, u_prev: f64, larger_on_tie: bool) -> bool {
+    if (d - bd).abs() > 1e-12 * d.max(bd) {
+        return d < bd;
+    }
+    let (du, dbu) = ((u - u_prev).abs(), (bu - u_prev).abs());
+    if (du - dbu).abs() > 1e-9 * (1.0 + u_prev.abs()) {
+        return du < dbu;
+    }
+    if larger_on_tie {
+        u > bu
+    } else {
+        u < bu
     }
 }
 

@@ -1,88 +1,102 @@
-//! Range checks on every parameter, run before any computation (MODEL.md section 2).
-//! The ranges are physical, not numerical, limits: wide enough for any classroom
-//! experiment, narrow enough that no result overflows.
+//! Range checks on every parameter and the size budget, run before anything is
+//! allocated (docs/model.md §2). The ranges are physical, not numerical, limits: wide
+//! enough for any classroom experiment, narrow enough that no result overflows. They
+//! are written once, in the parameter table ([`crate::model::spec::PARAMS`]).
 
 use crate::model::error::FlexError;
 use crate::model::params::Params;
+use crate::model::spec::{Access, Domain, MAX_SAMPLES_INTERVALS, PARAMS};
 
-/// Fewest time intervals (the end-point finite differences need four samples).
-pub const MIN_STEPS: usize = 4;
-/// Most time intervals.
-pub const MAX_STEPS: usize = 200_000;
-/// Most assumed modes.
-pub const MAX_MODES: usize = 20;
-/// Most beam samples in the output.
-pub const MAX_BEAM_POINTS: usize = 1001;
+pub use crate::model::spec::{MAX_BEAM_POINTS, MAX_MODES, MAX_STEPS, MIN_STEPS};
 
-/// One real parameter and its closed range [min, max].
-struct Real {
-    name: &'static str,
-    value: f64,
-    min: f64,
-    max: f64,
-    unit: &'static str,
-}
+/// The most numbers the outputs of one request may hold: one run, or every run of a
+/// comparison together (docs/model.md §2, "Limits"). At 8 bytes a number this keeps
+/// a run's memory well under 2 GB, natively and in the page's WebAssembly.
+pub const OUTPUT_BUDGET: usize = 50_000_000;
 
-impl Real {
-    fn check(&self) -> Result<(), FlexError> {
-        if self.value.is_finite() && self.value >= self.min && self.value <= self.max {
-            return Ok(());
-        }
-        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
-        let allowed = format!("{} to {}{}", self.min, self.max, unit);
-        Err(FlexError::out_of_range(self.name, self.value, &allowed))
-    }
-}
+/// The per-sample scalar series of every run (the columns of the CSV export).
+pub const SCALAR_SERIES: usize = crate::model::results::COLUMNS.len();
 
-fn closed(name: &'static str, value: f64, min: f64, max: f64, unit: &'static str) -> Real {
-    Real { name, value, min, max, unit }
-}
+/// The series the replay adds per sample (t, theta1, theta2, tip_x, tip_y, fn).
+pub const REPLAY_SERIES: usize = 6;
 
-fn count(name: &str, value: usize, min: usize, max: usize) -> Result<(), FlexError> {
-    if (min..=max).contains(&value) {
-        Ok(())
-    } else {
-        Err(FlexError::out_of_range(name, value, &format!("whole numbers {min} to {max}")))
-    }
-}
-
-/// Checks that every value is finite and inside its documented range.
+/// Checks that every value is finite and inside its documented range, and that the
+/// run fits the size budget.
 ///
 /// Reachability of the planned path is checked by the planner, which knows the points.
 pub fn validate(p: &Params) -> Result<(), FlexError> {
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let s = &p.surface;
-    let reals = [
-        closed("l1", p.l1, 0.01, 10.0, "m"),
-        closed("l2", p.l2, 0.01, 10.0, "m"),
-        closed("m1", p.m1, 0.0, 1000.0, "kg"),
-        closed("i1", p.i1, 0.0, 1000.0, "kg m^2"),
-        closed("hub1_factor", p.hub1_factor, 0.0, 1000.0, ""),
-        closed("hub2_factor", p.hub2_factor, 0.0, 1000.0, ""),
-        closed("ei2", p.ei2, 0.001, 1.0e6, "N m^2"),
-        closed("rho2", p.rho2, 0.001, 1000.0, "kg/m"),
-        closed("m3_start", p.m3_start, 0.0, 100.0, "kg"),
-        closed("m3_growth", p.m3_growth, -1.0, 100.0, "(relative growth over T)"),
-        closed("gyration_radius", p.gyration_radius, 0.0, 1.0, "m"),
-        closed("ks", p.ks, 0.0, 1.0e6, "N/m"),
-        closed("duration", p.duration, 0.01, 1000.0, "s"),
-        closed("gaussian_sigma", p.gaussian_sigma, 0.02, 1.0, "(fraction of T)"),
-        closed("surface.a", s.a, -100.0, 100.0, "1/m"),
-        closed("surface.b", s.b, -100.0, 100.0, ""),
-        closed("surface.c", s.c, -10.0, 10.0, "m"),
-        closed("surface.pivot[0]", s.pivot[0], -100.0, 100.0, "m"),
-        closed("surface.pivot[1]", s.pivot[1], -100.0, 100.0, "m"),
-        closed("surface.alpha_start", s.alpha_start, -two_pi, two_pi, "rad"),
-        closed("surface.alpha_end", s.alpha_end, -two_pi, two_pi, "rad"),
-        closed("path.u_start", p.path.u_start, -10.0, 10.0, "m"),
-        closed("path.u_end", p.path.u_end, -10.0, 10.0, "m"),
-        closed("path.preload_depth", p.path.preload_depth, -1.0, 1.0, "m"),
-    ];
-    for r in &reals {
-        r.check()?;
+    for spec in PARAMS {
+        match (spec.domain, spec.access) {
+            (Domain::Real { min, max }, Access::Real(get, _)) => {
+                let value = get(p);
+                if !(value.is_finite() && value >= min && value <= max) {
+                    let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
+                    return Err(FlexError::out_of_range(spec.key, value, &format!("{min} to {max}{unit}")));
+                }
+            }
+            (Domain::Count { min, max }, Access::Count(get, _)) => {
+                let value = get(p);
+                if !(min..=max).contains(&value) {
+                    return Err(FlexError::out_of_range(spec.key, value, &format!("whole numbers {min} to {max}")));
+                }
+            }
+            _ => {}
+        }
     }
-    count("steps", p.steps, MIN_STEPS, MAX_STEPS)?;
-    count("modes", p.modes, 1, MAX_MODES)?;
-    count("beam_points", p.beam_points, 2, MAX_BEAM_POINTS)?;
-    Ok(())
+    let hold = hold_steps(p);
+    if p.steps + hold > MAX_SAMPLES_INTERVALS {
+        let longest = (MAX_SAMPLES_INTERVALS - p.steps) as f64 * p.duration / p.steps as f64;
+        return Err(FlexError::out_of_range(
+            "dwell",
+            p.dwell,
+            &format!(
+                "0 to {longest:.3} s with steps = {} (the motion and the hold together have at most {MAX_SAMPLES_INTERVALS} time steps)",
+                p.steps
+            ),
+        ));
+    }
+    check_budget(&[p])
+}
+
+/// N_d = round(dwell steps / T), halves away from zero: the samples of the hold
+/// (docs/model.md §10.1). Saturates for values `validate` refuses.
+pub fn hold_steps(p: &Params) -> usize {
+    let n = libm::round(p.dwell * p.steps as f64 / p.duration);
+    if n.is_finite() && n > 0.0 {
+        n.min(1e12) as usize
+    } else {
+        0
+    }
+}
+
+/// The numbers the outputs of one run hold: samples x (beam_points + modes + the
+/// scalar series), plus the replay's series when it runs.
+pub fn output_numbers(p: &Params) -> usize {
+    let samples = p.steps.saturating_add(hold_steps(p)).saturating_add(1);
+    let replay = if p.replay == crate::model::params::Replay::None { 0 } else { REPLAY_SERIES };
+    let per_sample = p.beam_points.saturating_add(p.modes).saturating_add(SCALAR_SERIES + replay);
+    samples.saturating_mul(per_sample)
+}
+
+/// Refuses a request (one run, or the runs of a comparison together) whose outputs
+/// would hold more than [`OUTPUT_BUDGET`] numbers, naming what to lower.
+pub fn check_budget(runs: &[&Params]) -> Result<(), FlexError> {
+    let numbers = runs.iter().fold(0usize, |sum, p| sum.saturating_add(output_numbers(p)));
+    if numbers <= OUTPUT_BUDGET {
+        return Ok(());
+    }
+    let first = runs[0];
+    let param = if first.beam_points > first.modes + SCALAR_SERIES { "beam_points" } else { "steps" };
+    let what = if runs.len() > 1 {
+        format!("{} runs of samples x (beam_points + modes + {SCALAR_SERIES} series)", runs.len())
+    } else {
+        format!("samples x (beam_points + modes + {SCALAR_SERIES} series)")
+    };
+    Err(FlexError::TooLarge {
+        param: param.to_string(),
+        numbers,
+        what,
+        limit: OUTPUT_BUDGET,
+        lower: "steps, dwell, beam_points or modes".to_string(),
+    })
 }
