@@ -10,4 +10,4 @@ pub mod plot;
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 
-pub use model::{simulate, FlexError, JointProfile, Params, Results};
+pub use model::{simulate, sweep, FlexError, JointProfile, Params, Results, SweepRequest, SweepRow};

@@ -21,6 +21,7 @@ pub mod rigid;
 pub mod simulate;
 pub mod spec;
 pub mod surface;
+pub mod sweep;
 pub mod validate;
 
 pub use choice::Choice;
@@ -30,3 +31,4 @@ pub use params::{
 };
 pub use results::{Diagnostics, Results, Table, Warning, WarningKind};
 pub use simulate::simulate;
+pub use sweep::{sweep, SweepRequest, SweepRow};

@@ -1,0 +1,299 @@
+//! Sweeps (docs/model.md §10.6): one run per value of one numeric parameter, each
+//! reduced to a row of whole-run figures.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::error::FlexError;
+use crate::model::params::{Params, Replay};
+use crate::model::results::{Results, WarningKind};
+use crate::model::simulate::simulate;
+use crate::model::spec::{self, Domain, ParamSpec};
+
+/// Fewest values of a sweep.
+pub const MIN_SWEEP_POINTS: usize = 2;
+/// Most values of a sweep.
+pub const MAX_SWEEP_POINTS: usize = 1001;
+
+/// What to sweep: `key` from `from` to `to` in `n` values, linearly or logarithmically.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepRequest {
+    /// The dotted key of a numeric parameter.
+    pub key: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values, both ends included.
+    pub n: usize,
+    /// Logarithmic spacing.
+    pub log: bool,
+}
+
+/// One row of a sweep: the value used and the run's figures (all null, with the
+/// refusal's message, where the run was refused).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepRow {
+    /// The parameter's value for this run (a whole number for a count).
+    pub value: f64,
+    /// The refusal's message, if the run was refused.
+    pub error: Option<String>,
+    /// max |tau1| over all samples, N m.
+    pub peak_abs_tau1: Option<f64>,
+    /// max |tau2|, N m.
+    pub peak_abs_tau2: Option<f64>,
+    /// max |u1|, N m.
+    pub peak_abs_motor1: Option<f64>,
+    /// max |u2|, N m.
+    pub peak_abs_motor2: Option<f64>,
+    /// max fn, N.
+    pub peak_fn: Option<f64>,
+    /// max |tau1 - tau1_rigid|, N m.
+    pub peak_abs_flex_tau1: Option<f64>,
+    /// max |tau2 - tau2_rigid|, N m.
+    pub peak_abs_flex_tau2: Option<f64>,
+    /// max |w| / l2.
+    pub max_abs_w_over_l2: Option<f64>,
+    /// Deepest penetration, m.
+    pub peak_penetration: Option<f64>,
+    /// Residual vibration in the hold, m (null without a hold of 4 samples or more).
+    pub residual_vibration: Option<f64>,
+    /// Actuator energy, J.
+    pub motor_energy: Option<f64>,
+    /// Relative torque change with one mode fewer (null for one mode).
+    pub mode_change: Option<f64>,
+    /// The warning kinds present, sorted.
+    pub warning_kinds: Option<Vec<WarningKind>>,
+    /// The replay's tip error, m, when the base parameters ask for a replay.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replay_tip_error: Option<Option<f64>>,
+}
+
+/// The columns of a sweep's CSV, in order (the replay's last, when it runs).
+pub const SWEEP_COLUMNS: [&str; 16] = [
+    "value",
+    "error",
+    "peak_abs_tau1",
+    "peak_abs_tau2",
+    "peak_abs_motor1",
+    "peak_abs_motor2",
+    "peak_fn",
+    "peak_abs_flex_tau1",
+    "peak_abs_flex_tau2",
+    "max_abs_w_over_l2",
+    "peak_penetration",
+    "residual_vibration",
+    "motor_energy",
+    "mode_change",
+    "warning_kinds",
+    "replay_tip_error",
+];
+
+fn request_error(param: &str, message: String) -> FlexError {
+    FlexError::Request { param: param.to_string(), message }
+}
+
+/// The numeric parameters' keys, for messages.
+fn numeric_keys() -> String {
+    spec::PARAMS.iter().filter(|s| s.is_numeric()).map(|s| s.key).collect::<Vec<_>>().join(", ")
+}
+
+/// Checks a sweep request and gives the parameter's row of the table and the values
+/// to run, before anything runs: v_i = A + (B - A) i / (n - 1), or A (B / A)^(i / (n - 1))
+/// with `log`, A and B included exactly, whole numbers rounded for a count.
+pub fn sweep_values(req: &SweepRequest) -> Result<(&'static ParamSpec, Vec<f64>), FlexError> {
+    let shown = crate::model::choice::cut(&req.key);
+    let spec = spec::find(&req.key).ok_or_else(|| {
+        request_error("param", format!("`{shown}` is not a parameter; numeric parameters: {}", numeric_keys()))
+    })?;
+    if let Domain::Choice { .. } = spec.domain {
+        return Err(request_error(
+            "param",
+            format!("`{shown}` is a choice, not a number; numeric parameters: {}", numeric_keys()),
+        ));
+    }
+    if !(MIN_SWEEP_POINTS..=MAX_SWEEP_POINTS).contains(&req.n) {
+        return Err(request_error(
+            "n",
+            format!("{} values: allowed whole numbers {MIN_SWEEP_POINTS} to {MAX_SWEEP_POINTS}", req.n),
+        ));
+    }
+    for (name, v) in [("from", req.from), ("to", req.to)] {
+        if !v.is_finite() {
+            return Err(request_error(name, format!("{v} is not a finite number")));
+        }
+    }
+    if req.from == req.to {
+        return Err(request_error("to", format!("the sweep must span a range, but from = to = {}", req.from)));
+    }
+    if req.log && (req.from <= 0.0 || req.to <= 0.0) {
+        return Err(request_error(
+            "log",
+            format!("logarithmic spacing needs both ends above 0 (from = {}, to = {})", req.from, req.to),
+        ));
+    }
+    let last = (req.n - 1) as f64;
+    let mut probe = Params::default();
+    let values = (0..req.n)
+        .map(|i| {
+            let v = if i == 0 {
+                req.from
+            } else if i == req.n - 1 {
+                req.to
+            } else if req.log {
+                req.from * libm::pow(req.to / req.from, i as f64 / last)
+            } else {
+                req.from + (req.to - req.from) * (i as f64 / last)
+            };
+            spec.set_number(&mut probe, v).unwrap_or(v)
+        })
+        .collect();
+    Ok((spec, values))
+}
+
+/// The largest |v|.
+fn peak_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// The largest |a - b|.
+fn peak_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+impl SweepRow {
+    /// The row of one run's results.
+    pub fn of(value: f64, r: &Results) -> SweepRow {
+        let d = &r.diagnostics;
+        let mut kinds: Vec<WarningKind> = d.warnings.iter().map(|w| w.kind).collect();
+        kinds.sort();
+        kinds.dedup();
+        SweepRow {
+            value,
+            error: None,
+            peak_abs_tau1: Some(peak_abs(&r.tau1)),
+            peak_abs_tau2: Some(peak_abs(&r.tau2)),
+            peak_abs_motor1: Some(peak_abs(&r.motor1)),
+            peak_abs_motor2: Some(peak_abs(&r.motor2)),
+            peak_fn: Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))),
+            peak_abs_flex_tau1: Some(peak_abs_diff(&r.tau1, &r.tau1_rigid)),
+            peak_abs_flex_tau2: Some(peak_abs_diff(&r.tau2, &r.tau2_rigid)),
+            max_abs_w_over_l2: Some(d.max_abs_w_over_l2),
+            peak_penetration: Some(d.peak_penetration),
+            residual_vibration: d.residual_vibration,
+            motor_energy: Some(d.motor_energy),
+            mode_change: d.mode_change,
+            warning_kinds: Some(kinds),
+            replay_tip_error: (r.params.replay != Replay::None).then(|| d.replay.as_ref().map(|x| x.replay_tip_error)),
+        }
+    }
+
+    /// The row of a refused run: its message and null figures.
+    pub fn refused(value: f64, error: &FlexError, replay: bool) -> SweepRow {
+        SweepRow {
+            value,
+            error: Some(error.to_string()),
+            peak_abs_tau1: None,
+            peak_abs_tau2: None,
+            peak_abs_motor1: None,
+            peak_abs_motor2: None,
+            peak_fn: None,
+            peak_abs_flex_tau1: None,
+            peak_abs_flex_tau2: None,
+            max_abs_w_over_l2: None,
+            peak_penetration: None,
+            residual_vibration: None,
+            motor_energy: None,
+            mode_change: None,
+            warning_kinds: None,
+            replay_tip_error: replay.then_some(None),
+        }
+    }
+}
+
+/// One run of a sweep: `base` with the parameter of `spec` at `value`.
+pub fn sweep_row(base: &Params, spec: &ParamSpec, value: f64) -> SweepRow {
+    let mut p = base.clone();
+    let used = spec.set_number(&mut p, value).unwrap_or(value);
+    match simulate(&p) {
+        Ok(r) => SweepRow::of(used, &r),
+        Err(e) => SweepRow::refused(used, &e, base.replay != Replay::None),
+    }
+}
+
+/// Runs a whole sweep (docs/model.md §10.6): the request is checked first; a refused
+/// value gives its row with the error and the sweep goes on. With the `parallel`
+/// feature the runs use every core; the rows are the same whatever the thread count.
+pub fn sweep(base: &Params, req: &SweepRequest) -> Result<Vec<SweepRow>, FlexError> {
+    sweep_with_progress(base, req, || {})
+}
+
+/// As [`sweep`], calling `done` after each run (from any thread).
+pub fn sweep_with_progress(
+    base: &Params,
+    req: &SweepRequest,
+    done: impl Fn() + Sync,
+) -> Result<Vec<SweepRow>, FlexError> {
+    let (spec, values) = sweep_values(req)?;
+    let run = |v: &f64| {
+        let row = sweep_row(base, spec, *v);
+        done();
+        row
+    };
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        Ok(values.par_iter().map(run).collect())
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        Ok(values.iter().map(run).collect())
+    }
+}
+
+/// A CSV field: quoted (with doubled quotes) when it holds a comma, quote or line break.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+/// The CSV of a sweep: a header line and one line per row; numbers as in JSON, null
+/// as an empty field, the warning kinds joined by ';'. `flexarm sweep --format csv`
+/// and the page's sweep export are this text.
+pub fn sweep_csv(rows: &[SweepRow]) -> String {
+    let replay = rows.iter().any(|r| r.replay_tip_error.is_some());
+    let columns = if replay { &SWEEP_COLUMNS[..] } else { &SWEEP_COLUMNS[..SWEEP_COLUMNS.len() - 1] };
+    let mut out = columns.join(",");
+    out.push('\n');
+    let mut buffer = ryu::Buffer::new();
+    let mut number = |v: Option<f64>| v.map_or(String::new(), |x| buffer.format(x).to_string());
+    for r in rows {
+        let mut fields = vec![
+            number(Some(r.value)),
+            r.error.as_deref().map(csv_field).unwrap_or_default(),
+            number(r.peak_abs_tau1),
+            number(r.peak_abs_tau2),
+            number(r.peak_abs_motor1),
+            number(r.peak_abs_motor2),
+            number(r.peak_fn),
+            number(r.peak_abs_flex_tau1),
+            number(r.peak_abs_flex_tau2),
+            number(r.max_abs_w_over_l2),
+            number(r.peak_penetration),
+            number(r.residual_vibration),
+            number(r.motor_energy),
+            number(r.mode_change),
+            r.warning_kinds
+                .as_ref()
+                .map_or(String::new(), |k| k.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(";")),
+        ];
+        if replay {
+            fields.push(number(r.replay_tip_error.flatten()));
+        }
+        out.push_str(&fields.join(","));
+        out.push('\n');
+    }
+    out
+}
