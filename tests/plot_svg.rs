@@ -1,7 +1,7 @@
 //! The plotting module drawn to plotters' SVG backend: the same code the page draws
 //! to its canvas.
 
-use flexarm::model::{Contact, Params, SurfaceProfile};
+use flexarm::model::{Choice, Contact, Params, SurfaceProfile};
 use flexarm::plot::{self, downsample, View};
 use flexarm::simulate;
 use plotters::prelude::*;
@@ -35,12 +35,12 @@ fn the_dashboard_draws_every_panel_with_its_titles() {
 #[test]
 fn motor_and_wrist_options_change_the_charts() {
     let r = simulate(&Params::default()).unwrap();
-    let plain = plot::torque_chart(&r, &View::default(), 400);
-    let motor = plot::torque_chart(&r, &View { motor: true, ..View::default() }, 400);
+    let plain = plot::torque_chart(&r, &View::default(), 400).unwrap();
+    let motor = plot::torque_chart(&r, &View { motor: true, ..View::default() }, 400).unwrap();
     assert_eq!(plain.lines.len(), 4);
     assert_eq!(motor.lines.len(), 2);
     assert!(motor.title.contains("Motor"));
-    let force = plot::force_chart(&r, &View { wrist: true, ..View::default() }, 400);
+    let force = plot::force_chart(&r, &View { wrist: true, ..View::default() }, 400).unwrap();
     assert_eq!(force.lines.len(), 4);
 }
 
@@ -50,16 +50,20 @@ fn lost_contact_is_shaded() {
     p.path.preload_depth = -0.01;
     p.contact = Contact::Unilateral;
     let r = simulate(&p).unwrap();
-    let chart = plot::force_chart(&r, &View::default(), 400);
-    assert_eq!(chart.shaded, r.diagnostics.contact_lost_intervals);
-    assert!(!chart.shaded.is_empty());
-    let svg = svg_of(|root| plot::draw_time_chart(root, &chart, &View::default()).unwrap());
+    let chart = plot::force_chart(&r, &View::default(), 400).unwrap();
+    let lost: Vec<[f64; 2]> =
+        chart.bands.iter().filter(|b| b.label == "contact lost").map(|b| [b.from, b.to]).collect();
+    assert_eq!(lost, r.diagnostics.contact_lost_intervals);
+    assert!(!lost.is_empty());
+    let svg = svg_of(|root| {
+        plot::draw_time_chart(root, &chart, &View::default()).unwrap();
+    });
     assert!(svg.contains("#F2D7A6") || svg.to_lowercase().contains("#f2d7a6"), "no shaded interval drawn");
 }
 
 #[test]
 fn the_compare_view_overlays_all_five_surface_profiles() {
-    let runs: Vec<(&str, flexarm::Results)> = plot::SURFACE_PROFILES
+    let runs: Vec<(&str, flexarm::Results)> = SurfaceProfile::ALL
         .iter()
         .map(|(profile, name)| {
             let mut p = Params::default();
@@ -68,13 +72,15 @@ fn the_compare_view_overlays_all_five_surface_profiles() {
         })
         .collect();
     let refs: Vec<(&str, &flexarm::Results)> = runs.iter().map(|(n, r)| (*n, r)).collect();
-    let torque = plot::compare_torque_chart(&refs, &View::default(), 300);
-    let force = plot::compare_force_chart(&refs, &View::default(), 300);
+    let torque = plot::compare_torque_chart(&refs, "surface profile", &View::default(), 300).unwrap();
+    let force = plot::compare_force_chart(&refs, "surface profile", &View::default(), 300).unwrap();
     assert_eq!(torque.lines.len(), 10);
     assert_eq!(force.lines.len(), 5);
-    let svg = svg_of(|root| plot::draw_time_chart(root, &force, &View::default()).unwrap());
-    for (_, name) in plot::SURFACE_PROFILES {
-        assert!(svg.contains(&format!("fn {name}")), "{name} missing from the legend");
+    let svg = svg_of(|root| {
+        plot::draw_time_chart(root, &force, &View::default()).unwrap();
+    });
+    for name in SurfaceProfile::NAMES {
+        assert!(svg.contains(&format!(">\n{name}\n</text>")), "{name} missing from the legend");
     }
     assert_eq!(runs[0].1.params.surface.profile, SurfaceProfile::Stationary);
 }
@@ -100,7 +106,7 @@ fn downsampling_keeps_every_bucket_extreme_and_the_ends() {
 fn exaggeration_is_round_and_brings_the_deflection_to_a_tenth_of_the_link() {
     let r = simulate(&Params::default()).unwrap();
     let f = plot::auto_exaggeration(&r);
-    let mantissa = f / 10f64.powf(f.log10().floor());
+    let mantissa = f / libm::pow(10.0, libm::floor(libm::log10(f)));
     assert!([1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-9), "{f}");
     let shown = f * r.diagnostics.max_abs_w / r.params.l2;
     assert!(shown <= 0.1 + 1e-12 && shown > 0.04, "{shown}");

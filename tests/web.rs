@@ -6,7 +6,7 @@ use flexarm::bindings::{default_params, simulate, Simulation};
 use js_sys::{Error, Object, Reflect, JSON};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, OffscreenCanvas};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
@@ -98,20 +98,24 @@ fn ink(canvas: &HtmlCanvasElement) -> usize {
 }
 
 #[wasm_bindgen_test]
-fn charts_drawn_on_a_canvas_are_not_blank() {
+fn charts_drawn_on_a_canvas_and_an_offscreen_canvas_are_not_blank() {
     let sim = run(&default_params().unwrap());
     let view: JsValue = Object::new().into();
     set(&view, "timeIndex", 1000.into());
-    for (name, draw) in [
-        ("torques", Simulation::draw_torques as fn(&Simulation, HtmlCanvasElement, JsValue) -> Result<(), JsValue>),
-        ("forces", Simulation::draw_forces),
-        ("beam", Simulation::draw_beam),
-        ("scene", Simulation::draw_scene),
-    ] {
+    set(&view, "record", true.into());
+    for name in ["torque", "force", "beam", "scene", "flex_torque", "deflection"] {
         let c = canvas(480, 360);
         assert_eq!(ink(&c), 0, "a fresh canvas is blank");
-        draw(&sim, c.clone(), view.clone()).unwrap();
+        let ctx: JsValue = c.get_context("2d").unwrap().unwrap().into();
+        let layout = sim.draw(name, ctx.unchecked_into(), view.clone()).unwrap();
         let drawn = ink(&c);
         assert!(drawn > 3000, "{name}: only {drawn} pixels drawn");
+        let texts = Reflect::get(&layout, &"texts".into()).unwrap();
+        assert!(js_sys::Array::from(&texts).length() > 3, "{name}: texts are recorded");
+        // The same chart on an offscreen canvas (as in the page's worker).
+        let off = OffscreenCanvas::new(480, 360).unwrap();
+        let octx: JsValue = off.get_context("2d").unwrap().unwrap().into();
+        sim.draw(name, octx.unchecked_into(), view.clone()).unwrap();
     }
+    assert!(sim.draw("nothing", canvas(10, 10).get_context("2d").unwrap().unwrap().unchecked_into(), view).is_err());
 }

@@ -1,634 +1,428 @@
-// flexarm page: controls -> solver (WebAssembly) -> plots, on every input event.
+// flexarm page: the entry module. The state is one object (state.js), kept in the
+// URL hash (hash.js); controls are generated from the parameter table (controls.js);
+// the engine computes and draws in a Web Worker (client.js, engine.js), so an input
+// event only updates the state and posts it.
 //
-// State is the solver's Params (the keys of `flexarm defaults`) plus the view
-// choices. The page sets document.body.dataset.state to "ready" after each successful
-// draw and to "error" when the solver refused the input.
+// document.body.dataset.state: "loading", then "busy" while a state is computed,
+// "ready" after it is drawn, "error" when the solver refused it, "stopped" after
+// Cancel. document.body.dataset.view names the view.
 
-// BEGIN module import (the offline single file replaces this block)
-import init, * as flexarm from './pkg/flexarm.js';
-// END module import
+import { buildControls } from './controls.js';
+import { PANELS } from './engine.js';
+import { hideBanner, installErrorHandlers, pageErrors, showBanner } from './errors.js';
+import { dataUrl, wireExport } from './export.js';
+import { decodeHash, encodeHash } from './hash.js';
+import { cloneParams, getParam, setParam } from './params.js';
+import { paperFigures, flexibleFigures, renderFigures, renderWarnings } from './readouts.js';
+import { startEngine } from './client.js';
+import { VIEWS, defaultState, makeContext } from './state.js';
+import { buildCompare, renderVariants } from './views/compare.js';
+import { buildSweep, pickValue, renderRefused } from './views/sweep.js';
 
-// --- errors: collected for the tests, shown in a banner for people -------------
-const pageErrors = [];
-window.flexarmErrors = pageErrors;
-const banner = document.getElementById('banner');
-function showBanner(text) {
-  banner.textContent = text;
-  banner.hidden = false;
-}
-const consoleError = console.error.bind(console);
-console.error = (...args) => {
-  pageErrors.push(args.map(String).join(' '));
-  consoleError(...args);
+/** What each view's charts show, for screen readers. */
+const CHART_NAMES = {
+  torque: 'Joint torques against time',
+  force: 'Contact force against time',
+  beam: 'Beam shape along link 2',
+  scene: 'The arm and the surface at the current time',
+  flex_torque: 'Flexible part of the joint torques against time',
+  deflection: 'Deflection at mid-span against time, with its modal part',
 };
-window.addEventListener('error', (e) => {
-  pageErrors.push(String(e.message));
-  showBanner(`Something went wrong inside flexarm: ${e.message}. Reload the page to start again.`);
-});
-window.addEventListener('unhandledrejection', (e) => {
-  pageErrors.push(String(e.reason));
-  showBanner(`Something went wrong inside flexarm: ${e.reason}. Reload the page to start again.`);
-});
-document.addEventListener('securitypolicyviolation', (e) => {
-  pageErrors.push(`blocked by the content security policy: ${e.violatedDirective} ${e.blockedURI}`);
-});
-
-// --- the controls ----------------------------------------------------------------
-const DEG = Math.PI / 180;
-const CONTROLS = [
-  { key: 'joint_profile', group: 'motion', label: 'Joint motion profile', options: ['sine', 'polynomial', 'gaussian'] },
-  { key: 'surface.profile', group: 'motion', label: 'Surface rotation profile',
-    options: ['stationary', 'sine', 'polynomial', 'gaussian', 'parabolic'] },
-  { key: 'planning', group: 'motion', label: 'Planning', options: ['joint', 'task', 'track'] },
-  { key: 'formulation', group: 'motion', label: 'Formulation', options: ['consistent', 'paper'] },
-  { key: 'contact', group: 'motion', label: 'Contact', options: ['bilateral', 'unilateral'] },
-  { key: 'duration', group: 'motion', label: 'Duration T', unit: 's', min: 1, max: 20, step: 0.1 },
-  { key: 'modes', group: 'motion', label: 'Number of modes', unit: '', min: 1, max: 10, step: 1 },
-  { key: 'm3_start', group: 'arm', label: 'Tip mass at start m3', unit: 'kg', min: 0.01, max: 1, step: 0.01 },
-  { key: 'm3_growth', group: 'arm', label: 'Tip mass growth over T', unit: 'x m3', min: 0, max: 3, step: 0.05 },
-  { key: 'gyration_radius', group: 'arm', label: 'Tip radius of gyration K', unit: 'm', min: 0, max: 0.2, step: 0.005 },
-  { key: 'rho2', group: 'arm', label: 'Link 2 mass per length rho2', unit: 'kg/m', min: 0.05, max: 2, step: 0.01 },
-  { key: 'ei2', group: 'arm', label: 'Link 2 flexural rigidity EI', unit: 'N m²', min: 0.2, max: 20, step: 0.05 },
-  { key: 'ks', group: 'surface', label: 'Contact stiffness ks', unit: 'N/m', min: 0, max: 100, step: 0.5 },
-  { key: 'surface.alpha_start', group: 'surface', label: 'Surface angle at start', unit: '°', min: 0, max: 360, step: 1, scale: DEG },
-  { key: 'surface.alpha_end', group: 'surface', label: 'Surface angle at end', unit: '°', min: 0, max: 360, step: 1, scale: DEG },
-  { key: 'path.preload_depth', group: 'surface', label: 'Preload depth d', unit: 'm', min: -0.05, max: 0.1, step: 0.001 },
-  { key: 'path.u_start', group: 'surface', label: 'Path start u', unit: 'm', min: -1.5, max: 1.2, step: 0.01 },
-  { key: 'path.u_end', group: 'surface', label: 'Path end u', unit: 'm', min: -1.5, max: 1.2, step: 0.01 },
-];
-
-const getKey = (obj, key) => key.split('.').reduce((o, k) => o[k], obj);
-function setKey(obj, key, value) {
-  const parts = key.split('.');
-  const last = parts.pop();
-  parts.reduce((o, k) => o[k], obj)[last] = value;
-}
-const idOf = (key) => `ctl-${key.replace('.', '-')}`;
-const decimals = (step) => Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
-
-let defaults = null; // the solver's defaults, never changed
-let params = null; // what the solver gets
-const view = { motor: false, wrist: false, compare: false, timeIndex: 0, playing: false };
-let sim = null; // the last good Simulation
-let comparison = null; // the last good Comparison, in compare mode
-
-function formatValue(c, raw) {
-  const shown = c.scale ? raw / c.scale : raw;
-  return `${shown.toFixed(decimals(c.step))}${c.unit ? ` ${c.unit}` : ''}`;
-}
-
-function buildControls() {
-  for (const c of CONTROLS) {
-    const box = document.getElementById(`${c.group}-controls`);
-    const row = document.createElement('div');
-    row.className = 'control';
-    const id = idOf(c.key);
-    const label = document.createElement('label');
-    label.htmlFor = id;
-    const name = document.createElement('span');
-    name.textContent = c.label + (c.unit ? ` (${c.unit})` : '');
-    label.append(name);
-    let input;
-    if (c.options) {
-      input = document.createElement('select');
-      for (const o of c.options) input.add(new Option(o, o));
-    } else {
-      input = document.createElement('input');
-      input.type = 'range';
-      Object.assign(input, { min: c.min, max: c.max, step: c.step });
-      const out = document.createElement('output');
-      out.htmlFor = id;
-      out.id = `${id}-value`;
-      label.append(out);
-    }
-    input.id = id;
-    input.dataset.key = c.key;
-    const error = document.createElement('span');
-    error.className = 'error';
-    error.id = `${id}-error`;
-    error.setAttribute('role', 'alert');
-    input.setAttribute('aria-describedby', error.id);
-    row.append(label, input, error);
-    box.append(row);
-    input.addEventListener('input', () => {
-      const value = c.options ? input.value : Number(input.value) * (c.scale ?? 1);
-      setKey(params, c.key, value);
-      showControlValue(c);
-      recompute();
-    });
-  }
-}
-
-function showControlValue(c) {
-  const raw = getKey(params, c.key);
-  const input = document.getElementById(idOf(c.key));
-  if (c.options) {
-    input.value = raw;
-  } else {
-    input.value = String(c.scale ? raw / c.scale : raw);
-    document.getElementById(`${idOf(c.key)}-value`).textContent = formatValue(c, raw);
-  }
-}
-
-// --- canvases: device pixels for a sharp picture on any screen ------------------
-const canvases = {
-  torque: document.getElementById('torque-canvas'),
-  force: document.getElementById('force-canvas'),
-  beam: document.getElementById('beam-canvas'),
-  scene: document.getElementById('scene-canvas'),
+const SWEEP_NAMES = {
+  torque: 'Peak joint torques against the swept parameter',
+  force: 'Peak normal force against the swept parameter',
+  deflection: 'Largest deflection and residual vibration against the swept parameter',
+  energy: 'Motor energy against the swept parameter',
 };
-// Reading a canvas's CSS size forces a layout, so sizes are read once and again only
-// after a resize, not on every redraw.
-let sized = false;
-function sizeCanvases() {
-  const ratio = window.devicePixelRatio || 1;
-  if (sized) return ratio;
-  sized = true;
-  for (const canvas of Object.values(canvases)) {
-    const w = Math.max(200, Math.round(canvas.clientWidth * ratio));
-    const h = Math.max(150, Math.round(canvas.clientHeight * ratio));
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w;
-      canvas.height = h;
-    }
+
+const $ = (id) => document.getElementById(id);
+
+const page = {
+  ctx: null,
+  tables: null,
+  client: null,
+  controls: null,
+  compare: null,
+  sweep: null,
+  state: null,
+  sentId: 0,
+  sizes: null,
+  ratio: 1,
+  result: null,
+  samples: 1,
+  applyingHash: false,
+  playing: false,
+};
+
+// --- measuring from outside: input handling time and long animation frames ------
+window.flexarmInputTimes = [];
+window.flexarmLongFrames = [];
+{
+  let start = 0;
+  document.addEventListener('input', () => { start = performance.now(); }, true);
+  document.addEventListener('input', () => { window.flexarmInputTimes.push(performance.now() - start); });
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.flexarmLongFrames.push({ start: e.startTime, duration: e.duration });
+    }).observe({ type: 'long-animation-frame', buffered: true });
+  } catch {
+    // Browsers without long-animation-frame entries: nothing to record.
   }
-  return ratio;
 }
 
-function viewOptions(ratio) {
-  return {
-    motor: view.motor,
-    wrist: view.wrist,
-    timeIndex: view.timeIndex,
-    fontPx: Math.round(15 * ratio),
-  };
+// --- sending the state ------------------------------------------------------------
+function measure() {
+  page.ratio = window.devicePixelRatio || 1;
+  page.sizes = page.client.canvases.map((c) => [
+    Math.max(200, Math.round(c.clientWidth * page.ratio)),
+    Math.max(150, Math.round(c.clientHeight * page.ratio)),
+  ]);
 }
 
-// --- compute and draw ------------------------------------------------------------
-const plots = document.getElementById('plots');
-const timing = document.getElementById('timing');
-const solverError = document.getElementById('solver-error');
-const scrubber = document.getElementById('time');
-const timeValue = document.getElementById('time-value');
+/** Posts the state to the engine; the engine answers with a result for this id. */
+function send() {
+  page.sentId += 1;
+  document.body.dataset.state = 'busy';
+  page.client.send({ type: 'state', id: page.sentId, state: page.state, sizes: page.sizes, ratio: page.ratio });
+}
+
+/** The state changed: show it, keep it in the URL, compute it. */
+function changed() {
+  showState();
+  writeHash();
+  send();
+}
+
+function writeHash() {
+  if (page.applyingHash) return;
+  const hash = encodeHash(page.state, page.ctx);
+  const url = `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
+  if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
+}
+
+// --- showing the state and the results ----------------------------------------------
+function showState() {
+  const { state } = page;
+  document.body.dataset.view = state.view;
+  for (const view of VIEWS) {
+    const tab = $(`tab-${view}`);
+    tab.setAttribute('aria-selected', String(view === state.view));
+    tab.tabIndex = view === state.view ? 0 : -1;
+  }
+  page.controls.show(state.params);
+  page.compare.show(state);
+  page.sweep.show(state);
+  $('view-motor').checked = state.motor;
+  $('view-wrist').checked = state.wrist;
+  const names = state.view === 'sweep' ? SWEEP_NAMES : CHART_NAMES;
+  PANELS[state.view].forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
+  $('time').value = String(state.t);
+  syncPreset();
+}
 
 function clearErrors() {
   for (const el of document.querySelectorAll('.error')) el.textContent = '';
   for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
 }
 
-function showSolverError(e) {
+function showRefusal(error) {
   clearErrors();
-  const message = e && e.message ? e.message : String(e);
-  const param = e && typeof e.param === 'string' ? e.param : null;
-  const input = param ? document.querySelector(`[data-key="${param}"]`) : null;
-  if (input) {
+  const input = error.param ? document.querySelector(`[data-key="${CSS.escape(error.param)}"]`) : null;
+  if (input && input.closest('#controls')) {
     input.setAttribute('aria-invalid', 'true');
-    document.getElementById(`${input.id}-error`).textContent = message;
+    const more = input.closest('details');
+    if (more) more.open = true;
+    $(`${input.id}-error`).textContent = error.message;
   } else {
-    solverError.textContent = message;
+    $('solver-error').textContent = error.message;
   }
-  plots.classList.add('stale');
-  writeHash();
+  $('plots').classList.add('stale');
   document.body.dataset.state = 'error';
 }
 
-let lastTiming = { compute: 0, draw: 0 };
-
-function recompute() {
-  const start = performance.now();
-  let next;
-  let nextComparison = null;
-  try {
-    next = flexarm.simulate(params);
-    if (view.compare) nextComparison = flexarm.simulateAllSurfaces(params);
-  } catch (e) {
-    if (next) next.free();
-    if (e instanceof Error && typeof e.param === 'string') {
-      showSolverError(e);
-      return;
-    }
-    throw e; // not the solver's refusal: the banner handler reports it
+function onResult(msg) {
+  if (msg.id !== page.sentId) return; // a newer state is on its way: this one is stale
+  $('progress').hidden = true;
+  page.result = msg;
+  if (msg.error) {
+    showRefusal(msg.error);
+    return;
   }
-  const computed = performance.now();
-  if (sim) sim.free();
-  if (comparison) comparison.free();
-  sim = next;
-  comparison = nextComparison;
   clearErrors();
-  plots.classList.remove('stale');
-  scrubber.max = String(sim.samples - 1);
-  view.timeIndex = Math.min(view.timeIndex, sim.samples - 1);
-  drawAll();
-  showFigures();
-  const drawn = performance.now();
-  timing.textContent = `computed in ${(computed - start).toFixed(1)} ms, drawn in ${(drawn - computed).toFixed(1)} ms`;
-  lastTiming = { compute: computed - start, draw: drawn - computed };
-  writeHash();
-  document.body.dataset.state = 'ready';
+  hideBanner();
+  $('plots').classList.remove('stale');
+  const s = msg.summary;
+  if (s) page.samples = s.samples;
+  if (msg.samples) page.samples = msg.samples;
+  $('time').max = String(Math.max(0, page.samples - 1));
+  if (msg.time !== undefined) $('time-value').textContent = `${msg.time.toFixed(2)} s`;
+  const figures = $('figures');
+  const { view } = page.state;
+  if (view === 'paper' && s) renderFigures(figures, paperFigures(s));
+  else if (view === 'flexible' && s) renderFigures(figures, flexibleFigures(s));
+  else renderFigures(figures, []);
+  if (s) renderWarnings($('warnings'), s.diagnostics.warnings, page.tables.warningKinds);
+  if (view === 'compare' && msg.variants) renderVariants($('compare-table'), msg.variants);
+  if (view === 'sweep' && msg.sweep) {
+    renderRefused($('sweep-refused'), page.ctx, page.state.sweep, msg.sweep.rows);
+    $('sweep-status').textContent = msg.stopped
+      ? `stopped after ${msg.sweep.done} of ${msg.sweep.total} values`
+      : `${msg.sweep.total} values, ${msg.sweep.rows.filter((r) => r.error).length} refused`;
+  }
+  if (msg.timing) {
+    $('timing').textContent = `computed in ${msg.timing.compute.toFixed(1)} ms, drawn in ${msg.timing.draw.toFixed(1)} ms (${page.client.mode === 'worker' ? 'in a worker' : 'on the page'})`;
+  }
+  document.body.dataset.state = msg.stopped ? 'stopped' : 'ready';
   if (window.flexarmFirstReady === undefined) window.flexarmFirstReady = performance.now();
 }
 
-function drawAll() {
-  const ratio = sizeCanvases();
-  const options = viewOptions(ratio);
-  if (comparison) {
-    comparison.drawTorques(canvases.torque, options);
-    comparison.drawForces(canvases.force, options);
-  } else {
-    sim.drawTorques(canvases.torque, options);
-    sim.drawForces(canvases.force, options);
+function onMessage(msg) {
+  if (msg.type === 'result') onResult(msg);
+  else if (msg.type === 'progress' || msg.type === 'computing') {
+    if (msg.id !== page.sentId) return;
+    $('progress').hidden = false;
+    const bar = $('progress-bar');
+    if (msg.type === 'progress') {
+      bar.max = msg.total;
+      bar.value = msg.done;
+      $('progress-text').textContent = `${msg.what === 'sweep' ? 'sweep' : 'variants'}: ${msg.done} of ${msg.total}`;
+    } else {
+      bar.removeAttribute('value');
+      $('progress-text').textContent = 'computing';
+    }
+  } else if (msg.type === 'console') {
+    pageErrors.push(msg.text);
+  } else if (msg.type === 'crash') {
+    pageErrors.push(msg.message);
+    showBanner(`Something went wrong inside flexarm: ${msg.message}. The page starts its computation again; reload it if this stays.`);
+    page.client.recover().catch(() => {});
   }
-  sim.drawBeam(canvases.beam, options);
-  sim.drawScene(canvases.scene, options);
-  const t = sim.series('t');
-  timeValue.textContent = `${t[view.timeIndex].toFixed(2)} s`;
-  scrubber.value = String(view.timeIndex);
 }
 
-const peak = (a) => a.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
-
-function showFigures() {
-  const figures = document.getElementById('figures');
-  const omega = Array.from(sim.omega());
-  const rows = [
-    ...omega.map((w, k) => [`Natural frequency ω${k + 1}`, `${w.toFixed(1)} rad/s (${(w / 2 / Math.PI).toFixed(2)} Hz)`]),
-    ['Peak |tau1|', `${peak(sim.series('tau1')).toFixed(4)} N m`],
-    ['Peak |tau2|', `${peak(sim.series('tau2')).toFixed(4)} N m`],
-    ['Peak normal force', `${peak(sim.series('fn')).toFixed(4)} N`],
-  ];
-  if (comparison) {
-    for (const row of comparison.peaks()) {
-      rows.push([`Peaks, ${row.profile} surface`, `|tau1| ${row.tau1.toFixed(4)} N m, |tau2| ${row.tau2.toFixed(4)} N m, fn ${row.fn.toFixed(4)} N`]);
-    }
-  }
-  const d = sim.diagnostics();
-  rows.push(['Largest deflection', `max |w| = ${(1e3 * d.max_abs_w).toFixed(2)} mm = ${(100 * d.max_abs_w_over_l2).toFixed(2)} % of l2`]);
-  rows.push(['Peak penetration', `${(1e3 * d.peak_penetration).toFixed(2)} mm into the surface spring`]);
-  rows.push(['Contact lost', d.contact_lost_intervals.length === 0 ? 'never'
-    : d.contact_lost_intervals.map(([a, b]) => `${a.toFixed(2)} s to ${b.toFixed(2)} s`).join('; ')]);
-  figures.replaceChildren(...rows.flatMap(([k, v]) => {
-    const dt = document.createElement('dt');
-    dt.textContent = k;
-    const dd = document.createElement('dd');
-    dd.textContent = v;
-    return [dt, dd];
-  }));
-  const warnings = document.getElementById('warnings');
-  const items = d.warnings.length ? d.warnings.map(plainWarning) : ['none: the results stay within the model\'s assumptions'];
-  warnings.replaceChildren(...items.map((w) => {
+// --- the hash -------------------------------------------------------------------------
+function showNotice(problems) {
+  const notice = $('notice');
+  notice.hidden = problems.length === 0;
+  $('notice-list').replaceChildren(...problems.map((p) => {
     const li = document.createElement('li');
-    li.textContent = w;
+    const code = document.createElement('code');
+    code.textContent = p.entry;
+    li.append(code, `: ${p.message}`);
     return li;
   }));
 }
 
-// --- time: scrubber and animation -------------------------------------------------
-const playButton = document.getElementById('play');
-let lastFrame = null;
-function frame(now) {
-  if (!view.playing || !sim) return;
-  if (lastFrame !== null) {
-    const duration = params.duration;
-    const advance = Math.max(1, Math.round(((now - lastFrame) / 1000 / duration) * (sim.samples - 1)));
-    view.timeIndex = (view.timeIndex + advance) % sim.samples;
-    drawAll();
-  }
-  lastFrame = now;
-  requestAnimationFrame(frame);
-}
-function setPlaying(on) {
-  view.playing = on;
-  playButton.textContent = on ? 'Pause' : 'Play';
-  playButton.setAttribute('aria-pressed', String(on));
-  lastFrame = null;
-  if (on) requestAnimationFrame(frame);
-}
-
-// --- start ----------------------------------------------------------------------
-function resetAll() {
-  params = structuredClone(defaults);
-  for (const c of CONTROLS) showControlValue(c);
-  recompute();
-}
-
-// --- the state in the URL hash ---------------------------------------------------
-// Only what differs from the defaults, in the controls' own units (degrees for
-// angles): #ks=20&surface.profile=gaussian&motor=1&t=1500
-const VIEW_KEYS = ['motor', 'wrist', 'compare'];
-const notice = document.getElementById('notice');
-
-function controlText(c, raw) {
-  if (c.options) return raw;
-  const shown = c.scale ? raw / c.scale : raw;
-  return String(Number(shown.toFixed(decimals(c.step) + 3)));
-}
-
-/// Every leaf of a params object as [dotted key, value] (nested objects flattened).
-function flatEntries(obj, prefix = '') {
-  return Object.entries(obj).flatMap(([k, v]) => {
-    const key = prefix ? `${prefix}.${k}` : k;
-    return v && typeof v === 'object' && !Array.isArray(v) ? flatEntries(v, key) : [[key, v]];
-  });
-}
-
-/// Every parameter without a control of its own (l1, steps, surface.pivot, ...),
-/// as dotted keys: a link can still set them, and they round-trip. Set once the
-/// defaults are known.
-let OTHER_KEYS = [];
-
-const plainText = (v) => (Array.isArray(v) ? v.join(',') : String(v));
-
-function encodeState() {
-  const parts = [];
-  for (const c of CONTROLS) {
-    const now = controlText(c, getKey(params, c.key));
-    if (now !== controlText(c, getKey(defaults, c.key))) parts.push(`${c.key}=${encodeURIComponent(now)}`);
-  }
-  for (const key of OTHER_KEYS) {
-    const now = plainText(getKey(params, key));
-    if (now !== plainText(getKey(defaults, key))) parts.push(`${key}=${encodeURIComponent(now)}`);
-  }
-  for (const k of VIEW_KEYS) if (view[k]) parts.push(`${k}=1`);
-  if (view.timeIndex > 0) parts.push(`t=${view.timeIndex}`);
-  return parts.join('&');
-}
-
-function writeHash() {
-  if (applyingHash) return;
-  const hash = encodeState();
-  const url = `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
-  if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
-  syncPreset();
-}
-
-/// Applies a hash to the state: unknown keys and bad values are ignored, numbers out
-/// of a control's range are clamped, and a notice lists what was changed.
-let applyingHash = false;
-function readHash(hash) {
-  params = structuredClone(defaults);
-  for (const k of VIEW_KEYS) view[k] = false;
-  view.timeIndex = 0;
-  const problems = [];
-  const text = hash.replace(/^#/, '');
-  for (const part of text ? text.split('&') : []) {
-    const eq = part.indexOf('=');
-    const key = decodeURIComponent(eq < 0 ? part : part.slice(0, eq));
-    let value;
-    try {
-      value = decodeURIComponent(eq < 0 ? '' : part.slice(eq + 1));
-    } catch {
-      problems.push(`${key}: the value is not readable, ignored`);
-      continue;
-    }
-    const c = CONTROLS.find((x) => x.key === key);
-    if (c && c.options) {
-      if (c.options.includes(value)) setKey(params, key, value);
-      else problems.push(`${key} = ${value} is not one of ${c.options.join(', ')}, ignored`);
-    } else if (c) {
-      const n = Number(value);
-      if (value === '' || !Number.isFinite(n)) {
-        problems.push(`${key} = ${value} is not a number, ignored`);
-        continue;
-      }
-      const clamped = Math.min(c.max, Math.max(c.min, n));
-      if (clamped !== n) problems.push(`${key} = ${value} is outside ${c.min} to ${c.max}${c.unit ? ` ${c.unit}` : ''}, set to ${clamped}`);
-      setKey(params, key, clamped * (c.scale ?? 1));
-    } else if (OTHER_KEYS.includes(key)) {
-      // No control: the solver checks the value and names it if it refuses.
-      const base = getKey(defaults, key);
-      if (Array.isArray(base)) {
-        const list = value.split(',').map(Number);
-        if (list.length === base.length && list.every(Number.isFinite)) setKey(params, key, list);
-        else problems.push(`${key} = ${value} is not ${base.length} numbers, ignored`);
-      } else if (typeof base === 'number') {
-        const n = Number(value);
-        if (value !== '' && Number.isFinite(n)) setKey(params, key, n);
-        else problems.push(`${key} = ${value} is not a number, ignored`);
-      } else {
-        setKey(params, key, value);
-      }
-    } else if (VIEW_KEYS.includes(key)) {
-      view[key] = value === '1' || value === 'true';
-    } else if (key === 't') {
-      const n = Number(value);
-      if (Number.isInteger(n) && n >= 0) view.timeIndex = n;
-      else problems.push(`t = ${value} is not a sample number, ignored`);
-    } else {
-      problems.push(`${key} is not a setting of this page, ignored`);
-    }
-  }
-  for (const c of CONTROLS) showControlValue(c);
-  for (const [id, k] of [['view-motor', 'motor'], ['view-wrist', 'wrist'], ['view-compare', 'compare']]) {
-    document.getElementById(id).checked = view[k];
-  }
-  notice.hidden = problems.length === 0;
-  notice.textContent = problems.length ? `Some settings of the link could not be used: ${problems.join('; ')}.` : '';
-  return problems;
-}
-
 function loadFromHash() {
-  applyingHash = true;
-  try {
-    readHash(location.hash);
-    recompute();
-  } finally {
-    applyingHash = false;
-  }
+  const { state, problems } = decodeHash(location.hash, page.ctx);
+  page.state = state;
+  showNotice(problems);
+  page.applyingHash = true;
+  showState();
+  page.applyingHash = false;
   writeHash();
+  send();
 }
 
-// --- presets: the paper's cases --------------------------------------------------
-const presetSelect = document.getElementById('preset');
-let presetList = [];
+// --- presets ----------------------------------------------------------------------------
 function buildPresets() {
-  presetList = flexarm.presets();
+  const select = $('preset');
   let group = null;
-  for (const p of presetList) {
+  for (const p of page.tables.presets) {
     if (!group || group.dataset.figure !== p.figure) {
       group = document.createElement('optgroup');
-      group.label = `Fig. ${p.figure.slice(3)}`;
+      group.label = p.figureLabel;
       group.dataset.figure = p.figure;
-      presetSelect.append(group);
+      select.append(group);
     }
     group.append(new Option(p.title, p.id));
   }
-  presetSelect.addEventListener('input', () => {
-    const id = presetSelect.value;
+  select.addEventListener('input', () => {
+    const id = select.value;
     if (!id) return;
-    const p = presetList.find((x) => x.id === id);
-    params = p ? presetParams(p) : structuredClone(defaults);
-    for (const c of CONTROLS) showControlValue(c);
-    recompute();
+    const p = page.tables.presets.find((x) => x.id === id);
+    page.state.params = cloneParams(p ? p.params : page.ctx.defaults);
+    changed();
   });
 }
 
-/// The defaults with a paper case's two profiles.
-function presetParams(p) {
-  const out = structuredClone(defaults);
-  out.joint_profile = p.joint_profile;
-  out.surface.profile = p.surface_profile;
-  return out;
-}
-
-/// Shows which paper case the state is, if it is one.
 function syncPreset() {
-  const hash = encodeState();
-  if (!hash) {
-    presetSelect.value = 'defaults';
+  const now = JSON.stringify(page.state.params);
+  const select = $('preset');
+  if (now === JSON.stringify(page.ctx.defaults)) {
+    select.value = 'defaults';
     return;
   }
-  const match = presetList.find((p) => {
-    const probe = presetParams(p);
-    return CONTROLS.every((c) => controlText(c, getKey(probe, c.key)) === controlText(c, getKey(params, c.key)));
-  });
-  presetSelect.value = match ? match.id : '';
+  const match = page.tables.presets.find((p) => JSON.stringify(p.params) === now);
+  select.value = match ? match.id : '';
 }
 
-// --- sharing and export ----------------------------------------------------------
-const linkOutput = document.getElementById('link-output');
-async function copyLink() {
-  const url = location.href;
-  linkOutput.textContent = url;
-  try {
-    await navigator.clipboard.writeText(url);
-    linkOutput.textContent = `copied: ${url}`;
-  } catch {
-    linkOutput.textContent = `copy this link: ${url}`;
-  }
-}
-
-/// The text or image of an export, as the download buttons save it.
-window.flexarmExport = (kind) => {
-  if (!sim) return null;
-  if (kind === 'csv') return sim.toCsv();
-  if (kind === 'json') return sim.toJson();
-  if (kind in canvases) return canvases[kind].toDataURL('image/png');
-  return null;
-};
-
-function download(name, blob) {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10000);
-}
-
-function wireExport() {
-  document.getElementById('copy-link').addEventListener('click', copyLink);
-  document.getElementById('export-csv').addEventListener('click', () => {
-    if (sim) download('flexarm.csv', new Blob([sim.toCsv()], { type: 'text/csv' }));
-  });
-  document.getElementById('export-json').addEventListener('click', () => {
-    if (sim) download('flexarm.json', new Blob([sim.toJson()], { type: 'application/json' }));
-  });
-  document.getElementById('export-png').addEventListener('click', () => {
-    for (const [name, canvas] of Object.entries(canvases)) {
-      canvas.toBlob((blob) => blob && download(`flexarm-${name}.png`, blob), 'image/png');
-    }
-  });
-}
-
-// --- about: the defaults table ---------------------------------------------------
+// --- about --------------------------------------------------------------------------------
 function buildAbout() {
   const body = document.querySelector('#about-defaults tbody');
-  const rows = flatEntries(defaults).map(([k, v]) => [k, Array.isArray(v) ? `[${v.join(', ')}]` : String(v)]);
-  body.replaceChildren(...rows.map(([k, v]) => {
+  body.replaceChildren(...page.ctx.table.map((spec) => {
     const tr = document.createElement('tr');
     const th = document.createElement('th');
     th.scope = 'row';
-    th.textContent = k;
+    th.textContent = spec.key;
     const td = document.createElement('td');
-    td.textContent = v;
-    tr.append(th, td);
+    const v = getParam(page.ctx.defaults, spec.key);
+    td.textContent = `${v}${spec.unit ? ` ${spec.unit}` : ''}`;
+    const label = document.createElement('td');
+    label.textContent = spec.label;
+    tr.append(th, td, label);
     return tr;
   }));
 }
 
-/// The solver's warnings, with what they mean for a student.
-function plainWarning(w) {
-  if (w.startsWith('max |w|/l2')) return `${w}. The beam bends so much that the model's small-deflection assumption no longer holds.`;
-  if (w.startsWith('contact lost')) return `${w}: the tip leaves the surface, so the contact force there is only the spring's pull (bilateral) or zero (unilateral).`;
-  return w;
+// --- time: scrubber and animation --------------------------------------------------------
+let lastFrame = null;
+function frame(now) {
+  if (!page.playing) return;
+  if (lastFrame !== null) {
+    const total = page.state.params.duration + page.state.params.dwell;
+    const advance = Math.max(1, Math.round(((now - lastFrame) / 1000 / total) * (page.samples - 1)));
+    page.state.t = (page.state.t + advance) % page.samples;
+    $('time').value = String(page.state.t);
+    writeHash();
+    send();
+  }
+  lastFrame = now;
+  requestAnimationFrame(frame);
 }
 
-function wireView() {
-  for (const [id, key] of [['view-motor', 'motor'], ['view-wrist', 'wrist'], ['view-compare', 'compare']]) {
-    const box = document.getElementById(id);
-    box.addEventListener('input', () => {
-      view[key] = box.checked;
-      if (key === 'compare') recompute();
-      else if (sim) drawAll();
-      writeHash();
+function setPlaying(on) {
+  page.playing = on;
+  const play = $('play');
+  play.textContent = on ? 'Pause' : 'Play';
+  play.setAttribute('aria-pressed', String(on));
+  lastFrame = null;
+  if (on) requestAnimationFrame(frame);
+}
+
+// --- wiring ---------------------------------------------------------------------------------
+function wire() {
+  for (const view of VIEWS) {
+    $(`tab-${view}`).addEventListener('click', () => {
+      page.state.view = view;
+      changed();
     });
   }
-  scrubber.addEventListener('input', () => {
-    view.timeIndex = Number(scrubber.value);
-    if (sim) drawAll();
+  $('tabs').addEventListener('keydown', (e) => {
+    const step = { ArrowRight: 1, ArrowLeft: -1 }[e.key];
+    if (!step) return;
+    const next = VIEWS[(VIEWS.indexOf(page.state.view) + step + VIEWS.length) % VIEWS.length];
+    page.state.view = next;
+    changed();
+    $(`tab-${next}`).focus();
+  });
+  for (const key of ['motor', 'wrist']) {
+    const box = $(`view-${key}`);
+    box.addEventListener('input', () => {
+      page.state[key] = box.checked;
+      changed();
+    });
+  }
+  $('time').addEventListener('input', () => {
+    page.state.t = Number($('time').value);
     writeHash();
+    send();
   });
-  playButton.addEventListener('click', () => setPlaying(!view.playing));
-  document.getElementById('reset').addEventListener('click', () => {
-    for (const k of VIEW_KEYS) view[k] = false;
-    for (const id of ['view-motor', 'view-wrist', 'view-compare']) document.getElementById(id).checked = false;
-    resetAll();
+  $('play').addEventListener('click', () => setPlaying(!page.playing));
+  $('reset').addEventListener('click', () => {
+    page.state = defaultState(page.ctx);
+    changed();
   });
+  $('cancel').addEventListener('click', () => {
+    page.client.cancel().then(() => {
+      if (document.body.dataset.state === 'busy') {
+        $('progress').hidden = true;
+        $('solver-error').textContent = 'Stopped: change a setting to compute again.';
+        document.body.dataset.state = 'stopped';
+      }
+    });
+  });
+  $('copy-link').addEventListener('click', async () => {
+    const out = $('link-output');
+    const url = location.href;
+    out.textContent = url;
+    try {
+      await navigator.clipboard.writeText(url);
+      out.textContent = `copied: ${url}`;
+    } catch {
+      out.textContent = `copy this link: ${url}`;
+    }
+  });
+  $('notice-close').addEventListener('click', () => { $('notice').hidden = true; });
+  $('plots').addEventListener('click', (e) => {
+    if (page.state.view !== 'sweep' || !page.result || !page.result.sweep) return;
+    const canvas = e.target.closest('canvas');
+    if (!canvas) return;
+    const i = page.client.canvases.indexOf(canvas);
+    const layout = page.result.layouts[i];
+    if (!layout) return;
+    const rect = canvas.getBoundingClientRect();
+    const x = ((e.clientX - rect.left) / rect.width) * layout.width;
+    const y = ((e.clientY - rect.top) / rect.height) * layout.height;
+    const spec = page.ctx.byKey.get(page.state.sweep.key);
+    const value = pickValue(layout, page.result.sweep.rows, spec, x, y);
+    if (value === null) return;
+    setParam(page.state.params, spec.key, value);
+    changed();
+  });
+  window.addEventListener('hashchange', loadFromHash);
   let pending = false;
-  window.addEventListener('resize', () => {
-    if (pending || !sim) return;
+  new ResizeObserver(() => {
+    if (pending) return;
     pending = true;
     requestAnimationFrame(() => {
       pending = false;
-      sized = false;
-      drawAll();
+      measure();
+      if (page.state) send();
     });
-  });
+  }).observe($('plots'));
+  wireExport(page.client, () => PANELS[page.state.view].map((p) => `${page.state.view}-${p}`));
 }
 
-// A benchmark for automation: drags the ks slider through `count` values, one input
-// event each, and returns the p50/p95/max of solve plus redraw in ms.
-window.flexarmBench = (count = 100, key = 'ks') => {
-  const input = document.querySelector(`[data-key="${key}"]`);
-  const lo = Number(input.min);
-  const hi = Number(input.max);
-  const times = [];
-  const compute = [];
-  const draw = [];
-  for (let i = 0; i < count; i += 1) {
-    input.value = String(lo + ((hi - lo) * (i + 1)) / count);
-    const t0 = performance.now();
-    input.dispatchEvent(new Event('input'));
-    times.push(performance.now() - t0);
-    compute.push(lastTiming.compute);
-    draw.push(lastTiming.draw);
-  }
-  const at = (list, q) => {
-    const sorted = [...list].sort((a, b) => a - b);
-    return sorted[Math.min(sorted.length - 1, Math.ceil(q * sorted.length) - 1)];
+// --- hooks for automation and the page tests ------------------------------------------------
+function hooks() {
+  window.flexarmState = () => JSON.parse(JSON.stringify(page.state));
+  window.flexarmMode = page.client.mode;
+  window.flexarmPrints = () => page.client.call({ type: 'prints' });
+  window.flexarmLayout = () => page.client.call({ type: 'layout', state: page.state, ratio: page.ratio });
+  window.flexarmPanic = () => page.client.panic();
+  /** The text of an export ('csv', 'json', 'sweep-csv'), or a chart as a PNG data URL. */
+  window.flexarmExport = async (kind) => {
+    const index = PANELS[page.state.view].indexOf(kind);
+    if (index >= 0) return dataUrl(await page.client.call({ type: 'export', kind: 'png', index }));
+    return page.client.call({ type: 'export', kind });
   };
-  return {
-    count,
-    p50: at(times, 0.5),
-    p95: at(times, 0.95),
-    max: at(times, 1),
-    computeP95: at(compute, 0.95),
-    drawP95: at(draw, 0.95),
-  };
-};
+}
 
 async function main() {
-  await init();
-  defaults = flexarm.defaultParams();
-  OTHER_KEYS = flatEntries(defaults).map(([k]) => k).filter((k) => !CONTROLS.some((c) => c.key === k));
-  buildControls();
+  const crash = installErrorHandlers(() => {});
+  void crash;
+  const canvases = [...document.querySelectorAll('#plots canvas')];
+  const useWorker = new URLSearchParams(location.search).get('worker') !== '0';
+  page.client = await startEngine({ canvases, onMessage, useWorker });
+  page.tables = page.client.tables;
+  page.ctx = makeContext(page.tables);
+  page.controls = buildControls(page.ctx, (key, value) => {
+    setParam(page.state.params, key, value);
+    changed();
+  });
+  page.compare = buildCompare(page.ctx, (key) => {
+    page.state.compare = key;
+    changed();
+  });
+  page.sweep = buildSweep(page.ctx, (sweep) => {
+    page.state.sweep = sweep;
+    changed();
+  });
   buildPresets();
   buildAbout();
-  wireView();
-  wireExport();
-  window.addEventListener('hashchange', loadFromHash);
+  measure();
+  wire();
+  hooks();
   loadFromHash();
 }
 

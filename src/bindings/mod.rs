@@ -4,17 +4,30 @@
 //! Params go in as a plain JS object with the keys of `flexarm defaults`; results come
 //! out as a [`Simulation`] whose series are `Float64Array`s; a refused input throws a
 //! JS `Error` whose `message` is the solver's and whose `param` names the parameter.
+//! Charts draw on any canvas 2D context, offscreen (in the page's worker) or not,
+//! and say what they drew where.
 
-mod canvas;
+mod context2d;
+mod tables;
+
+use std::cell::RefCell;
+use std::rc::Rc;
 
 use js_sys::{Error, Float64Array, Reflect};
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
 
+pub use context2d::{Context2d, ContextBackend, TextBox};
+pub use tables::{columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
+
+use crate::model::spec::{self, Domain};
+use crate::model::sweep::{sweep_csv, sweep_row, sweep_values, SweepRequest, SweepRow};
+use crate::model::validate::check_budget;
 use crate::model::{FlexError, Params, Results};
-use crate::plot::{self, View};
+use crate::plot::sweep::{draw_sweep, SweepAxis, SweepPanel};
+use crate::plot::{self, Drawn, PlotError, View};
 
 /// Installs the panic hook, so a Rust panic reaches the console with its message.
 #[wasm_bindgen(start)]
@@ -37,7 +50,11 @@ fn js_error(e: &FlexError) -> JsValue {
     error.into()
 }
 
-fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+fn plot_error(e: PlotError) -> JsValue {
+    Error::new(&e.to_string()).into()
+}
+
+pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
     value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|e| Error::new(&e.to_string()).into())
 }
 
@@ -49,54 +66,11 @@ fn params_from_js(value: JsValue) -> Result<Params, JsValue> {
     Params::from_value(json).map_err(|e| js_error(&e))
 }
 
-/// The default params (MODEL.md section 2) as a JS object.
-#[wasm_bindgen(js_name = defaultParams)]
-pub fn default_params() -> Result<JsValue, JsValue> {
-    to_js(&Params::default())
-}
-
-/// The paper's cases (Figs 4 to 9) as [{id, figure, title, joint_profile, surface_profile}].
-#[wasm_bindgen]
-pub fn presets() -> Result<JsValue, JsValue> {
-    #[derive(Serialize)]
-    struct Case {
-        id: &'static str,
-        figure: &'static str,
-        title: &'static str,
-        joint_profile: crate::model::JointProfile,
-        surface_profile: crate::model::SurfaceProfile,
-    }
-    let cases: Vec<Case> = crate::model::presets::PRESETS
-        .iter()
-        .map(|p| Case {
-            id: p.id,
-            figure: p.figure,
-            title: p.title,
-            joint_profile: p.joint,
-            surface_profile: p.surface,
-        })
-        .collect();
-    to_js(&cases)
-}
-
 /// Runs one simulation; throws the solver's error for refused input.
 #[wasm_bindgen]
 pub fn simulate(params: JsValue) -> Result<Simulation, JsValue> {
     let params = params_from_js(params)?;
     crate::model::simulate(&params).map(|results| Simulation { results }).map_err(|e| js_error(&e))
-}
-
-/// Runs the simulation once for each of the five surface profiles (the compare view).
-#[wasm_bindgen(js_name = simulateAllSurfaces)]
-pub fn simulate_all_surfaces(params: JsValue) -> Result<Comparison, JsValue> {
-    let params = params_from_js(params)?;
-    let mut runs = Vec::with_capacity(5);
-    for (profile, name) in plot::SURFACE_PROFILES {
-        let mut p = params.clone();
-        p.surface.profile = profile;
-        runs.push((name, crate::model::simulate(&p).map_err(|e| js_error(&e))?));
-    }
-    Ok(Comparison { runs })
 }
 
 /// The view choices as the page sends them.
@@ -108,38 +82,82 @@ struct ViewOptions {
     time_index: usize,
     exaggeration: Option<f64>,
     font_px: Option<u32>,
+    /// Record every drawn text box and curve, for the layout tests.
+    record: bool,
 }
 
-fn view_from_js(value: JsValue) -> Result<View, JsValue> {
+fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
     let o: ViewOptions = if value.is_undefined() || value.is_null() {
         ViewOptions::default()
     } else {
         serde_wasm_bindgen::from_value(value).map_err(|e| Error::new(&format!("view options: {e}")))?
     };
-    Ok(View {
+    let view = View {
         motor: o.motor,
         wrist: o.wrist,
         time_index: o.time_index,
         exaggeration: o.exaggeration.filter(|g| g.is_finite() && *g > 0.0),
         font_px: o.font_px.unwrap_or(View::default().font_px).clamp(8, 64),
-    })
+    };
+    Ok((view, o.record))
 }
 
-/// Draws on a canvas with `draw`, turning any failure into a JS error.
-fn on_canvas(
-    canvas: HtmlCanvasElement,
-    draw: impl FnOnce(&DrawingArea<canvas::MeasuredCanvas, plotters::coord::Shift>) -> Result<(), plot::PlotError>,
-) -> Result<(), JsValue> {
-    let backend = canvas::MeasuredCanvas::new(canvas).ok_or_else(|| Error::new("no 2D context on the canvas"))?;
+/// What a drawing reports to the page: the plotting areas and legends, and with
+/// `record` also every text box and curve.
+#[derive(Serialize)]
+struct Layout {
+    width: u32,
+    height: u32,
+    plots: Vec<plot::PlotBox>,
+    legends: Vec<[i32; 4]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    curves: Option<Vec<Vec<(i32, i32)>>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    texts: Option<Vec<TextBox>>,
+}
+
+/// Draws on a 2D context with `draw` and returns the layout, turning any failure
+/// into a JS error.
+fn on_context(
+    context: Context2d,
+    view: JsValue,
+    draw: impl FnOnce(&DrawingArea<ContextBackend, Shift>, &View, usize) -> Result<Drawn, PlotError>,
+) -> Result<JsValue, JsValue> {
+    let (view, record) = view_from_js(view)?;
+    let texts = record.then(|| Rc::new(RefCell::new(Vec::new())));
+    let backend = ContextBackend::new(context, texts.clone());
+    let (width, height) = backend.get_size();
     let area = backend.into_drawing_area();
-    draw(&area).map_err(|e| Error::new(&e.to_string()))?;
-    area.present().map_err(|e| Error::new(&format!("{e:?}")).into())
+    let drawn = draw(&area, &view, width as usize).map_err(plot_error)?;
+    area.present().map_err(|e| Error::new(&e.to_string()))?;
+    let layout = Layout {
+        width,
+        height,
+        plots: drawn.plots,
+        legends: drawn.legends,
+        curves: record.then_some(drawn.curves),
+        texts: texts.map(|t| t.take()),
+    };
+    to_js(&layout)
+}
+
+fn unknown_panel(panel: &str) -> PlotError {
+    PlotError(format!("no chart named `{panel}`"))
 }
 
 /// The results of one simulation.
 #[wasm_bindgen]
 pub struct Simulation {
     results: Results,
+}
+
+/// The figures the page shows beside the charts.
+#[derive(Serialize)]
+struct Summary<'a> {
+    samples: usize,
+    omega: &'a [f64],
+    row: SweepRow,
+    diagnostics: &'a crate::model::Diagnostics,
 }
 
 #[wasm_bindgen]
@@ -150,7 +168,13 @@ impl Simulation {
         self.results.t.len()
     }
 
-    /// One scalar series of MODEL.md section 8 by name (`t`, `tau1`, `fn`, ...).
+    /// The time of sample `i` (clamped to the last), s.
+    #[wasm_bindgen(js_name = timeAt)]
+    pub fn time_at(&self, i: usize) -> f64 {
+        self.results.t.get(i.min(self.results.t.len().saturating_sub(1))).copied().unwrap_or(0.0)
+    }
+
+    /// One scalar series of docs/model.md §8 by name (`t`, `tau1`, `fn`, ...).
     pub fn series(&self, name: &str) -> Result<Float64Array, JsValue> {
         self.results
             .columns()
@@ -158,12 +182,6 @@ impl Simulation {
             .find(|(column, _)| column.name == name)
             .map(|(_, values)| Float64Array::from(&values[..]))
             .ok_or_else(|| Error::new(&format!("no series named `{name}`")).into())
-    }
-
-    /// The names of the scalar series, in order.
-    #[wasm_bindgen(js_name = seriesNames)]
-    pub fn series_names(&self) -> Vec<String> {
-        crate::model::results::COLUMNS.iter().map(|c| c.name.to_string()).collect()
     }
 
     /// w(x, t), row after row (samples x beam_points values), m.
@@ -182,14 +200,30 @@ impl Simulation {
         Float64Array::from(self.results.zeta.as_slice())
     }
 
+    /// The modal part of the mid-span deflection, sum_k v_k(l2/2) zeta_k, per sample, m.
+    #[wasm_bindgen(js_name = modalMidSpan)]
+    pub fn modal_mid_span(&self) -> Float64Array {
+        Float64Array::from(&plot::modal_mid_span(&self.results)[..])
+    }
+
     /// Natural frequencies omega_k, rad/s.
     pub fn omega(&self) -> Float64Array {
         Float64Array::from(&self.results.omega[..])
     }
 
-    /// The diagnostics object (max_abs_w, max_abs_w_over_l2, contact_lost_intervals, warnings).
+    /// The diagnostics object (docs/model.md §8 and §10).
     pub fn diagnostics(&self) -> Result<JsValue, JsValue> {
         to_js(&self.results.diagnostics)
+    }
+
+    /// The figures of the page: samples, omega, the sweep-row figures and the diagnostics.
+    pub fn summary(&self) -> Result<JsValue, JsValue> {
+        to_js(&Summary {
+            samples: self.results.t.len(),
+            omega: &self.results.omega,
+            row: SweepRow::of(0.0, &self.results),
+            diagnostics: &self.results.diagnostics,
+        })
     }
 
     /// The params of this run.
@@ -215,81 +249,243 @@ impl Simulation {
         plot::auto_exaggeration(&self.results)
     }
 
-    /// Draws the joint (or motor) torques.
-    #[wasm_bindgen(js_name = drawTorques)]
-    pub fn draw_torques(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        let width = canvas.width() as usize;
-        on_canvas(canvas, |a| plot::draw_time_chart(a, &plot::torque_chart(&self.results, &view, width), &view))
-    }
-
-    /// Draws the contact force.
-    #[wasm_bindgen(js_name = drawForces)]
-    pub fn draw_forces(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        let width = canvas.width() as usize;
-        on_canvas(canvas, |a| plot::draw_time_chart(a, &plot::force_chart(&self.results, &view, width), &view))
-    }
-
-    /// Draws the beam shape.
-    #[wasm_bindgen(js_name = drawBeam)]
-    pub fn draw_beam(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        on_canvas(canvas, |a| plot::draw_beam(a, &self.results, &view))
-    }
-
-    /// Draws the arm and the surface at the view's time.
-    #[wasm_bindgen(js_name = drawScene)]
-    pub fn draw_scene(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        on_canvas(canvas, |a| plot::draw_scene(a, &self.results, &view))
+    /// Draws a chart (`torque`, `force`, `beam`, `scene`, `flex_torque`,
+    /// `deflection`) on a 2D context; returns its layout.
+    pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
+        let r = &self.results;
+        on_context(context, view, |area, view, width| match panel {
+            "torque" => plot::draw_time_chart(area, &plot::torque_chart(r, view, width)?, view),
+            "force" => plot::draw_time_chart(area, &plot::force_chart(r, view, width)?, view),
+            "flex_torque" => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
+            "deflection" => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
+            "beam" => plot::draw_beam(area, r, view),
+            "scene" => plot::draw_scene(area, r, view),
+            _ => Err(unknown_panel(panel)),
+        })
     }
 }
 
-/// The five runs of the compare view, one per surface profile.
+/// The key's spec if it is a choice the compare view overlays.
+fn compare_spec(key: &str) -> Result<(&'static spec::ParamSpec, &'static [&'static str]), JsValue> {
+    let refused = || {
+        js_error(&FlexError::Request {
+            param: "compare".to_string(),
+            message: format!("`{}` is not a choice to compare; choices: {}", key, COMPARE_KEYS.join(", ")),
+        })
+    };
+    if !COMPARE_KEYS.contains(&key) {
+        return Err(refused());
+    }
+    let spec = spec::find(key).ok_or_else(refused)?;
+    match spec.domain {
+        Domain::Choice { options } => Ok((spec, options)),
+        _ => Err(refused()),
+    }
+}
+
+/// The variants of a comparison: `params` with each option of the choice `key`, all
+/// checked against the output budget together before any runs (docs/model.md §2).
+#[wasm_bindgen(js_name = compareVariants)]
+pub fn compare_variants(params: JsValue, key: &str) -> Result<js_sys::Array, JsValue> {
+    let base = params_from_js(params)?;
+    let (spec, options) = compare_spec(key)?;
+    let spec::Access::Choice(_, set) = spec.access else { return Err(Error::new("not a choice").into()) };
+    let variants: Vec<Params> = options
+        .iter()
+        .map(|o| {
+            let mut p = base.clone();
+            set(&mut p, o);
+            p
+        })
+        .collect();
+    check_budget(&variants.iter().collect::<Vec<_>>()).map_err(|e| js_error(&e))?;
+    let out = js_sys::Array::new();
+    for (o, p) in options.iter().zip(&variants) {
+        let pair = js_sys::Object::new();
+        Reflect::set(&pair, &"option".into(), &(*o).into())?;
+        Reflect::set(&pair, &"params".into(), &to_js(p)?)?;
+        out.push(&pair);
+    }
+    Ok(out)
+}
+
+/// The runs of the compare view, one per option of one choice.
 #[wasm_bindgen]
 pub struct Comparison {
-    runs: Vec<(&'static str, Results)>,
+    label: String,
+    current: String,
+    runs: Vec<(String, Result<Results, String>)>,
+}
+
+/// One variant's row of the compare table: its option and its sweep-row figures.
+#[derive(Serialize)]
+struct VariantRow<'a> {
+    option: &'a str,
+    current: bool,
+    #[serde(flatten)]
+    row: SweepRow,
+}
+
+/// The row of a refused variant: its message as given, every figure null.
+fn refused_row(value: f64, message: &str) -> SweepRow {
+    let error = FlexError::Request { param: String::new(), message: String::new() };
+    SweepRow { error: Some(message.to_string()), ..SweepRow::refused(value, &error, false) }
 }
 
 #[wasm_bindgen]
 impl Comparison {
-    fn refs(&self) -> Vec<(&str, &Results)> {
-        self.runs.iter().map(|(n, r)| (*n, r)).collect()
+    /// An empty comparison of the choice `key`, whose current option is `current`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(key: &str, current: &str) -> Result<Comparison, JsValue> {
+        let (spec, _) = compare_spec(key)?;
+        Ok(Comparison { label: spec.label.to_lowercase(), current: current.to_string(), runs: Vec::new() })
     }
 
-    /// Draws the torques of all five surface profiles.
-    #[wasm_bindgen(js_name = drawTorques)]
-    pub fn draw_torques(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        let width = canvas.width() as usize;
-        on_canvas(canvas, |a| plot::draw_time_chart(a, &plot::compare_torque_chart(&self.refs(), &view, width), &view))
+    /// Number of time samples of the variants that ran (they share one time grid).
+    #[wasm_bindgen(getter)]
+    pub fn samples(&self) -> usize {
+        self.first().map_or(0, |r| r.t.len())
     }
 
-    /// Draws the normal force of all five surface profiles.
-    #[wasm_bindgen(js_name = drawForces)]
-    pub fn draw_forces(&self, canvas: HtmlCanvasElement, view: JsValue) -> Result<(), JsValue> {
-        let view = view_from_js(view)?;
-        let width = canvas.width() as usize;
-        on_canvas(canvas, |a| plot::draw_time_chart(a, &plot::compare_force_chart(&self.refs(), &view, width), &view))
+    /// The time of sample `i` (clamped to the last), s.
+    #[wasm_bindgen(js_name = timeAt)]
+    pub fn time_at(&self, i: usize) -> f64 {
+        self.first().and_then(|r| r.t.get(i.min(r.t.len().saturating_sub(1))).copied()).unwrap_or(0.0)
     }
 
-    /// The peaks of |tau1|, |tau2| and fn per profile, as [{profile, tau1, tau2, fn}].
-    pub fn peaks(&self) -> Result<JsValue, JsValue> {
-        #[derive(Serialize)]
-        struct Peak<'a> {
-            profile: &'a str,
-            tau1: f64,
-            tau2: f64,
-            #[serde(rename = "fn")]
-            f_normal: f64,
-        }
-        let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let rows: Vec<Peak> = self
+    fn first(&self) -> Option<&Results> {
+        self.runs.iter().find_map(|(_, r)| r.as_ref().ok())
+    }
+
+    /// Adds a variant's run (the simulation is moved in).
+    pub fn push(&mut self, option: &str, sim: Simulation) {
+        self.runs.push((option.to_string(), Ok(sim.results)));
+    }
+
+    /// Adds a refused variant with its message.
+    #[wasm_bindgen(js_name = pushRefused)]
+    pub fn push_refused(&mut self, option: &str, message: &str) {
+        self.runs.push((option.to_string(), Err(message.to_string())));
+    }
+
+    /// Each variant's figures: [{option, current, error, peak_abs_tau1, ...}].
+    pub fn rows(&self) -> Result<JsValue, JsValue> {
+        let rows: Vec<VariantRow> = self
             .runs
             .iter()
-            .map(|(n, r)| Peak { profile: n, tau1: peak(&r.tau1), tau2: peak(&r.tau2), f_normal: peak(&r.f_normal) })
+            .enumerate()
+            .map(|(i, (option, run))| VariantRow {
+                option,
+                current: *option == self.current,
+                row: match run {
+                    Ok(r) => SweepRow::of(i as f64, r),
+                    Err(message) => refused_row(i as f64, message),
+                },
+            })
             .collect();
         to_js(&rows)
+    }
+
+    /// Draws a chart of every variant that ran (`torque`, `force`, `beam`), or the
+    /// current variant's `scene`.
+    pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
+        let runs: Vec<plot::Variant> =
+            self.runs.iter().filter_map(|(o, r)| r.as_ref().ok().map(|r| (o.as_str(), r))).collect();
+        let what = self.label.as_str();
+        let current = self.runs.iter().find(|(o, _)| *o == self.current).and_then(|(_, r)| r.as_ref().ok());
+        on_context(context, view, |area, view, width| match panel {
+            "torque" => plot::draw_time_chart(area, &plot::compare_torque_chart(&runs, what, view, width)?, view),
+            "force" => plot::draw_time_chart(area, &plot::compare_force_chart(&runs, what, view, width)?, view),
+            "beam" => plot::draw_compare_beam(area, &runs, view),
+            "scene" => match current.or(runs.first().map(|(_, r)| *r)) {
+                Some(r) => plot::draw_scene(area, r, view),
+                None => Err(PlotError("no variant ran".to_string())),
+            },
+            _ => Err(unknown_panel(panel)),
+        })
+    }
+}
+
+/// A sweep in progress (docs/model.md §10.6): the request checked once, then one
+/// run per call, so the page's worker can report progress and stop between runs.
+#[wasm_bindgen]
+pub struct SweepTable {
+    base: Params,
+    spec: &'static spec::ParamSpec,
+    log: bool,
+    values: Vec<f64>,
+    rows: Vec<SweepRow>,
+}
+
+#[wasm_bindgen]
+impl SweepTable {
+    /// Checks the request (`flexarm sweep --param key --from from --to to --n n [--log]`)
+    /// before anything runs; throws its refusal.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue, key: &str, from: f64, to: f64, n: usize, log: bool) -> Result<SweepTable, JsValue> {
+        let base = params_from_js(params)?;
+        let request = SweepRequest { key: key.to_string(), from, to, n, log };
+        let (spec, values) = sweep_values(&request).map_err(|e| js_error(&e))?;
+        Ok(SweepTable { base, spec, log, values, rows: Vec::new() })
+    }
+
+    /// How many runs the sweep has.
+    #[wasm_bindgen(getter)]
+    pub fn total(&self) -> usize {
+        self.values.len()
+    }
+
+    /// How many have run.
+    #[wasm_bindgen(getter)]
+    pub fn done(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Runs the next value; false when every value has run.
+    #[wasm_bindgen(js_name = runNext)]
+    pub fn run_next(&mut self) -> bool {
+        match self.values.get(self.rows.len()) {
+            Some(v) => {
+                self.rows.push(sweep_row(&self.base, self.spec, *v));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The values of the sweep (as `value` in the rows), in the parameter's units.
+    pub fn values(&self) -> Float64Array {
+        Float64Array::from(&self.values[..])
+    }
+
+    /// The rows so far.
+    pub fn rows(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.rows)
+    }
+
+    /// The CSV of the rows, the same text as `flexarm sweep ... --format csv`.
+    pub fn csv(&self) -> String {
+        sweep_csv(&self.rows)
+    }
+
+    /// Draws a panel (`torque`, `force`, `deflection`, `energy`) of the rows so far,
+    /// with a marker at `current` (the parameter's value in the base params).
+    pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
+        let scale = self.spec.control.map_or(1.0, |c| c.scale);
+        let unit = self.spec.control.map_or(self.spec.unit, |c| c.unit);
+        let shown: Vec<SweepRow> = self.rows.iter().map(|r| SweepRow { value: r.value / scale, ..r.clone() }).collect();
+        let axis = SweepAxis {
+            label: if unit.is_empty() { self.spec.label.to_string() } else { format!("{} ({unit})", self.spec.label) },
+            log: self.log,
+            current: self.spec.number(&self.base).map(|v| v / scale),
+        };
+        let panel = match panel {
+            "torque" => SweepPanel::Torque,
+            "force" => SweepPanel::Force,
+            "deflection" => SweepPanel::Deflection,
+            "energy" => SweepPanel::Energy,
+            _ => return Err(plot_error(unknown_panel(panel))),
+        };
+        on_context(context, view, |area, view, _| draw_sweep(area, panel, &shown, &axis, view))
     }
 }

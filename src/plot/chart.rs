@@ -1,16 +1,16 @@
-//! Line charts: time series with shaded intervals and a cursor, and x-y charts.
+//! Line charts: series against time with shaded bands and a cursor, and x-y charts
+//! (beam shapes, sweeps), each in the shared frame of [`super::layout`].
 
 use plotters::coord::Shift;
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::layout::{self, Drawn, Frame, LegendEntry};
 use super::{fail, palette, PlotError};
 
 /// One line of a chart.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Line {
-    /// Legend text.
+    /// Legend text ("" for none).
     pub label: String,
     /// Colour.
     pub color: RGBColor,
@@ -18,7 +18,7 @@ pub struct Line {
     pub dashed: bool,
     /// Stroke width, px.
     pub width: u32,
-    /// The points, in data coordinates.
+    /// The points, in data coordinates; a non-finite y breaks the line (a gap).
     pub points: Vec<(f64, f64)>,
 }
 
@@ -34,6 +34,19 @@ impl Line {
     }
 }
 
+/// A shaded time span (lost contact, the hold, a warning's span).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    /// Start, s.
+    pub from: f64,
+    /// End, s.
+    pub to: f64,
+    /// Fill colour.
+    pub color: RGBColor,
+    /// What it marks, for the legend.
+    pub label: String,
+}
+
 /// A chart of series against time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeChart {
@@ -43,12 +56,37 @@ pub struct TimeChart {
     pub y_label: String,
     /// The series.
     pub lines: Vec<Line>,
-    /// [t_first, t_last] intervals to shade (contact lost).
-    pub shaded: Vec<[f64; 2]>,
+    /// Shaded spans.
+    pub bands: Vec<Band>,
     /// Time of the cursor line.
     pub cursor: Option<f64>,
-    /// The time axis runs from 0 to this, s.
-    pub duration: f64,
+    /// The time axis runs from 0 to this, s (the end of the hold).
+    pub t_end: f64,
+    /// Legend entries beyond one per labelled line (e.g. what dashes mean).
+    pub extra_legend: Vec<(String, bool)>,
+    /// Whether every labelled line gets its own legend entry.
+    pub legend_per_line: bool,
+}
+
+/// An x-y chart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct XyChart {
+    /// Caption.
+    pub title: String,
+    /// X axis description with unit.
+    pub x_label: String,
+    /// Y axis description with unit.
+    pub y_label: String,
+    /// The lines.
+    pub lines: Vec<Line>,
+    /// The x range (log10 of the values for a log axis).
+    pub x_range: (f64, f64),
+    /// The x values are log10 of the values the labels show.
+    pub log_x: bool,
+    /// A vertical marker line (the current value of a sweep), same units as x.
+    pub marker: Option<f64>,
+    /// Draw a dot at every point (sweeps: the points can be clicked).
+    pub dots: bool,
 }
 
 /// Reduces a series to at most two points (its minimum and maximum, in time order)
@@ -93,7 +131,7 @@ pub fn downsample(t: &[f64], y: &[f64], buckets: usize) -> Vec<(f64, f64)> {
     out
 }
 
-/// A y range that holds every point, with 8 % headroom, never empty.
+/// A y range that holds every finite point, with 8 % headroom, never empty.
 fn y_range(lines: &[Line]) -> (f64, f64) {
     let (lo, hi) = lines
         .iter()
@@ -107,197 +145,117 @@ fn y_range(lines: &[Line]) -> (f64, f64) {
     (lo - 0.08 * span, hi + 0.08 * span)
 }
 
-/// Tick labels with as many decimals as the span needs, and never "-0.0".
-fn tick_label(value: f64, span: f64) -> String {
-    let decimals = (2.0 - span.abs().max(1e-12).log10().floor()).clamp(0.0, 6.0) as usize;
-    let text = format!("{value:.decimals$}");
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
-        return "0".to_string();
+/// The legend of a set of lines: one entry per distinct label.
+fn line_entries(lines: &[Line]) -> Vec<LegendEntry> {
+    let mut out: Vec<LegendEntry> = Vec::new();
+    for l in lines.iter().filter(|l| !l.label.is_empty()) {
+        if !out.iter().any(|e| e.label == l.label) {
+            out.push(LegendEntry::line(&l.label, l.color, l.dashed, l.width));
+        }
     }
-    text
+    out
 }
 
-fn font(px: u32) -> TextStyle<'static> {
-    ("sans-serif", px).into_font().color(&palette::INK)
+/// Draws the lines (split at gaps) and records their pixels.
+fn draw_lines<DB: DrawingBackend>(
+    chart: &mut layout::Chart<DB>,
+    lines: &[Line],
+    drawn: &mut Drawn,
+) -> Result<(), PlotError> {
+    for line in lines {
+        let style = line.color.stroke_width(line.width);
+        for segment in line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
+            if segment.is_empty() {
+                continue;
+            }
+            if line.dashed {
+                chart.draw_series(DashedLineSeries::new(segment.iter().copied(), 6, 4, style)).map_err(fail)?;
+            } else {
+                chart.draw_series(LineSeries::new(segment.iter().copied(), style)).map_err(fail)?;
+            }
+        }
+        layout::record_curve(chart, &line.points, drawn);
+    }
+    Ok(())
 }
 
-/// Draws a time chart.
-pub(crate) fn draw<DB: DrawingBackend>(
+/// Draws a time chart on the whole drawing area.
+pub(crate) fn draw_time<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     c: &TimeChart,
     font_px: u32,
+    drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
     let (y0, y1) = y_range(&c.lines);
-    let t1 = if c.duration > 0.0 { c.duration } else { 1.0 };
-    let mut chart = build(area, &c.title, (0.0, t1), (y0, y1), font_px)?;
-    for [a, b] in &c.shaded {
-        // A run of lost-contact samples is at least one sample wide on screen.
-        let b = if b > a { *b } else { a + t1 / 500.0 };
+    let t1 = if c.t_end > 0.0 { c.t_end } else { 1.0 };
+    let mut entries = if c.legend_per_line { line_entries(&c.lines) } else { Vec::new() };
+    for (label, dashed) in &c.extra_legend {
+        entries.push(LegendEntry::line(label, palette::INK, *dashed, 2));
+    }
+    for b in &c.bands {
+        if !entries.iter().any(|e| e.label == b.label) {
+            entries.push(LegendEntry::band(&b.label, b.color));
+        }
+    }
+    let frame = Frame {
+        title: &c.title,
+        x_label: "time (s)",
+        y_label: &c.y_label,
+        x: (0.0, t1),
+        y: (y0, y1),
+        log_x: false,
+        font_px,
+    };
+    let mut chart = layout::chart(area, &frame, &entries, drawn)?;
+    for band in &c.bands {
+        // A span is at least one sample wide on screen.
+        let b = if band.to > band.from { band.to } else { band.from + t1 / 500.0 };
         chart
-            .draw_series(std::iter::once(Rectangle::new([(*a, y0), (b, y1)], palette::SHADE.filled())))
+            .draw_series(std::iter::once(Rectangle::new([(band.from, y0), (b, y1)], band.color.mix(0.55).filled())))
             .map_err(fail)?;
     }
-    mesh(&mut chart, "time (s)", &c.y_label, y1 - y0, font_px)?;
-    draw_lines(&mut chart, &c.lines)?;
+    draw_lines(&mut chart, &c.lines, drawn)?;
     if let Some(t) = c.cursor {
         chart
             .draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], palette::GREY.stroke_width(1))))
             .map_err(fail)?;
     }
-    legend(&chart, &c.lines, font_px)
+    Ok(())
 }
 
-/// Draws an x-y chart of lines with the given x range.
+/// Draws an x-y chart on the whole drawing area (which it does not fill).
 pub(crate) fn draw_xy<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    lines: &[Line],
-    (x0, x1): (f64, f64),
+    c: &XyChart,
     font_px: u32,
+    drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
-    area.fill(&WHITE).map_err(fail)?;
-    let (y0, y1) = y_range(lines);
-    let mut chart = build(area, title, (x0, x1), (y0, y1), font_px)?;
-    mesh(&mut chart, x_label, y_label, y1 - y0, font_px)?;
-    draw_lines(&mut chart, lines)?;
-    legend(&chart, lines, font_px)
-}
-
-/// A chart with a caption and room for the axis labels.
-fn build<'a, DB: DrawingBackend>(
-    area: &'a DrawingArea<DB, Shift>,
-    title: &str,
-    (x0, x1): (f64, f64),
-    (y0, y1): (f64, f64),
-    font_px: u32,
-) -> Result<Chart<'a, DB>, PlotError> {
-    ChartBuilder::on(area)
-        .caption(title, font(font_px + 3))
-        .margin(8)
-        .margin_right(8 + font_px)
-        .x_label_area_size(font_px * 3)
-        .y_label_area_size(font_px * 4)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(fail)
-}
-
-/// The grid, the axes and their descriptions.
-fn mesh<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart<'a, DB>,
-    x_label: &str,
-    y_label: &str,
-    y_span: f64,
-    font_px: u32,
-) -> Result<(), PlotError> {
-    let y_tick = |v: &f64| tick_label(*v, y_span);
-    chart
-        .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
-        .y_label_formatter(&y_tick)
-        .max_light_lines(2)
-        .label_style(font(font_px))
-        .axis_desc_style(font(font_px))
-        .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
-        .draw()
-        .map_err(fail)
-}
-
-type Chart<'a, DB> =
-    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
-
-fn draw_lines<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, lines: &[Line]) -> Result<(), PlotError> {
-    for line in lines {
-        let style = line.color.stroke_width(line.width);
-        if line.dashed {
-            chart.draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style)).map_err(fail)?;
-        } else {
-            chart.draw_series(LineSeries::new(line.points.iter().copied(), style)).map_err(fail)?;
-        }
-    }
-    Ok(())
-}
-
-fn legend<'a, DB: DrawingBackend + 'a>(chart: &Chart<'a, DB>, lines: &[Line], font_px: u32) -> Result<(), PlotError> {
-    let entries: Vec<LegendEntry> = lines
-        .iter()
-        .map(|l| LegendEntry { label: &l.label, color: l.color, dashed: l.dashed, width: l.width })
-        .collect();
-    draw_legend(&chart.plotting_area().strip_coord_spec(), &entries, Corner::UpperLeft, font_px)
-}
-
-/// One row of a legend.
-pub(crate) struct LegendEntry<'a> {
-    pub label: &'a str,
-    pub color: RGBColor,
-    pub dashed: bool,
-    pub width: u32,
-}
-
-/// Where a legend goes inside its area.
-pub(crate) enum Corner {
-    UpperLeft,
-    UpperRight,
-}
-
-/// Draws a legend box in pixel coordinates. Text is measured through the backend
-/// (plotters' own legend measures through the font, which on the web means a styled
-/// DOM element per label, refused by the page's Content-Security-Policy).
-pub(crate) fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    entries: &[LegendEntry],
-    corner: Corner,
-    font_px: u32,
-) -> Result<(), PlotError> {
-    if entries.is_empty() {
-        return Ok(());
-    }
-    let style = font(font_px.saturating_sub(1));
-    let row = (font_px as i32 * 5) / 4;
-    let sample = 2 * font_px as i32;
-    let pad = font_px as i32 / 2;
-    let mut text_w = 0;
-    for e in entries {
-        text_w = text_w.max(area.estimate_text_size(e.label, &style).map_err(fail)?.0 as i32);
-    }
-    let box_w = pad * 3 + sample + text_w;
-    let box_h = pad * 2 + row * entries.len() as i32;
-    let (area_w, _) = area.dim_in_pixel();
-    let x0 = match corner {
-        Corner::UpperLeft => pad,
-        Corner::UpperRight => area_w as i32 - box_w - pad,
+    let (y0, y1) = y_range(&c.lines);
+    let entries = line_entries(&c.lines);
+    let frame = Frame {
+        title: &c.title,
+        x_label: &c.x_label,
+        y_label: &c.y_label,
+        x: c.x_range,
+        y: (y0, y1),
+        log_x: c.log_x,
+        font_px,
     };
-    let y0 = pad;
-    area.draw(&Rectangle::new([(x0, y0), (x0 + box_w, y0 + box_h)], WHITE.mix(0.85).filled())).map_err(fail)?;
-    area.draw(&Rectangle::new([(x0, y0), (x0 + box_w, y0 + box_h)], RGBColor(0xCC, 0xCC, 0xCC).stroke_width(1)))
-        .map_err(fail)?;
-    let text_style = style.pos(Pos::new(HPos::Left, VPos::Center));
-    for (k, e) in entries.iter().enumerate() {
-        let y = y0 + pad + row * k as i32 + row / 2;
-        let (a, b) = ((x0 + pad, y), (x0 + pad + sample, y));
-        let stroke = e.color.stroke_width(e.width);
-        if e.dashed {
-            area.draw(&DashedPathElement::new(vec![a, b], 5, 3, stroke)).map_err(fail)?;
-        } else {
-            area.draw(&PathElement::new(vec![a, b], stroke)).map_err(fail)?;
+    let mut chart = layout::chart(area, &frame, &entries, drawn)?;
+    if let Some(x) = c.marker.filter(|x| x.is_finite() && *x >= c.x_range.0.min(c.x_range.1)) {
+        chart
+            .draw_series(std::iter::once(PathElement::new(vec![(x, y0), (x, y1)], palette::GREY.stroke_width(2))))
+            .map_err(fail)?;
+    }
+    draw_lines(&mut chart, &c.lines, drawn)?;
+    if c.dots {
+        for line in &c.lines {
+            let dots = line.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite());
+            chart
+                .draw_series(dots.map(|p| Circle::new(*p, (font_px / 5).max(2), line.color.filled())))
+                .map_err(fail)?;
         }
-        area.draw(&Text::new(e.label, (x0 + 2 * pad + sample, y), text_style.clone())).map_err(fail)?;
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::tick_label;
-
-    #[test]
-    fn tick_labels_fit_the_span_and_have_no_negative_zero() {
-        assert_eq!(tick_label(-0.0000001, 1.6), "0");
-        assert_eq!(tick_label(1.2, 1.6), "1.20");
-        assert_eq!(tick_label(1250.0, 3000.0), "1250");
-        assert_eq!(tick_label(0.00123, 0.004), "0.00123");
-    }
 }

@@ -4,7 +4,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{draw_time_chart, fail, force_chart, torque_chart, PlotError, View};
+use super::{draw_time_chart, fail, force_chart, last_index, torque_chart, PlotError, View};
 use crate::model::presets::Preset;
 use crate::model::Results;
 
@@ -26,11 +26,11 @@ pub fn draw_figure<DB: DrawingBackend>(
     let rows = body.split_evenly((cases.len().max(1), 2));
     for (k, (preset, r)) in cases.iter().enumerate() {
         let width = rows[2 * k].dim_in_pixel().0 as usize;
-        let view = View { time_index: r.t.len() - 1, ..view };
-        let mut torque = torque_chart(r, &view, width);
+        let view = View { time_index: last_index(r)?, ..view };
+        let mut torque = torque_chart(r, &view, width)?;
         torque.title = format!("{}: joint torques", preset.title);
         torque.cursor = None;
-        let mut force = force_chart(r, &view, width);
+        let mut force = force_chart(r, &view, width)?;
         force.title = format!("{}: contact force", preset.title);
         force.cursor = None;
         draw_time_chart(&rows[2 * k], &torque, &view)?;

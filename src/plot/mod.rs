@@ -2,19 +2,26 @@
 //! page, SVG in tests and figures. The same functions draw the same pictures
 //! everywhere; only the backend differs.
 //!
-//! The charts: joint torques, contact force, beam shape and the scene, each for one
-//! result, and the compare views that overlay the five surface profiles.
+//! The charts: joint torques, contact force, beam shape and the scene of one result
+//! (the paper view); the flexible part of the torques and the mid-span deflection
+//! over time (the flexible view); the variants of one choice overlaid (compare); the
+//! figures of a sweep against the swept value. Each returns what it drew where
+//! ([`Drawn`]).
 
 mod chart;
 pub mod figures;
+mod layout;
 mod scene;
+pub mod sweep;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::model::{Results, SurfaceProfile};
+use crate::model::beam::mode_shape;
+use crate::model::{Results, WarningKind};
 
-pub use chart::{downsample, Line, TimeChart};
+pub use chart::{downsample, Band, Line, TimeChart, XyChart};
+pub use layout::{Drawn, PlotBox};
 pub use scene::{auto_exaggeration, draw_scene};
 
 /// Colours that colour-blind viewers can tell apart (Okabe and Ito) and that stay
@@ -40,18 +47,13 @@ pub mod palette {
     pub const GREY: RGBColor = RGBColor(0x88, 0x88, 0x88);
     /// Light shade for the intervals where contact is lost.
     pub const SHADE: RGBColor = RGBColor(0xF2, 0xD7, 0xA6);
-    /// One colour per surface profile, in the order of [`super::SURFACE_PROFILES`].
-    pub const PROFILES: [RGBColor; 5] = [INK, BLUE, VERMILLION, GREEN, PURPLE];
+    /// Light shade for the hold after the motion.
+    pub const HOLD: RGBColor = RGBColor(0xD6, 0xE4, 0xF0);
+    /// Light shade for the spans where the contact point is ambiguous.
+    pub const AMBIGUOUS: RGBColor = RGBColor(0xE9, 0xCF, 0xE6);
+    /// One colour per variant of a comparison, in the order of the option list.
+    pub const VARIANTS: [RGBColor; 5] = [INK, BLUE, VERMILLION, GREEN, PURPLE];
 }
-
-/// The five surface profiles in display order, with their names.
-pub const SURFACE_PROFILES: [(SurfaceProfile, &str); 5] = [
-    (SurfaceProfile::Stationary, "stationary"),
-    (SurfaceProfile::Sine, "sine"),
-    (SurfaceProfile::Polynomial, "polynomial"),
-    (SurfaceProfile::Gaussian, "gaussian"),
-    (SurfaceProfile::Parabolic, "parabolic"),
-];
 
 /// The view choices that change what the charts show (not what is computed).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,23 +76,69 @@ impl Default for View {
     }
 }
 
-/// A chart could not be drawn (the backend refused).
+/// A chart could not be drawn: the results are empty or inconsistent, or the
+/// backend refused (with its message).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("drawing failed: {0}")]
 pub struct PlotError(pub String);
 
-/// Converts any drawing error into a [`PlotError`].
-pub(crate) fn fail<E: std::fmt::Debug>(e: E) -> PlotError {
-    PlotError(format!("{e:?}"))
+/// Converts any drawing error into a [`PlotError`] with its message.
+pub(crate) fn fail<E: std::fmt::Display>(e: E) -> PlotError {
+    PlotError(e.to_string())
 }
 
-/// The time of the view's sample, clamped to the results.
-pub fn cursor_time(r: &Results, view: &View) -> f64 {
-    r.t[view.time_index.min(r.t.len() - 1)]
+/// The index of the last sample, or an error for results without samples.
+pub(crate) fn last_index(r: &Results) -> Result<usize, PlotError> {
+    r.t.len().checked_sub(1).ok_or_else(|| PlotError("the results have no samples".to_string()))
+}
+
+/// The view's sample, clamped to the results.
+pub(crate) fn sample_index(r: &Results, view: &View) -> Result<usize, PlotError> {
+    Ok(view.time_index.min(last_index(r)?))
+}
+
+/// Value `i` of a series, or an error naming it when the results are inconsistent.
+pub(crate) fn at(series: &[f64], i: usize, name: &str) -> Result<f64, PlotError> {
+    series.get(i).copied().ok_or_else(|| PlotError(format!("the series {name} has no sample {i}")))
+}
+
+/// The time of the view's sample.
+pub fn cursor_time(r: &Results, view: &View) -> Result<f64, PlotError> {
+    at(&r.t, sample_index(r, view)?, "t")
+}
+
+/// The legend name of a warning's time span on the time charts.
+fn band_label(kind: WarningKind) -> Option<(&'static str, RGBColor)> {
+    match kind {
+        WarningKind::ContactLost => Some(("contact lost", palette::SHADE)),
+        WarningKind::ContactPointAmbiguous => Some(("contact point ambiguous", palette::AMBIGUOUS)),
+        WarningKind::LargeDeflection | WarningKind::ModesNotConverged => None,
+    }
+}
+
+/// The shaded spans of a run: the hold after the motion, and every warning that has
+/// a time span (read from its kind, never its text).
+pub fn bands(r: &Results) -> Vec<Band> {
+    let mut out = Vec::new();
+    let t_end = r.t.last().copied().unwrap_or(0.0);
+    if t_end > r.params.duration {
+        out.push(Band { from: r.params.duration, to: t_end, color: palette::HOLD, label: "hold".to_string() });
+    }
+    for w in &r.diagnostics.warnings {
+        if let (Some((label, color)), Some(from), Some(to)) = (band_label(w.kind), w.from, w.to) {
+            out.push(Band { from, to, color, label: label.to_string() });
+        }
+    }
+    out
+}
+
+/// The end of the time axis: the last sample (the end of the hold).
+fn t_end(r: &Results) -> f64 {
+    r.t.last().copied().unwrap_or(r.params.duration)
 }
 
 /// Joint torques against time: flexible solid, rigid dashed (or the motor torques).
-pub fn torque_chart(r: &Results, view: &View, width: usize) -> TimeChart {
+pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let (title, names, series): (&str, [&str; 2], [&[f64]; 2]) = if view.motor {
         ("Motor torques", ["u1", "u2"], [&r.motor1, &r.motor2])
     } else {
@@ -104,77 +152,134 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> TimeChart {
         lines.push(Line::dashed("tau1 rigid", palette::BLUE, downsample(&r.t, &r.tau1_rigid, width)));
         lines.push(Line::dashed("tau2 rigid", palette::VERMILLION, downsample(&r.t, &r.tau2_rigid, width)));
     }
-    TimeChart {
+    Ok(TimeChart {
         title: title.to_string(),
         y_label: "torque (N m)".to_string(),
         lines,
-        shaded: r.diagnostics.contact_lost_intervals.clone(),
-        cursor: Some(cursor_time(r, view)),
-        duration: r.params.duration,
-    }
+        bands: bands(r),
+        cursor: Some(cursor_time(r, view)?),
+        t_end: t_end(r),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
 }
 
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
-pub fn force_chart(r: &Results, view: &View, width: usize) -> TimeChart {
+pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let mut lines = vec![
         Line::solid("fn", palette::INK, downsample(&r.t, &r.f_normal, width)),
         Line::solid("fx", palette::BLUE, downsample(&r.t, &r.fx, width)),
         Line::solid("fy", palette::VERMILLION, downsample(&r.t, &r.fy, width)),
     ];
     if view.wrist {
-        let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| x.hypot(*y)).collect();
+        let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect();
         lines.push(Line::dashed("|wrist|", palette::GREEN, downsample(&r.t, &wrist, width)));
     }
-    TimeChart {
+    Ok(TimeChart {
         title: "Contact force".to_string(),
         y_label: "force (N)".to_string(),
         lines,
-        shaded: r.diagnostics.contact_lost_intervals.clone(),
-        cursor: Some(cursor_time(r, view)),
-        duration: r.params.duration,
-    }
+        bands: bands(r),
+        cursor: Some(cursor_time(r, view)?),
+        t_end: t_end(r),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
 }
 
-/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every surface profile.
-pub fn compare_torque_chart(runs: &[(&str, &Results)], view: &View, width: usize) -> TimeChart {
-    let mut lines = Vec::new();
-    for (i, (name, r)) in runs.iter().enumerate() {
-        let color = palette::PROFILES[i % palette::PROFILES.len()];
-        let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
-        let (la, lb) = if view.motor { ("u1", "u2") } else { ("tau1", "tau2") };
-        lines.push(Line::solid(&format!("{la} {name}"), color, downsample(&r.t, a, width)));
-        lines.push(Line::dashed(&format!("{lb} {name}"), color, downsample(&r.t, b, width)));
-    }
-    let first = runs.first().map(|(_, r)| *r);
-    TimeChart {
-        title: if view.motor { "Motor torques, all surface profiles" } else { "Joint torques, all surface profiles" }
-            .to_string(),
+/// The flexible part of the joint torques, tau_j - tau_j_rigid, on its own scale.
+pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
+    let lines = vec![
+        Line::solid("tau1 - tau1 rigid", palette::BLUE, downsample(&r.t, &diff(&r.tau1, &r.tau1_rigid), width)),
+        Line::solid("tau2 - tau2 rigid", palette::VERMILLION, downsample(&r.t, &diff(&r.tau2, &r.tau2_rigid), width)),
+    ];
+    Ok(TimeChart {
+        title: "Flexible part of the joint torques".to_string(),
         y_label: "torque (N m)".to_string(),
         lines,
-        shaded: Vec::new(),
-        cursor: first.map(|r| cursor_time(r, view)),
-        duration: first.map_or(1.0, |r| r.params.duration),
-    }
+        bands: bands(r),
+        cursor: Some(cursor_time(r, view)?),
+        t_end: t_end(r),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
 }
 
-/// The normal contact force of every surface profile.
-pub fn compare_force_chart(runs: &[(&str, &Results)], view: &View, width: usize) -> TimeChart {
+/// The modal part of the deflection at mid-span, sum_k v_k(l2/2) zeta_k(t), m, per sample.
+pub fn modal_mid_span(r: &Results) -> Vec<f64> {
+    let p = &r.params;
+    let shapes: Vec<f64> = (1..=r.zeta.columns()).map(|k| mode_shape(k, 0.5 * p.l2, p.l2, p.rho2)).collect();
+    r.zeta.rows().map(|row| row.iter().zip(&shapes).map(|(z, v)| z * v).sum()).collect()
+}
+
+/// The deflection at mid-span over time, with its modal part, in mm.
+pub fn deflection_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let mm = |v: &[f64]| -> Vec<f64> { v.iter().map(|x| 1e3 * x).collect() };
+    let modal = modal_mid_span(r);
+    let lines = vec![
+        Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm(&r.w_mid), width)),
+        Line::dashed("modal part", palette::VERMILLION, downsample(&r.t, &mm(&modal), width)),
+    ];
+    Ok(TimeChart {
+        title: "Deflection at mid-span".to_string(),
+        y_label: "w (mm)".to_string(),
+        lines,
+        bands: bands(r),
+        cursor: Some(cursor_time(r, view)?),
+        t_end: t_end(r),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
+}
+
+/// One variant of a comparison: its option name and its results.
+pub type Variant<'a> = (&'a str, &'a Results);
+
+/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour = variant.
+pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let mut lines = Vec::new();
+    let (la, lb) = if view.motor { ("u1", "u2") } else { ("tau1", "tau2") };
+    for (i, (name, r)) in runs.iter().enumerate() {
+        let color = palette::VARIANTS[i % palette::VARIANTS.len()];
+        let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
+        lines.push(Line::solid(name, color, downsample(&r.t, a, width)));
+        lines.push(Line::dashed("", color, downsample(&r.t, b, width)));
+    }
+    let first = runs.first().map(|(_, r)| *r);
+    let title = format!("{} by {what}", if view.motor { "Motor torques" } else { "Joint torques" });
+    Ok(TimeChart {
+        title,
+        y_label: "torque (N m)".to_string(),
+        lines,
+        bands: Vec::new(),
+        cursor: first.map(|r| cursor_time(r, view)).transpose()?,
+        t_end: first.map_or(1.0, t_end),
+        extra_legend: vec![(format!("{la} solid"), false), (format!("{lb} dashed"), true)],
+        legend_per_line: true,
+    })
+}
+
+/// The normal contact force of every variant.
+pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let lines = runs
         .iter()
         .enumerate()
         .map(|(i, (name, r))| {
-            Line::solid(&format!("fn {name}"), palette::PROFILES[i % 5], downsample(&r.t, &r.f_normal, width))
+            Line::solid(name, palette::VARIANTS[i % palette::VARIANTS.len()], downsample(&r.t, &r.f_normal, width))
         })
         .collect();
     let first = runs.first().map(|(_, r)| *r);
-    TimeChart {
-        title: "Normal contact force, all surface profiles".to_string(),
-        y_label: "force (N)".to_string(),
+    Ok(TimeChart {
+        title: format!("Normal contact force by {what}"),
+        y_label: "fn (N)".to_string(),
         lines,
-        shaded: Vec::new(),
-        cursor: first.map(|r| cursor_time(r, view)),
-        duration: first.map_or(1.0, |r| r.params.duration),
-    }
+        bands: Vec::new(),
+        cursor: first.map(|r| cursor_time(r, view)).transpose()?,
+        t_end: first.map_or(1.0, t_end),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
 }
 
 /// Draws a time chart on the whole drawing area.
@@ -182,25 +287,81 @@ pub fn draw_time_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &TimeChart,
     view: &View,
-) -> Result<(), PlotError> {
-    chart::draw(area, chart, view.font_px)
+) -> Result<Drawn, PlotError> {
+    let mut drawn = Drawn::default();
+    chart::draw_time(area, chart, view.font_px, &mut drawn)?;
+    Ok(drawn)
+}
+
+/// The beam shape of sample `i` in mm, as (x, w) points.
+fn shape_mm(r: &Results, i: usize) -> Result<Vec<(f64, f64)>, PlotError> {
+    let row = r.w.row(i).ok_or_else(|| PlotError(format!("the beam shape has no sample {i}")))?;
+    Ok(r.beam_x.iter().zip(row).map(|(x, w)| (*x, 1e3 * w)).collect())
 }
 
 /// The beam shape w(x) at six evenly spaced times and at the view's time, in mm.
-pub fn draw_beam<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, r: &Results, view: &View) -> Result<(), PlotError> {
-    let samples = r.t.len();
-    let shape_mm = |i: usize| r.beam_x.iter().zip(&r.w[i]).map(|(x, w)| (*x, 1e3 * w)).collect();
+pub fn draw_beam<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    r: &Results,
+    view: &View,
+) -> Result<Drawn, PlotError> {
+    let last = last_index(r)?;
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
+    let stop = r.t.iter().rposition(|t| *t <= r.params.duration).unwrap_or(last);
     for (j, color) in colors.iter().enumerate() {
-        let i = j * (samples - 1) / 5;
-        lines.push(Line::solid(&format!("t = {:.2} s", r.t[i]), *color, shape_mm(i)));
+        let i = j * stop / 5;
+        lines.push(Line::solid(&format!("{:.2} s", at(&r.t, i, "t")?), *color, shape_mm(r, i)?));
     }
-    let now = view.time_index.min(samples - 1);
-    let mut current = Line::solid(&format!("now {:.2} s", r.t[now]), palette::INK, shape_mm(now));
+    let now = sample_index(r, view)?;
+    let mut current = Line::solid(&format!("now {:.2} s", at(&r.t, now, "t")?), palette::INK, shape_mm(r, now)?);
     current.width = 3;
     lines.push(current);
-    chart::draw_xy(area, "Beam shape w(x)", "x along link 2 (m)", "w (mm)", &lines, (0.0, r.params.l2), view.font_px)
+    let chart = XyChart {
+        title: "Beam shape w(x)".to_string(),
+        x_label: "x along link 2 (m)".to_string(),
+        y_label: "w (mm)".to_string(),
+        lines,
+        x_range: (0.0, r.params.l2),
+        log_x: false,
+        marker: None,
+        dots: false,
+    };
+    let mut drawn = Drawn::default();
+    area.fill(&WHITE).map_err(fail)?;
+    chart::draw_xy(area, &chart, view.font_px, &mut drawn)?;
+    Ok(drawn)
+}
+
+/// The beam shape of every variant at the view's time, in mm.
+pub fn draw_compare_beam<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    runs: &[Variant],
+    view: &View,
+) -> Result<Drawn, PlotError> {
+    let mut lines = Vec::new();
+    let mut l2: f64 = 0.0;
+    let mut time = 0.0;
+    for (k, (name, r)) in runs.iter().enumerate() {
+        let i = sample_index(r, view)?;
+        time = at(&r.t, i, "t")?;
+        l2 = l2.max(r.params.l2);
+        lines.push(Line::solid(name, palette::VARIANTS[k % palette::VARIANTS.len()], shape_mm(r, i)?));
+    }
+    let chart = XyChart {
+        title: format!("Beam shape at t = {time:.2} s"),
+        x_label: "x along link 2 (m)".to_string(),
+        y_label: "w (mm)".to_string(),
+        lines,
+        x_range: (0.0, if l2 > 0.0 { l2 } else { 1.0 }),
+        log_x: false,
+        marker: None,
+        dots: false,
+    };
+    let mut drawn = Drawn::default();
+    area.fill(&WHITE).map_err(fail)?;
+    chart::draw_xy(area, &chart, view.font_px, &mut drawn)?;
+    Ok(drawn)
 }
 
 /// Draws the four panels of one result into a 2 x 2 grid: torques, force, beam, scene.
@@ -212,8 +373,8 @@ pub fn draw_dashboard<DB: DrawingBackend>(
     area.fill(&WHITE).map_err(fail)?;
     let panels = area.split_evenly((2, 2));
     let width = panels[0].dim_in_pixel().0 as usize;
-    draw_time_chart(&panels[0], &torque_chart(r, view, width), view)?;
-    draw_time_chart(&panels[1], &force_chart(r, view, width), view)?;
+    draw_time_chart(&panels[0], &torque_chart(r, view, width)?, view)?;
+    draw_time_chart(&panels[1], &force_chart(r, view, width)?, view)?;
     draw_beam(&panels[2], r, view)?;
     draw_scene(&panels[3], r, view)?;
     area.present().map_err(fail)

@@ -1,13 +1,13 @@
 //! The scene at one instant: base, rigid link 1, the deformed link 2 (chord plus an
 //! exaggerated w), the tip mass, the surface now and at its start, the contact point
-//! and the contact force arrow, drawn to scale (equal axes).
+//! and the contact force arrow, drawn to scale (equal axes). The surface angle is the
+//! run's own `alpha` series: nothing here plans or solves.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::chart::{draw_legend, Corner, LegendEntry};
-use super::{fail, palette, PlotError, View};
-use crate::model::planning::surface_angle;
+use super::layout::{self, Drawn, LegendEntry};
+use super::{at, fail, palette, sample_index, PlotError, View};
 use crate::model::surface::Surface;
 use crate::model::Results;
 
@@ -22,7 +22,7 @@ pub fn auto_exaggeration(r: &Results) -> f64 {
     if want <= 1.0 {
         return 1.0;
     }
-    let decade = 10f64.powf(want.log10().floor());
+    let decade = libm::pow(10.0, libm::floor(libm::log10(want)));
     [5.0, 2.0, 1.0].into_iter().map(|m| m * decade).find(|&f| f <= want).unwrap_or(decade)
 }
 
@@ -31,22 +31,25 @@ pub fn draw_scene<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     r: &Results,
     view: &View,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     area.fill(&WHITE).map_err(fail)?;
+    let mut drawn = Drawn::default();
     let p = &r.params;
-    let i = view.time_index.min(r.t.len() - 1);
+    let i = sample_index(r, view)?;
     let gain = view.exaggeration.unwrap_or_else(|| auto_exaggeration(r));
-    let (t1, t2) = (r.theta1[i], r.theta2[i]);
-    let joint = (p.l1 * t1.cos(), p.l1 * t1.sin());
-    let (e2, n2) = ((t2.cos(), t2.sin()), (-t2.sin(), t2.cos()));
+    let (t1, t2) = (at(&r.theta1, i, "theta1")?, at(&r.theta2, i, "theta2")?);
+    let joint = (p.l1 * libm::cos(t1), p.l1 * libm::sin(t1));
+    let (c2, s2) = (libm::cos(t2), libm::sin(t2));
+    let row = r.w.row(i).ok_or_else(|| PlotError(format!("the beam shape has no sample {i}")))?;
     let link2: Vec<(f64, f64)> = r
         .beam_x
         .iter()
-        .zip(&r.w[i])
-        .map(|(x, w)| (joint.0 + x * e2.0 + gain * w * n2.0, joint.1 + x * e2.1 + gain * w * n2.1))
+        .zip(row)
+        .map(|(x, w)| (joint.0 + x * c2 - gain * w * s2, joint.1 + x * s2 + gain * w * c2))
         .collect();
-    let tip = (r.tip_x[i], r.tip_y[i]);
-    let contact = (r.contact_x[i], r.contact_y[i]);
+    let tip = (at(&r.tip_x, i, "tip_x")?, at(&r.tip_y, i, "tip_y")?);
+    let contact = (at(&r.contact_x, i, "contact_x")?, at(&r.contact_y, i, "contact_y")?);
+    let force = (at(&r.fx, i, "fx")?, at(&r.fy, i, "fy")?);
 
     // The surface around the task segment, now and at its start angle.
     let surface = Surface::new(&p.surface);
@@ -61,16 +64,32 @@ pub fn draw_scene<DB: DrawingBackend>(
             })
             .collect()
     };
-    let now = curve(surface_angle(p, r.t[i]).pos);
+    let now = curve(at(&r.alpha, i, "alpha")?);
     let start = curve(p.surface.alpha_start);
     // The surface near the contact point frames the picture too.
     let near: Vec<(f64, f64)> =
-        now.iter().copied().filter(|q| (q.0 - contact.0).hypot(q.1 - contact.1) < 0.3 * (p.l1 + p.l2)).collect();
+        now.iter().copied().filter(|q| libm::hypot(q.0 - contact.0, q.1 - contact.1) < 0.3 * (p.l1 + p.l2)).collect();
 
     // Force arrow: the largest force over the run is drawn a quarter of link 2 long.
-    let f_peak = r.fx.iter().zip(&r.fy).map(|(x, y)| x.hypot(*y)).fold(0.0, f64::max);
+    let f_peak = r.fx.iter().zip(&r.fy).map(|(x, y)| libm::hypot(*x, *y)).fold(0.0, f64::max);
     let arrow_scale = if f_peak > 0.0 { 0.25 * p.l2 / f_peak } else { 0.0 };
-    let arrow_end = (contact.0 + arrow_scale * r.fx[i], contact.1 + arrow_scale * r.fy[i]);
+    let arrow_end = (contact.0 + arrow_scale * force.0, contact.1 + arrow_scale * force.1);
+
+    // Caption and legend above the picture, so neither covers it.
+    let px = view.font_px.max(6);
+    let mut top = px as i32 / 2;
+    let title = format!(
+        "Arm at t = {:.2} s, |F| = {:.3} N (w drawn x{gain})",
+        at(&r.t, i, "t")?,
+        libm::hypot(force.0, force.1)
+    );
+    top += layout::caption(area, &title, px + 2, top)?;
+    let entries = [
+        LegendEntry::line("surface at start", palette::GREY, true, 2),
+        LegendEntry::line("surface now", palette::GREEN, false, 3),
+        LegendEntry::line("link 2", palette::BLUE, false, 4),
+    ];
+    top += layout::legend_strip(area, &entries, top, px, &mut drawn)?;
 
     // Equal axes around everything that matters.
     let mut pts: Vec<(f64, f64)> = vec![(0.0, 0.0), joint, tip, contact, arrow_end];
@@ -81,9 +100,10 @@ pub fn draw_scene<DB: DrawingBackend>(
     let pad = 0.12 * (x1 - x0).max(y1 - y0).max(0.1);
     (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
     let (w_px, h_px) = area.dim_in_pixel();
-    let caption_px = view.font_px + 3;
-    let plot_h = (h_px as f64 - 2.5 * caption_px as f64).max(10.0);
-    let aspect = (w_px as f64).max(10.0) / plot_h;
+    let margin = 6;
+    let plot_w = (w_px as f64 - 2.0 * margin as f64).max(10.0);
+    let plot_h = (h_px as f64 - top as f64 - 2.0 * margin as f64).max(10.0);
+    let aspect = plot_w / plot_h;
     let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
     let (mut hw, mut hh) = (0.5 * (x1 - x0), 0.5 * (y1 - y0));
     if hw / hh < aspect {
@@ -91,10 +111,9 @@ pub fn draw_scene<DB: DrawingBackend>(
     } else {
         hh = hw / aspect;
     }
-    let font = |px: u32| ("sans-serif", px).into_font().color(&palette::INK);
     let mut chart = ChartBuilder::on(area)
-        .caption(format!("Arm at t = {:.2} s (w drawn x{gain})", r.t[i]), font(caption_px))
-        .margin(6)
+        .margin(margin)
+        .margin_top(top + margin)
         .build_cartesian_2d((cx - hw)..(cx + hw), (cy - hh)..(cy + hh))
         .map_err(fail)?;
 
@@ -103,12 +122,12 @@ pub fn draw_scene<DB: DrawingBackend>(
     let start: Vec<(f64, f64)> = start.into_iter().filter(inside).collect();
     let now: Vec<(f64, f64)> = now.into_iter().filter(inside).collect();
     let grey = palette::GREY.stroke_width(2);
-    chart.draw_series(DashedLineSeries::new(start, 6, 5, grey)).map_err(fail)?;
-    chart.draw_series(LineSeries::new(now, palette::GREEN.stroke_width(3))).map_err(fail)?;
+    chart.draw_series(DashedLineSeries::new(start.iter().copied(), 6, 5, grey)).map_err(fail)?;
+    chart.draw_series(LineSeries::new(now.iter().copied(), palette::GREEN.stroke_width(3))).map_err(fail)?;
     chart
         .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), joint], palette::INK.stroke_width(6))))
         .map_err(fail)?;
-    chart.draw_series(LineSeries::new(link2, palette::BLUE.stroke_width(4))).map_err(fail)?;
+    chart.draw_series(LineSeries::new(link2.iter().copied(), palette::BLUE.stroke_width(4))).map_err(fail)?;
     chart
         .draw_series([
             Circle::new((0.0, 0.0), 9, palette::INK.filled()),
@@ -117,25 +136,19 @@ pub fn draw_scene<DB: DrawingBackend>(
             Circle::new(contact, 4, palette::GREEN.filled()),
         ])
         .map_err(fail)?;
-    if arrow_scale > 0.0 && (arrow_end.0 - contact.0).hypot(arrow_end.1 - contact.1) > 1e-9 {
+    if arrow_scale > 0.0 && libm::hypot(arrow_end.0 - contact.0, arrow_end.1 - contact.1) > 1e-9 {
         chart.draw_series(arrow(contact, arrow_end, 0.12 * p.l2.min(hw))).map_err(fail)?;
     }
-    let label = format!("|F| = {:.3} N", r.fx[i].hypot(r.fy[i]));
-    chart
-        .draw_series(std::iter::once(Text::new(label, (cx - hw * 0.95, cy - hh * 0.85), font(view.font_px))))
-        .map_err(fail)?;
-    let entries = [
-        LegendEntry { label: "surface at start", color: palette::GREY, dashed: true, width: 2 },
-        LegendEntry { label: "surface now", color: palette::GREEN, dashed: false, width: 3 },
-        LegendEntry { label: "link 2", color: palette::BLUE, dashed: false, width: 4 },
-    ];
-    draw_legend(&chart.plotting_area().strip_coord_spec(), &entries, Corner::UpperRight, view.font_px)
+    for curve in [&start, &now, &link2] {
+        layout::record_curve(&chart, curve, &mut drawn);
+    }
+    Ok(drawn)
 }
 
 /// An arrow from `a` to `b` as three strokes; `head` is the length of the barbs.
 fn arrow(a: (f64, f64), b: (f64, f64), head: f64) -> Vec<PathElement<(f64, f64)>> {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let len = dx.hypot(dy);
+    let len = libm::hypot(dx, dy);
     let head = head.min(0.4 * len);
     let (ux, uy) = (dx / len, dy / len);
     let barb = |sign: f64| {

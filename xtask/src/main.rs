@@ -202,8 +202,9 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
     run("apt-get", &args)
 }
 
-/// The largest wasm file the page may load.
-const WASM_LIMIT_BYTES: u64 = 500 * 1024;
+/// The largest wasm file the page may load (about 190 KB over the wire with brotli;
+/// the four views' charts and the sweep and compare bindings took it past 500 KB).
+const WASM_LIMIT_BYTES: u64 = 600 * 1024;
 
 /// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
 /// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.

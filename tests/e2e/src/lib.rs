@@ -147,22 +147,16 @@ impl Page {
         v.as_array().map(|a| a.iter().map(|e| e.as_str().unwrap_or_default().to_string()).collect()).unwrap_or_default()
     }
 
-    /// A fingerprint of each of the four canvases' pixels.
+    /// A fingerprint of each of the four canvases' pixels ("hash:ink"), read where
+    /// the canvases are drawn (the worker, or the page in the fallback).
     pub async fn canvas_prints(&self) -> Vec<String> {
-        let v = self
-            .js("return ['torque','force','beam','scene'].map(id => {
-                    const c = document.getElementById(id + '-canvas');
-                    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-                    let h = 2166136261 >>> 0, ink = 0;
-                    for (let i = 0; i < d.length; i += 4) {
-                        const v = d[i] * 65536 + d[i + 1] * 256 + d[i + 2];
-                        if (v !== 0xffffff) ink += 1;
-                        h = Math.imul(h ^ v, 16777619) >>> 0;
-                    }
-                    return h.toString(16) + ':' + ink;
-                })")
-            .await;
+        let v = self.js("return window.flexarmPrints()").await;
         v.as_array().expect("four prints").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
+    }
+
+    /// The ink (pixels neither white nor transparent) of each canvas.
+    pub async fn canvas_ink(&self) -> Vec<usize> {
+        self.canvas_prints().await.iter().map(|p| p.split(':').nth(1).unwrap().parse().unwrap()).collect()
     }
 
     /// The text of an element.

@@ -1,0 +1,107 @@
+//! What the page reads from Rust instead of repeating it: the parameter table, the
+//! defaults, the paper's cases, the warning kinds, the output columns and the
+//! choices the compare view can overlay.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::to_js;
+use crate::model::choice::Choice;
+use crate::model::columns::COLUMNS;
+use crate::model::presets::PRESETS;
+use crate::model::spec::PARAMS;
+use crate::model::{Params, WarningKind};
+
+/// The choices the compare view overlays, in the order of its menu.
+pub const COMPARE_KEYS: [&str; 5] = ["surface.profile", "joint_profile", "formulation", "contact", "planning"];
+
+/// What a warning kind means for a student, and its short name on the charts.
+pub fn warning_meaning(kind: WarningKind) -> (&'static str, &'static str) {
+    match kind {
+        WarningKind::LargeDeflection => (
+            "large deflection",
+            "The beam bends so much that the model's small-deflection assumption no longer holds.",
+        ),
+        WarningKind::ContactLost => (
+            "contact lost",
+            "The tip leaves the surface: the contact force there is only the spring's pull (bilateral) or zero (unilateral).",
+        ),
+        WarningKind::ModesNotConverged => (
+            "modes not converged",
+            "The torques still change when one mode is dropped: add modes, or read the torques as approximate.",
+        ),
+        WarningKind::ContactPointAmbiguous => (
+            "contact point ambiguous",
+            "Two surface points are nearest to the tip: the contact point can jump, and the spring no longer describes a wall.",
+        ),
+    }
+}
+
+/// Every parameter (key, label, unit, group, domain, control, primary), in the
+/// order of `flexarm defaults`.
+#[wasm_bindgen(js_name = paramTable)]
+pub fn param_table() -> Result<JsValue, JsValue> {
+    to_js(&PARAMS)
+}
+
+/// The default params (docs/model.md §2) as a JS object.
+#[wasm_bindgen(js_name = defaultParams)]
+pub fn default_params() -> Result<JsValue, JsValue> {
+    to_js(&Params::default())
+}
+
+/// The paper's cases (Figs 4 to 9) as [{id, figure, figureLabel, title, params}].
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Case {
+        id: &'static str,
+        figure: &'static str,
+        figure_label: String,
+        title: &'static str,
+        params: Params,
+    }
+    let cases: Vec<Case> = PRESETS
+        .iter()
+        .map(|p| Case {
+            id: p.id,
+            figure: p.figure,
+            figure_label: format!("Fig. {}", p.figure.strip_prefix("fig").unwrap_or(p.figure)),
+            title: p.title,
+            params: p.params(),
+        })
+        .collect();
+    to_js(&cases)
+}
+
+/// The warning kinds of docs/model.md §10.4 as [{kind, label, meaning}], in order.
+#[wasm_bindgen(js_name = warningKinds)]
+pub fn warning_kinds() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Kind {
+        kind: &'static str,
+        label: &'static str,
+        meaning: &'static str,
+    }
+    let kinds: Vec<Kind> = WarningKind::ALL
+        .iter()
+        .map(|(kind, name)| {
+            let (label, meaning) = warning_meaning(*kind);
+            Kind { kind: name, label, meaning }
+        })
+        .collect();
+    to_js(&kinds)
+}
+
+/// The per-sample outputs as [{name, unit, doc}].
+#[wasm_bindgen]
+pub fn columns() -> Result<JsValue, JsValue> {
+    to_js(&COLUMNS)
+}
+
+/// The keys of the choices the compare view can overlay.
+#[wasm_bindgen(js_name = compareKeys)]
+pub fn compare_keys() -> Vec<String> {
+    COMPARE_KEYS.iter().map(|k| k.to_string()).collect()
+}

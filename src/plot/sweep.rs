@@ -1,0 +1,149 @@
+//! The figures of a sweep (docs/model.md §10.6) against the swept value: a dot per
+//! run, refused runs as gaps, a marker at the current value.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::chart::{self, Line, XyChart};
+use super::layout::Drawn;
+use super::{fail, palette, PlotError, View};
+use crate::model::sweep::SweepRow;
+
+/// Which figures a sweep chart shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepPanel {
+    /// Peak |tau1| and |tau2|.
+    Torque,
+    /// Peak normal force.
+    Force,
+    /// max |w| / l2 above the residual vibration.
+    Deflection,
+    /// Motor energy, flexible and rigid torques alike as computed.
+    Energy,
+}
+
+/// The swept parameter as the charts label it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepAxis {
+    /// Axis description, e.g. "Contact stiffness ks (N/m)".
+    pub label: String,
+    /// Logarithmic spacing: the x axis is log10 of the value.
+    pub log: bool,
+    /// The current value of the parameter, for the marker.
+    pub current: Option<f64>,
+}
+
+impl SweepAxis {
+    fn x(&self, v: f64) -> f64 {
+        if self.log {
+            if v > 0.0 {
+                libm::log10(v)
+            } else {
+                f64::NAN
+            }
+        } else {
+            v
+        }
+    }
+}
+
+/// The x range of the rows (never empty).
+fn x_range(rows: &[SweepRow], axis: &SweepAxis) -> (f64, f64) {
+    let (lo, hi) = rows
+        .iter()
+        .map(|r| axis.x(r.value))
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if hi - lo <= 1e-12 * (1.0 + lo.abs()) {
+        return (lo - 0.5, hi + 0.5);
+    }
+    (lo, hi)
+}
+
+fn series(rows: &[SweepRow], axis: &SweepAxis, scale: f64, pick: impl Fn(&SweepRow) -> Option<f64>) -> Vec<(f64, f64)> {
+    rows.iter().map(|r| (axis.x(r.value), pick(r).map_or(f64::NAN, |v| scale * v))).collect()
+}
+
+fn xy(title: &str, y_label: &str, lines: Vec<Line>, rows: &[SweepRow], axis: &SweepAxis) -> XyChart {
+    XyChart {
+        title: title.to_string(),
+        x_label: axis.label.clone(),
+        y_label: y_label.to_string(),
+        lines,
+        x_range: x_range(rows, axis),
+        log_x: axis.log,
+        marker: axis.current.map(|v| axis.x(v)),
+        dots: true,
+    }
+}
+
+/// The charts of one panel.
+pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> Vec<XyChart> {
+    match panel {
+        SweepPanel::Torque => vec![xy(
+            "Peak joint torques",
+            "torque (N m)",
+            vec![
+                Line::solid("peak |tau1|", palette::BLUE, series(rows, axis, 1.0, |r| r.peak_abs_tau1)),
+                Line::solid("peak |tau2|", palette::VERMILLION, series(rows, axis, 1.0, |r| r.peak_abs_tau2)),
+            ],
+            rows,
+            axis,
+        )],
+        SweepPanel::Force => vec![xy(
+            "Peak normal force",
+            "fn (N)",
+            vec![Line::solid("peak fn", palette::INK, series(rows, axis, 1.0, |r| r.peak_fn))],
+            rows,
+            axis,
+        )],
+        SweepPanel::Deflection => vec![
+            xy(
+                "Largest deflection",
+                "max |w| / l2 (%)",
+                vec![Line::solid("max |w| / l2", palette::BLUE, series(rows, axis, 100.0, |r| r.max_abs_w_over_l2))],
+                rows,
+                axis,
+            ),
+            xy(
+                "Residual vibration in the hold",
+                "mm",
+                vec![Line::solid(
+                    "residual vibration",
+                    palette::GREEN,
+                    series(rows, axis, 1e3, |r| r.residual_vibration),
+                )],
+                rows,
+                axis,
+            ),
+        ],
+        SweepPanel::Energy => vec![xy(
+            "Motor energy",
+            "energy (J)",
+            vec![Line::solid("motor energy", palette::PURPLE, series(rows, axis, 1.0, |r| r.motor_energy))],
+            rows,
+            axis,
+        )],
+    }
+}
+
+/// Draws one panel of a sweep on the whole area (stacked charts for two figures).
+pub fn draw_sweep<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: SweepPanel,
+    rows: &[SweepRow],
+    axis: &SweepAxis,
+    view: &View,
+) -> Result<Drawn, PlotError> {
+    area.fill(&WHITE).map_err(fail)?;
+    let charts = sweep_charts(panel, rows, axis);
+    let parts = area.split_evenly((charts.len().max(1), 1));
+    let mut drawn = Drawn::default();
+    for (part, c) in parts.iter().zip(&charts) {
+        chart::draw_xy(part, c, view.font_px, &mut drawn)?;
+    }
+    Ok(drawn)
+}

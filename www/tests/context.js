@@ -1,0 +1,18 @@
+// The real tables for the node tests: the bindings' wasm, loaded without a browser.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+import * as flexarm from '../pkg/flexarm.js';
+import { makeContext } from '../state.js';
+
+const wasm = readFileSync(fileURLToPath(new URL('../pkg/flexarm_bg.wasm', import.meta.url)));
+flexarm.initSync({ module: wasm });
+
+/** The context of the page, from the bindings. */
+export const ctx = makeContext({
+  table: flexarm.paramTable(),
+  defaults: flexarm.defaultParams(),
+  compareKeys: flexarm.compareKeys(),
+});
+
+export { flexarm };
