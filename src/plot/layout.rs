@@ -197,9 +197,22 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
     Ok(height)
 }
 
-/// Tick labels with as many decimals as the span needs, and never "-0.0".
-pub(crate) fn tick_label(value: f64, span: f64) -> String {
-    let decimals = (2.0 - libm::floor(libm::log10(span.abs().max(1e-12)))).clamp(0.0, 6.0) as usize;
+/// The fewest decimals (at most 6) that write every tick exactly: 0, 0.5, 1 -> 1.
+fn tick_decimals(ticks: &[f64]) -> usize {
+    let step = ticks.windows(2).map(|w| (w[1] - w[0]).abs()).fold(f64::INFINITY, f64::min);
+    if !step.is_finite() || step <= 0.0 {
+        return 2;
+    }
+    (0..=6)
+        .find(|d| {
+            let m = libm::pow(10.0, *d as f64);
+            ticks.iter().all(|t| (libm::round(t * m) / m - t).abs() < 1e-6 * step)
+        })
+        .unwrap_or(6)
+}
+
+/// A tick label with `decimals` decimals, never "-0".
+fn fixed_label(value: f64, decimals: usize) -> String {
     let text = format!("{value:.decimals$}");
     if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
         return "0".to_string();
@@ -218,11 +231,11 @@ fn log_tick_label(v: f64) -> String {
     format!("{value:.decimals$}")
 }
 
-fn x_tick_text(v: f64, frame: &Frame) -> String {
+fn x_tick_text(v: f64, frame: &Frame, decimals: usize) -> String {
     if frame.log_x {
         log_tick_label(v)
     } else {
-        tick_label(v, frame.x.1 - frame.x.0)
+        fixed_label(v, decimals)
     }
 }
 
@@ -252,9 +265,10 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     let (y0, y1) = frame.y;
     let y_coord: RangedCoordf64 = (y0..y1).into();
     let y_ticks = y_coord.key_points(n_y);
+    let y_decimals = tick_decimals(&y_ticks);
     let mut y_tick_w = 0;
     for v in &y_ticks {
-        y_tick_w = y_tick_w.max(text_size(area, &tick_label(*v, y1 - y0), &style)?.0);
+        y_tick_w = y_tick_w.max(text_size(area, &fixed_label(*v, y_decimals), &style)?.0);
     }
     let desc_h = if frame.y_label.is_empty() { 0 } else { label_h + 4 };
     let y_area = desc_h + y_tick_w + tick_gap + 2;
@@ -262,10 +276,13 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     let plot_w_guess = (area_w - y_area - right - margin).max(20);
     let x_coord: RangedCoordf64 = (frame.x.0..frame.x.1).into();
     let mut x_tick_w = 0;
-    for v in x_coord.key_points(10) {
-        x_tick_w = x_tick_w.max(text_size(area, &x_tick_text(v, frame), &style)?.0);
+    let dense = x_coord.key_points(10);
+    let dense_decimals = tick_decimals(&dense);
+    for v in &dense {
+        x_tick_w = x_tick_w.max(text_size(area, &x_tick_text(*v, frame, dense_decimals), &style)?.0);
     }
     let n_x = ((plot_w_guess / (x_tick_w + 2 * pxi)).clamp(2, 10)) as usize;
+    let x_decimals = tick_decimals(&x_coord.key_points(n_x));
     let mut chart = ChartBuilder::on(area)
         .margin_top(top + pxi / 2)
         .margin_left(margin)
@@ -284,11 +301,11 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
         if bottom_px - y < y_skip {
             String::new()
         } else {
-            tick_label(*v, y1 - y0)
+            fixed_label(*v, y_decimals)
         }
     };
     let x_fmt = |v: &f64| {
-        let text = x_tick_text(*v, frame);
+        let text = x_tick_text(*v, frame, x_decimals);
         let x = left + ((v - frame.x.0) / (frame.x.1 - frame.x.0) * (right_px - left) as f64) as i32;
         let half = (text.len() as i32 * pxi * 3) / 10;
         if x - half < left - y_tick_w.min(pxi) / 2 - tick_gap || x + half > right_px + right - 2 {
@@ -337,14 +354,15 @@ pub(crate) fn record_curve<DB: DrawingBackend>(chart: &Chart<DB>, points: &[(f64
 
 #[cfg(test)]
 mod tests {
-    use super::{log_tick_label, tick_label};
+    use super::{fixed_label, log_tick_label, tick_decimals};
 
     #[test]
-    fn tick_labels_fit_the_span_and_have_no_negative_zero() {
-        assert_eq!(tick_label(-0.0000001, 1.6), "0");
-        assert_eq!(tick_label(1.2, 1.6), "1.20");
-        assert_eq!(tick_label(1250.0, 3000.0), "1250");
-        assert_eq!(tick_label(0.00123, 0.004), "0.00123");
+    fn tick_labels_have_the_decimals_their_step_needs_and_no_negative_zero() {
+        assert_eq!(tick_decimals(&[0.0, 2.0, 4.0]), 0);
+        assert_eq!(tick_decimals(&[0.0, 0.5, 1.0]), 1);
+        assert_eq!(tick_decimals(&[0.0012, 0.0014]), 4);
+        assert_eq!(fixed_label(-0.0000001, 2), "0");
+        assert_eq!(fixed_label(1.2, 2), "1.20");
     }
 
     #[test]

@@ -9,6 +9,8 @@
 //!   cargo xtask test    formatting, lints and every test (what .ci/run runs)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
+mod page;
+
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
@@ -107,6 +109,8 @@ fn test() -> Result<(), String> {
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     let mut totals = (0, 0);
     let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
+        // The page's pure modules (hash codec, state) under node's own test runner.
+        .and_then(|()| page::node_tests(&mut totals))
         // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
         .and_then(|()| {
             cargo_test(
@@ -257,18 +261,7 @@ fn dist() -> Result<(), String> {
     if dist.exists() {
         std::fs::remove_dir_all(&dist).map_err(|e| format!("{}: {e}", dist.display()))?;
     }
-    for file in [
-        "index.html",
-        "www/app.js",
-        "www/style.css",
-        "www/favicon.svg",
-        "www/pkg/flexarm.js",
-        "www/pkg/flexarm_bg.wasm",
-    ] {
-        let to = dist.join(file);
-        std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
-        std::fs::copy(root.join(file), &to).map_err(|e| format!("{file}: {e}"))?;
-    }
+    page::dist_files(&dist)?;
     let offline = offline_page()?;
     let path = dist.join("flexarm-offline.html");
     std::fs::write(&path, &offline).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -288,34 +281,22 @@ fn csp_hash(text: &str) -> String {
     format!("'sha256-{}'", base64::engine::general_purpose::STANDARD.encode(sha2::Sha256::digest(text.as_bytes())))
 }
 
-/// Builds the single-file page: the no-modules bindings, the wasm as base64 passed to
-/// `initSync`, app.js with its module import swapped for them, the CSS inline, and a
-/// Content-Security-Policy that allows exactly that script and style (by hash) and wasm.
+/// Builds the single-file page: one inline script (the wasm as base64, the worker's
+/// bundle as a string started from a blob URL, the page's bundle; esbuild, see
+/// page.rs), the CSS inline, and a Content-Security-Policy that allows exactly that
+/// script and style (by hash), wasm, and workers from blob URLs.
 fn offline_page() -> Result<String, String> {
-    use base64::Engine;
     let root = root();
-    let out = root.join("target/offline");
-    let optimised = root.join("target/wasm-opt/flexarm.wasm");
-    run("wasm-bindgen", &["--target", "no-modules", "--out-dir", path_str(&out)?, path_str(&optimised)?])?;
     let read = |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
-    let glue = read(out.join("flexarm.js"))?;
-    let wasm = std::fs::read(out.join("flexarm_bg.wasm")).map_err(|e| e.to_string())?;
-    let app = read(root.join("www/app.js"))?;
+    let wasm = std::fs::read(root.join("www/pkg/flexarm_bg.wasm")).map_err(|e| e.to_string())?;
+    let script = page::offline_script(&wasm)?;
     let css = read(root.join("www/style.css"))?;
     let html = read(root.join("index.html"))?;
-    let begin = "// BEGIN module import";
-    let end = "// END module import";
-    let (head, rest) = app.split_once(begin).ok_or("www/app.js lacks its module import markers")?;
-    let (_, tail) = rest.split_once(end).ok_or("www/app.js lacks its module import end marker")?;
-    let encoded = base64::engine::general_purpose::STANDARD.encode(&wasm);
-    let script = format!(
-        "{glue}\n{head}// The offline file: the wasm is embedded and compiled synchronously.\nconst flexarm = wasm_bindgen;\nconst init = async () => {{\n  const text = atob('{encoded}');\n  const bytes = new Uint8Array(text.length);\n  for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);\n  wasm_bindgen.initSync({{ module: bytes }});\n}};{tail}"
-    );
     if script.contains("</script") {
         return Err("the inline script would end early".to_string());
     }
     let csp = format!(
-        "default-src 'none'; script-src {} 'wasm-unsafe-eval'; style-src {}; img-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'",
+        "default-src 'none'; script-src {} 'wasm-unsafe-eval'; worker-src blob:; style-src {}; img-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'",
         csp_hash(&script),
         csp_hash(&css)
     );

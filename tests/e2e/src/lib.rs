@@ -7,10 +7,13 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+use fantoccini::actions::{InputSource, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
 use fantoccini::{Client, ClientBuilder, Locator};
-use flexarm_server::StaticServer;
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{json, Value};
+
+mod serve;
+pub use serve::TestServer;
 
 /// The repository root.
 pub fn repo_root() -> PathBuf {
@@ -40,7 +43,7 @@ pub struct Page {
     /// The page's URL.
     pub url: String,
     /// Serves the page for as long as the page lives (stops when dropped).
-    _server: StaticServer,
+    _server: TestServer,
     driver: Child,
     profile: PathBuf,
 }
@@ -59,7 +62,7 @@ impl Page {
 
     /// As `open`, serving the folder `root` under the URL path `prefix`.
     pub async fn open_serving(root: &Path, prefix: &str, width: u32, height: u32) -> Page {
-        let server = StaticServer::start_under(root, 0, prefix).expect("the static server starts");
+        let server = TestServer::start(root, prefix);
         let port = free_port();
         let driver_bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".to_string());
         let driver = Command::new(&driver_bin)
@@ -176,6 +179,50 @@ impl Page {
         el.click().await.unwrap_or_else(|e| panic!("{css}: {e}"));
     }
 
+    /// Drags a slider with real mouse input (WebDriver actions, which the browser
+    /// turns into trusted events): presses at its left end and moves right in `steps`
+    /// moves of `step_ms` each.
+    pub async fn drag(&self, css: &str, steps: usize, step_ms: u64) {
+        let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+        let width = self
+            .js(&format!("return document.querySelector('{css}').getBoundingClientRect().width"))
+            .await
+            .as_f64()
+            .unwrap_or(200.0);
+        let start = -width / 2.0 + 4.0;
+        let dx = (width - 8.0) / steps as f64;
+        let mut mouse = MouseActions::new("mouse".to_string())
+            .then(PointerAction::MoveToElement { element: el, duration: None, x: start, y: 0.0 })
+            .then(PointerAction::Down { button: MOUSE_BUTTON_LEFT });
+        for _ in 0..steps {
+            mouse = mouse.then(PointerAction::MoveBy { duration: Some(Duration::from_millis(step_ms)), x: dx, y: 0.0 });
+        }
+        mouse = mouse.then(PointerAction::Up { button: MOUSE_BUTTON_LEFT });
+        self.client.perform_actions(mouse).await.unwrap_or_else(|e| panic!("drag {css}: {e}"));
+    }
+
+    /// The main-thread time of each input event so far (from the page's capturing
+    /// `input` listener on document to its bubbling one), ms.
+    pub async fn input_times(&self) -> Vec<f64> {
+        let v = self.js("return window.flexarmInputTimes").await;
+        v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
+    }
+
+    /// The durations of the long animation frames seen so far, ms.
+    pub async fn long_frames(&self) -> Vec<f64> {
+        let v = self.js("return window.flexarmLongFrames.map(f => f.duration)").await;
+        v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
+    }
+
+    /// Waits (up to `secs`) until the page state is `want`.
+    pub async fn wait_state_for(&self, want: &str, secs: u64) {
+        let deadline = Instant::now() + Duration::from_secs(secs);
+        while self.state().await != want {
+            assert!(Instant::now() < deadline, "page state stayed {:?}, wanted {want:?}", self.state().await);
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+
     /// Saves a PNG screenshot of the window under the workspace's `target/`.
     pub async fn screenshot(&self, name: &str) -> PathBuf {
         let png = self.client.screenshot().await.expect("a screenshot");
@@ -200,6 +247,16 @@ impl Drop for Page {
         let _ = self.driver.wait();
         let _ = std::fs::remove_dir_all(&self.profile);
     }
+}
+
+/// The value at quantile `q` (0 to 1) of a list.
+pub fn quantile(values: &[f64], q: f64) -> f64 {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(|a, b| a.total_cmp(b));
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    sorted[((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
 }
 
 /// Keys as WebDriver spells them.

@@ -46,26 +46,28 @@ async fn a_share_link_restores_exactly_that_state_and_stays_short() {
 async fn a_link_with_bad_entries_still_opens_and_lists_them() {
     let page = Page::open(1280, 1000).await;
     let url = format!(
-        "{}#bogus=1&ks=500&surface.profile=wobbly&modes=abc&m3_start=0.3&l1=0.55&surface.pivot=0.9,0.25&steps=x",
+        "{}#bogus=1&ks=2e6&surface.profile=wobbly&modes=abc&m3_start=0.3&l1=0.55&surface.pivot=0.9,0.25&steps=x",
         page.url
     );
     page.goto(&url).await;
     let notice = page.text("#notice").await;
     for part in [
-        "bogus is not a setting",
-        "ks = 500 is outside 0 to 100 N/m, set to 100",
-        "wobbly is not one of",
-        "modes = abc is not a number",
+        "bogus: not a setting of this page",
+        "ks: 2e6 is outside 0 to 1000000 N/m, set to 1000000",
+        "`wobbly` is not one of",
+        "modes: `abc` is not a number",
+        "steps: `x` is not a number",
     ] {
         assert!(notice.contains(part), "{part} missing from the notice: {notice}");
     }
-    assert_eq!(page.text("#ctl-ks-value").await, "100.0 N/m");
+    assert_eq!(page.text("#ctl-ks-value").await, "1000000.0 N/m");
     assert_eq!(page.text("#ctl-m3_start-value").await, "0.30 kg", "the good entries are used");
     // The cleaned state replaces the link.
     let href = page.href().await;
-    assert!(!href.contains("bogus") && href.contains("ks=100") && href.contains("m3_start=0.3"), "{href}");
-    // Parameters without a control of their own are set by a link too, and kept in it.
-    assert!(href.contains("l1=0.55") && href.contains("surface.pivot=0.9%2C0.25"), "{href}");
+    assert!(!href.contains("bogus") && href.contains("ks=1000000") && href.contains("m3_start=0.3"), "{href}");
+    // Parameters of the "More" group are set by a link too, and kept in it (the old
+    // form of the pivot is read and written as its one changed element).
+    assert!(href.contains("l1=0.55") && href.contains("surface.pivot[1]=0.25"), "{href}");
     let json: Value =
         serde_json::from_str(page.js("return window.flexarmExport('json')").await.as_str().unwrap()).unwrap();
     assert_eq!(json["params"]["l1"], 0.55);
@@ -146,10 +148,10 @@ async fn exports_give_the_command_lines_numbers_and_each_plot_as_png() {
     for name in [
         "flexarm.csv",
         "flexarm.json",
-        "flexarm-torque.png",
-        "flexarm-force.png",
-        "flexarm-beam.png",
-        "flexarm-scene.png",
+        "flexarm-paper-torque.png",
+        "flexarm-paper-force.png",
+        "flexarm-paper-beam.png",
+        "flexarm-paper-scene.png",
     ] {
         assert!(names.contains(&name), "{name} not downloaded: {names:?}");
     }
@@ -171,6 +173,7 @@ async fn the_dist_site_works_under_a_sub_path() {
     for print in page.canvas_prints().await {
         assert!(print.split(':').nth(1).unwrap().parse::<usize>().unwrap() > 2000, "{print}");
     }
+    assert_eq!(page.js("return window.flexarmMode").await, "worker");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -187,6 +190,7 @@ async fn the_offline_file_draws_its_plots_from_disk() {
     for print in page.canvas_prints().await {
         assert!(print.split(':').nth(1).unwrap().parse::<usize>().unwrap() > 2000, "{print}");
     }
+    assert_eq!(page.js("return window.flexarmMode").await, "worker", "the offline file runs its worker from a blob");
     page.keys("#ctl-ks", key::END).await;
     page.wait_state("ready").await;
     assert!(page.text("#figures").await.contains("Peak normal force"));
@@ -236,7 +240,7 @@ async fn the_about_panel_shows_the_model_its_defaults_and_every_decision() {
         assert!(about.to_lowercase().contains(&part.to_lowercase()), "{part} missing");
     }
     let rows = page.js("return document.querySelectorAll('#about-defaults tbody tr').length").await;
-    assert_eq!(rows, 32, "one row per parameter (nested keys flattened)");
+    assert_eq!(rows, flexarm::model::spec::PARAMS.len(), "one row per parameter of the table");
     assert!(about.contains("surface.alpha_start") && about.contains("path.preload_depth"));
     // Keyboard focus is visible: a style sheet outlines :focus-visible.
     let rule = page

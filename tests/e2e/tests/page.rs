@@ -2,30 +2,14 @@
 
 use flexarm_e2e::{key, Page};
 
-/// Every slider and choice of the page, by solver key.
-const CONTROLS: [&str; 18] = [
-    "joint_profile",
-    "surface.profile",
-    "planning",
-    "formulation",
-    "contact",
-    "duration",
-    "modes",
-    "m3_start",
-    "m3_growth",
-    "gyration_radius",
-    "rho2",
-    "ei2",
-    "ks",
-    "surface.alpha_start",
-    "surface.alpha_end",
-    "path.preload_depth",
-    "path.u_start",
-    "path.u_end",
-];
+/// Every control of the page's main groups, by solver key, from the parameter table.
+fn controls() -> Vec<&'static str> {
+    use flexarm::model::spec::{Group, PARAMS};
+    PARAMS.iter().filter(|s| s.group != Group::More && s.key != "replay").map(|s| s.key).collect()
+}
 
 fn css_of(key: &str) -> String {
-    format!("#ctl-{}", key.replace('.', "-"))
+    format!("#ctl-{}", key.replace('.', "-").replace('[', "-").replace(']', ""))
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -57,7 +41,7 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
 #[tokio::test(flavor = "multi_thread")]
 async fn every_control_changes_the_plots_and_the_readouts() {
     let page = Page::load(1280, 1000).await;
-    for control in CONTROLS {
+    for control in controls() {
         page.click("#reset").await;
         page.wait_state("ready").await;
         if control == "contact" {
@@ -90,21 +74,28 @@ async fn every_control_changes_the_plots_and_the_readouts() {
 }
 
 #[tokio::test(flavor = "multi_thread")]
-async fn view_toggles_change_the_plots() {
+async fn view_toggles_and_tabs_change_the_plots() {
     let page = Page::load(1280, 1000).await;
-    for id in ["#view-motor", "#view-wrist", "#view-compare"] {
+    for id in ["#view-motor", "#view-wrist"] {
         let before = page.canvas_prints().await;
         page.click(id).await;
         page.wait_state("ready").await;
         let after = page.canvas_prints().await;
         assert_ne!(before[..2], after[..2], "{id} did not change the time plots");
         page.click(id).await;
+        page.wait_state("ready").await;
     }
-    page.click("#view-compare").await;
-    page.wait_state("ready").await;
-    let figures = page.text("#figures").await;
-    for profile in ["stationary", "sine", "polynomial", "gaussian", "parabolic"] {
-        assert!(figures.contains(&format!("Peaks, {profile} surface")), "{figures}");
+    let mut seen = vec![page.canvas_prints().await];
+    for view in ["flexible", "compare", "sweep", "paper"] {
+        page.click(&format!("#tab-{view}")).await;
+        page.wait_state_for("ready", 60).await;
+        assert_eq!(page.js("return document.body.dataset.view").await, view);
+        assert!(page.href().await.contains(&format!("view={view}")) || view == "paper");
+        let prints = page.canvas_prints().await;
+        if view != "paper" {
+            assert!(!seen.contains(&prints), "{view} drew what another view drew");
+        }
+        seen.push(prints);
     }
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
@@ -151,6 +142,7 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
     assert_eq!(page.text("#play").await, "Play");
     // The scrubber moves the scene too, by keyboard.
     page.keys("#time", key::END).await;
+    page.wait_state("ready").await;
     let label = page.text("#time-value").await;
     assert_eq!(label, "5.00 s");
     assert_eq!(page.errors().await, Vec::<String>::new());
@@ -161,7 +153,7 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
 async fn a_panic_in_the_solver_shows_the_error_banner() {
     let page = Page::load(1280, 1000).await;
     assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
-    page.js("import('./www/pkg/flexarm.js').then(m => setTimeout(() => m.panicForTesting(), 0)); return 0").await;
+    page.js("window.flexarmPanic(); return 0").await;
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
     while page.js("return document.getElementById('banner').hidden").await == true {
         assert!(std::time::Instant::now() < deadline, "no banner after a panic");
@@ -174,37 +166,14 @@ async fn a_panic_in_the_solver_shows_the_error_banner() {
         errors.contains("a deliberate panic, for the page tests"),
         "the panic message reaches the console: {errors}"
     );
-    // The last plots stay on screen.
-    let ink: usize = page.canvas_prints().await[0].split(':').nth(1).unwrap().parse().unwrap();
-    assert!(ink > 2000);
-    page.close().await;
-}
-
-/// The frame-time benchmark of the issue: drags the ks slider through 100 values and
-/// prints the p95 of solve plus redraw, and the time to the first plots. Run by
-/// `cargo xtask bench`; a benchmark, not a timed test.
-#[tokio::test(flavor = "multi_thread")]
-#[ignore = "benchmark: run by cargo xtask bench"]
-async fn page_benchmark() {
-    let page = Page::load(1280, 1000).await;
-    let first = page.js("return window.flexarmFirstReady").await.as_f64().unwrap();
-    let wasm = page
-        .js("return performance.getEntriesByType('resource').filter(e => e.name.endsWith('.wasm')).map(e => e.decodedBodySize)[0]")
-        .await;
-    let _warm = page.js("return window.flexarmBench(20)").await;
-    let result = page.js("return window.flexarmBench(100)").await;
-    println!("page: first plots {first:.0} ms after navigation start; wasm {wasm} bytes");
-    println!(
-        "page: ks slider through 100 values, solve + redraw per input event: p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms (p95 of the solve {:.1} ms, of the drawing {:.1} ms)",
-        result["p50"].as_f64().unwrap(),
-        result["p95"].as_f64().unwrap(),
-        result["max"].as_f64().unwrap(),
-        result["computeP95"].as_f64().unwrap(),
-        result["drawP95"].as_f64().unwrap()
-    );
-    page.click("#view-compare").await;
+    // The page recovers: a fresh engine draws again and the banner goes away.
+    page.keys("#ctl-ks", key::END).await;
     page.wait_state("ready").await;
-    let compare = page.js("return window.flexarmBench(30)").await;
-    println!("page: compare mode (five runs), p95 {:.1} ms", compare["p95"].as_f64().unwrap());
+    assert!(page.canvas_ink().await[0] > 2000);
+    assert_eq!(
+        page.js("return document.getElementById('banner').hidden").await,
+        true,
+        "the banner stays after recovery"
+    );
     page.close().await;
 }
