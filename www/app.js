@@ -63,7 +63,10 @@ window.flexarmLongFrames = [];
   document.addEventListener('input', () => { window.flexarmInputTimes.push(performance.now() - start); });
   try {
     new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) window.flexarmLongFrames.push({ start: e.startTime, duration: e.duration });
+      for (const e of list.getEntries()) {
+        const scripts = (e.scripts || []).map((x) => `${x.invoker} ${x.sourceURL}:${x.sourceCharPosition} ${x.duration.toFixed(0)} ms`);
+        window.flexarmLongFrames.push({ start: e.startTime, duration: e.duration, blocking: e.blockingDuration, render: e.renderStart - e.startTime, layout: e.styleAndLayoutStart - e.startTime, scripts });
+      }
     }).observe({ type: 'long-animation-frame', buffered: true });
   } catch {
     // Browsers without long-animation-frame entries: nothing to record.
@@ -71,12 +74,41 @@ window.flexarmLongFrames = [];
 }
 
 // --- sending the state ------------------------------------------------------------
-function measure() {
+/** The canvases' sizes in device pixels, as a ResizeObserver reports them (reading
+ * them from the layout would force one on every input). */
+function sizesFrom(entries) {
   page.ratio = window.devicePixelRatio || 1;
-  page.sizes = page.client.canvases.map((c) => [
-    Math.max(200, Math.round(c.clientWidth * page.ratio)),
-    Math.max(150, Math.round(c.clientHeight * page.ratio)),
-  ]);
+  const sizes = page.sizes || page.client.canvases.map(() => [600, 450]);
+  for (const e of entries) {
+    const i = page.client.canvases.indexOf(e.target);
+    if (i < 0) continue;
+    const box = e.devicePixelContentBoxSize && e.devicePixelContentBoxSize[0];
+    const w = box ? box.inlineSize : e.contentRect.width * page.ratio;
+    const h = box ? box.blockSize : e.contentRect.height * page.ratio;
+    sizes[i] = [Math.max(200, Math.round(w)), Math.max(150, Math.round(h))];
+  }
+  page.sizes = sizes;
+}
+
+/** Watches the canvases' sizes; the first report starts the computation. */
+function watchSizes(start) {
+  let started = false;
+  const observer = new ResizeObserver((entries) => {
+    sizesFrom(entries);
+    if (!started) {
+      started = true;
+      start();
+    } else if (page.state) {
+      send();
+    }
+  });
+  const watch = () => {
+    observer.disconnect();
+    for (const c of page.client.canvases) observer.observe(c, { box: 'device-pixel-content-box' });
+  };
+  watch();
+  // Canvases replaced after a worker restart are watched too.
+  page.watchCanvases = watch;
 }
 
 /** Posts the state to the engine; the engine answers with a result for this id. */
@@ -220,7 +252,7 @@ function loadFromHash() {
   showState();
   page.applyingHash = false;
   writeHash();
-  send();
+  if (page.sizes) send();
 }
 
 // --- presets ----------------------------------------------------------------------------
@@ -370,16 +402,6 @@ function wire() {
     changed();
   });
   window.addEventListener('hashchange', loadFromHash);
-  let pending = false;
-  new ResizeObserver(() => {
-    if (pending) return;
-    pending = true;
-    requestAnimationFrame(() => {
-      pending = false;
-      measure();
-      if (page.state) send();
-    });
-  }).observe($('plots'));
   wireExport(page.client, () => PANELS[page.state.view].map((p) => `${page.state.view}-${p}`));
 }
 
@@ -405,6 +427,7 @@ async function main() {
   const useWorker = new URLSearchParams(location.search).get('worker') !== '0';
   page.client = await startEngine({ canvases, onMessage, useWorker });
   page.tables = page.client.tables;
+  page.client.onCanvases = () => page.watchCanvases && page.watchCanvases();
   page.ctx = makeContext(page.tables);
   page.controls = buildControls(page.ctx, (key, value) => {
     setParam(page.state.params, key, value);
@@ -419,11 +442,12 @@ async function main() {
     changed();
   });
   buildPresets();
-  buildAbout();
-  measure();
   wire();
   hooks();
   loadFromHash();
+  watchSizes(send);
+  // Below the fold: built when the page is idle.
+  (window.requestIdleCallback || setTimeout)(buildAbout);
 }
 
 main().catch((e) => {

@@ -42,6 +42,8 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
   const modulePromise = compileWasm();
   let worker = null;
   let engine = null; // the main-thread fallback
+  let fallback = null; // its bindings
+  let client = null;
   let callId = 0;
   const calls = new Map();
   let lastState = null;
@@ -119,6 +121,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
   async function startFallback() {
     const [flexarm, { createEngine, tablesOf }] = await Promise.all([import('./pkg/flexarm.js'), import('./engine.js')]);
     await flexarm.default({ module_or_path: await modulePromise });
+    fallback = flexarm;
     const contexts = canvases.map((c) => c.getContext('2d'));
     engine = createEngine(flexarm, contexts, (msg) => deliver(msg));
     return tablesOf(flexarm);
@@ -127,6 +130,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
   /** Replaces the canvases (their control went to a worker that is gone). */
   function renewCanvases() {
     for (let i = 0; i < canvases.length; i += 1) canvases[i] = freshCanvas(canvases[i]);
+    if (client && client.onCanvases) client.onCanvases();
   }
 
   async function start() {
@@ -165,7 +169,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
   }
 
   const first = await start();
-  return {
+  client = {
     mode: first.mode,
     tables: first.tables,
     canvases,
@@ -202,7 +206,10 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
     /** Asks the engine to panic, for the page tests. */
     panic() {
       if (worker) worker.postMessage({ type: 'panic' });
-      else setTimeout(() => engine.handle({ type: 'call-panic' }), 0);
+      else setTimeout(() => fallback.panicForTesting(), 0);
     },
+    /** Called after the canvases were replaced. */
+    onCanvases: null,
   };
+  return client;
 }

@@ -57,17 +57,23 @@ export function buildControls(ctx, onInput) {
       onInput(spec.key, value);
     });
   }
+  const inputs = new Map(specs.map((spec) => [spec.key, document.getElementById(controlId(spec.key))]));
+  const outputs = new Map(specs.map((spec) => [spec.key, document.getElementById(`${controlId(spec.key)}-value`)]));
+  const shown = new Map();
   return {
     specs,
+    /** Shows a params object; only the controls whose value changed are touched. */
     show(params) {
       for (const spec of specs) {
         const raw = getParam(params, spec.key);
-        const input = document.getElementById(controlId(spec.key));
+        if (shown.has(spec.key) && Object.is(shown.get(spec.key), raw)) continue;
+        shown.set(spec.key, raw);
+        const input = inputs.get(spec.key);
         if (spec.domain.type === 'choice') {
           input.value = raw;
         } else {
           input.value = String(raw / scaleOf(spec));
-          document.getElementById(`${controlId(spec.key)}-value`).textContent = formatShown(spec, raw);
+          outputs.get(spec.key).textContent = formatShown(spec, raw);
         }
       }
     },

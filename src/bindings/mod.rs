@@ -474,10 +474,12 @@ impl SweepTable {
         let scale = self.spec.control.map_or(1.0, |c| c.scale);
         let unit = self.spec.control.map_or(self.spec.unit, |c| c.unit);
         let shown: Vec<SweepRow> = self.rows.iter().map(|r| SweepRow { value: r.value / scale, ..r.clone() }).collect();
+        let l2 = self.rows.iter().map(|r| if self.spec.key == "l2" { r.value } else { self.base.l2 }).collect();
         let axis = SweepAxis {
             label: if unit.is_empty() { self.spec.label.to_string() } else { format!("{} ({unit})", self.spec.label) },
             log: self.log,
             current: self.spec.number(&self.base).map(|v| v / scale),
+            l2,
         };
         let panel = match panel {
             "torque" => SweepPanel::Torque,

@@ -16,7 +16,7 @@ pub enum SweepPanel {
     Torque,
     /// Peak normal force.
     Force,
-    /// max |w| / l2 above the residual vibration.
+    /// max |w| / l2 and the residual vibration / l2.
     Deflection,
     /// Motor energy, flexible and rigid torques alike as computed.
     Energy,
@@ -31,6 +31,8 @@ pub struct SweepAxis {
     pub log: bool,
     /// The current value of the parameter, for the marker.
     pub current: Option<f64>,
+    /// Link 2's length of each row, m (the swept value itself when l2 is swept).
+    pub l2: Vec<f64>,
 }
 
 impl SweepAxis {
@@ -100,26 +102,23 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
             rows,
             axis,
         )],
-        SweepPanel::Deflection => vec![
-            xy(
-                "Largest deflection",
-                "max |w| / l2 (%)",
-                vec![Line::solid("max |w| / l2", palette::BLUE, series(rows, axis, 100.0, |r| r.max_abs_w_over_l2))],
+        SweepPanel::Deflection => {
+            let residual: Vec<(f64, f64)> = rows
+                .iter()
+                .zip(axis.l2.iter().chain(std::iter::repeat(&f64::NAN)))
+                .map(|(r, l2)| (axis.x(r.value), r.residual_vibration.map_or(f64::NAN, |v| 100.0 * v / l2)))
+                .collect();
+            vec![xy(
+                "Deflection",
+                "% of l2",
+                vec![
+                    Line::solid("max |w| / l2", palette::BLUE, series(rows, axis, 100.0, |r| r.max_abs_w_over_l2)),
+                    Line::solid("residual vibration / l2", palette::GREEN, residual),
+                ],
                 rows,
                 axis,
-            ),
-            xy(
-                "Residual vibration in the hold",
-                "mm",
-                vec![Line::solid(
-                    "residual vibration",
-                    palette::GREEN,
-                    series(rows, axis, 1e3, |r| r.residual_vibration),
-                )],
-                rows,
-                axis,
-            ),
-        ],
+            )]
+        }
         SweepPanel::Energy => vec![xy(
             "Motor energy",
             "energy (J)",
@@ -130,7 +129,7 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
     }
 }
 
-/// Draws one panel of a sweep on the whole area (stacked charts for two figures).
+/// Draws one panel of a sweep on the whole area.
 pub fn draw_sweep<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: SweepPanel,

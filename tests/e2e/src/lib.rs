@@ -214,6 +214,11 @@ impl Page {
         v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
     }
 
+    /// The long animation frames seen so far with their scripts, for messages.
+    pub async fn long_frame_details(&self) -> Value {
+        self.js("return window.flexarmLongFrames").await
+    }
+
     /// Waits (up to `secs`) until the page state is `want`.
     pub async fn wait_state_for(&self, want: &str, secs: u64) {
         let deadline = Instant::now() + Duration::from_secs(secs);
