@@ -74,7 +74,7 @@ window.flexarmLongFrames = [];
 }
 
 // --- sending the state ------------------------------------------------------------
-/** The canvases' sizes in device pixels, as a ResizeObserver reports them (reading
+/** The canvases' sizes in device pixels, from what a ResizeObserver reports (reading
  * them from the layout would force one on every input). */
 function sizesFrom(entries) {
   page.ratio = window.devicePixelRatio || 1;
@@ -82,9 +82,10 @@ function sizesFrom(entries) {
   for (const e of entries) {
     const i = page.client.canvases.indexOf(e.target);
     if (i < 0) continue;
-    const box = e.devicePixelContentBoxSize && e.devicePixelContentBoxSize[0];
-    const w = box ? box.inlineSize : e.contentRect.width * page.ratio;
-    const h = box ? box.blockSize : e.contentRect.height * page.ratio;
+    // The CSS size times the pixel ratio: the same wherever the canvas sits (the
+    // device-pixel box would change by a pixel as the page above it moves).
+    const w = e.contentRect.width * page.ratio;
+    const h = e.contentRect.height * page.ratio;
     sizes[i] = [Math.max(200, Math.round(w)), Math.max(150, Math.round(h))];
   }
   page.sizes = sizes;
@@ -104,7 +105,7 @@ function watchSizes(start) {
   });
   const watch = () => {
     observer.disconnect();
-    for (const c of page.client.canvases) observer.observe(c, { box: 'device-pixel-content-box' });
+    for (const c of page.client.canvases) observer.observe(c);
   };
   watch();
   // Canvases replaced after a worker restart are watched too.
@@ -113,20 +114,32 @@ function watchSizes(start) {
 
 /** Posts the state to the engine; the engine answers with a result for this id. */
 function send() {
+  if (page.sentId === 0) mark('first state');
   page.sentId += 1;
   document.body.dataset.state = 'busy';
   page.client.send({ type: 'state', id: page.sentId, state: page.state, sizes: page.sizes, ratio: page.ratio });
 }
 
-/** The state changed: show it, keep it in the URL, compute it. */
+/** The state changed: compute it, show it, keep it in the URL. */
 function changed() {
+  if (!page.sizes) return; // still starting: the first state goes out with the sizes
+  send();
   showState();
   writeHash();
-  send();
 }
 
+/** Keeps the state in the URL: at most once per 100 ms while a control moves (the
+ * browser throttles history updates), and at the latest when the result is shown. */
+let hashTimer = null;
 function writeHash() {
-  if (page.applyingHash) return;
+  if (page.applyingHash || hashTimer !== null) return;
+  hashTimer = setTimeout(flushHash, 100);
+}
+
+function flushHash() {
+  if (hashTimer !== null) clearTimeout(hashTimer);
+  hashTimer = null;
+  if (page.applyingHash || !page.state) return;
   const hash = encodeHash(page.state, page.ctx);
   const url = `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
   if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
@@ -135,20 +148,25 @@ function writeHash() {
 // --- showing the state and the results ----------------------------------------------
 function showState() {
   const { state } = page;
-  document.body.dataset.view = state.view;
-  for (const view of VIEWS) {
-    const tab = $(`tab-${view}`);
-    tab.setAttribute('aria-selected', String(view === state.view));
-    tab.tabIndex = view === state.view ? 0 : -1;
+  if (page.labelledView !== state.view) {
+    page.labelledView = state.view;
+    document.body.dataset.view = state.view;
+    for (const view of VIEWS) {
+      const tab = $(`tab-${view}`);
+      tab.setAttribute('aria-selected', String(view === state.view));
+      tab.tabIndex = view === state.view ? 0 : -1;
+    }
+    $('plots').setAttribute('aria-labelledby', `tab-${state.view}`);
+    const names = state.view === 'sweep' ? SWEEP_NAMES : CHART_NAMES;
+    PANELS[state.view].forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
   }
   page.controls.show(state.params);
   page.compare.show(state);
   page.sweep.show(state);
   $('view-motor').checked = state.motor;
   $('view-wrist').checked = state.wrist;
-  const names = state.view === 'sweep' ? SWEEP_NAMES : CHART_NAMES;
-  PANELS[state.view].forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
-  $('time').value = String(state.t);
+  const time = $('time');
+  if (time.value !== String(state.t)) time.value = String(state.t);
   syncPreset();
 }
 
@@ -158,6 +176,7 @@ function clearErrors() {
 }
 
 function showRefusal(error) {
+  flushHash();
   clearErrors();
   const input = error.param ? document.querySelector(`[data-key="${CSS.escape(error.param)}"]`) : null;
   if (input && input.closest('#controls')) {
@@ -174,6 +193,7 @@ function showRefusal(error) {
 
 function onResult(msg) {
   if (msg.id !== page.sentId) return; // a newer state is on its way: this one is stale
+  flushHash();
   $('progress').hidden = true;
   page.result = msg;
   if (msg.error) {
@@ -251,7 +271,7 @@ function loadFromHash() {
   page.applyingHash = true;
   showState();
   page.applyingHash = false;
-  writeHash();
+  flushHash();
   if (page.sizes) send();
 }
 
@@ -277,15 +297,17 @@ function buildPresets() {
   });
 }
 
+let presetTexts = null;
 function syncPreset() {
+  presetTexts ||= {
+    defaults: JSON.stringify(page.ctx.defaults),
+    cases: page.tables.presets.map((p) => [p.id, JSON.stringify(p.params)]),
+  };
   const now = JSON.stringify(page.state.params);
+  const match = now === presetTexts.defaults ? ['defaults'] : presetTexts.cases.find(([, text]) => text === now);
+  const value = match ? match[0] : '';
   const select = $('preset');
-  if (now === JSON.stringify(page.ctx.defaults)) {
-    select.value = 'defaults';
-    return;
-  }
-  const match = page.tables.presets.find((p) => JSON.stringify(p.params) === now);
-  select.value = match ? match.id : '';
+  if (select.value !== value) select.value = value;
 }
 
 // --- about --------------------------------------------------------------------------------
@@ -409,9 +431,16 @@ function wire() {
 function hooks() {
   window.flexarmState = () => JSON.parse(JSON.stringify(page.state));
   window.flexarmMode = page.client.mode;
+  /** The last result shown (figures, variants, sweep rows), as the engine sent it. */
+  window.flexarmResult = () => page.result;
   window.flexarmPrints = () => page.client.call({ type: 'prints' });
   window.flexarmLayout = () => page.client.call({ type: 'layout', state: page.state, ratio: page.ratio });
   window.flexarmPanic = () => page.client.panic();
+  /** Every URL the page and its worker fetched. */
+  window.flexarmResources = async () => [
+    ...performance.getEntriesByType('resource').map((e) => e.name),
+    ...(page.client.mode === 'worker' ? await page.client.call({ type: 'resources' }) : []),
+  ];
   /** The text of an export ('csv', 'json', 'sweep-csv'), or a chart as a PNG data URL. */
   window.flexarmExport = async (kind) => {
     const index = PANELS[page.state.view].indexOf(kind);
@@ -420,19 +449,32 @@ function hooks() {
   };
 }
 
+/** When startup steps happened, ms after navigation start (for the benchmark). */
+window.flexarmStartup = {};
+const mark = (what) => { window.flexarmStartup[what] = Math.round(performance.now()); };
+
 async function main() {
+  mark('script');
   const crash = installErrorHandlers(() => {});
   void crash;
   const canvases = [...document.querySelectorAll('#plots canvas')];
   const useWorker = new URLSearchParams(location.search).get('worker') !== '0';
   page.client = await startEngine({ canvases, onMessage, useWorker });
   page.tables = page.client.tables;
-  page.client.onCanvases = () => page.watchCanvases && page.watchCanvases();
+  mark('engine');
+  page.client.onCanvases = () => {
+    page.labelledView = null;
+    if (page.watchCanvases) page.watchCanvases();
+  };
   page.ctx = makeContext(page.tables);
+  page.state = defaultState(page.ctx); // until the hash is read, below
+  // The page is built in a few short tasks, so the browser can draw in between.
+  const nextTask = () => new Promise((resolve) => { setTimeout(resolve, 0); });
   page.controls = buildControls(page.ctx, (key, value) => {
     setParam(page.state.params, key, value);
     changed();
   });
+  await nextTask();
   page.compare = buildCompare(page.ctx, (key) => {
     page.state.compare = key;
     changed();
@@ -444,6 +486,7 @@ async function main() {
   buildPresets();
   wire();
   hooks();
+  await nextTask();
   loadFromHash();
   watchSizes(send);
   // Below the fold: built when the page is idle.

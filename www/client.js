@@ -12,17 +12,22 @@ function offline() {
   return globalThis.FLEXARM_OFFLINE || null;
 }
 
-/** The compiled wasm: from the embedded bytes offline, else streamed from pkg/. */
-function compileWasm() {
+/** Where the wasm comes from: the embedded base64 offline, else pkg/ beside this module. */
+function wasmSource() {
   const embedded = offline();
-  if (embedded) {
-    const text = atob(embedded.wasm);
+  if (embedded) return { base64: embedded.wasm };
+  return { url: new URL('./pkg/flexarm_bg.wasm', import.meta.url).href };
+}
+
+/** Compiles the wasm of a source (the worker does the same, off the main thread). */
+export async function compileWasm(source) {
+  if (source.base64) {
+    const text = atob(source.base64);
     const bytes = new Uint8Array(text.length);
     for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);
     return WebAssembly.compile(bytes);
   }
-  const url = new URL('./pkg/flexarm_bg.wasm', import.meta.url);
-  return WebAssembly.compileStreaming(fetch(url));
+  return WebAssembly.compileStreaming(fetch(source.url));
 }
 
 /** A fresh canvas in place of one whose control went to a worker. */
@@ -39,7 +44,8 @@ function freshCanvas(old) {
  * -> Promise, cancel(), restart()}.
  */
 export async function startEngine({ canvases, onMessage, useWorker = true }) {
-  const modulePromise = compileWasm();
+  // The worker compiles the wasm and hands the module back, for its restarts.
+  let module = null;
   let worker = null;
   let engine = null; // the main-thread fallback
   let fallback = null; // its bindings
@@ -86,6 +92,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
         if (!started) {
           if (msg.type === 'ready') {
             started = true;
+            module = msg.module;
             resolve({ worker: w, tables: msg.tables });
           } else if (msg.type === 'failed') {
             w.terminate();
@@ -104,23 +111,21 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
         event.preventDefault();
         onMessage({ type: 'crash', message: event.message || 'the worker stopped' });
       };
-      modulePromise.then((module) => {
-        let offscreen;
-        try {
-          offscreen = canvases.map((c) => c.transferControlToOffscreen());
-        } catch (e) {
-          w.terminate();
-          reject(e);
-          return;
-        }
-        w.postMessage({ type: 'init', module, canvases: offscreen }, offscreen);
-      }, reject);
+      let offscreen;
+      try {
+        offscreen = canvases.map((c) => c.transferControlToOffscreen());
+      } catch (e) {
+        w.terminate();
+        reject(e);
+        return;
+      }
+      w.postMessage({ type: 'init', module, source: module ? null : wasmSource(), canvases: offscreen }, offscreen);
     });
   }
 
   async function startFallback() {
     const [flexarm, { createEngine, tablesOf }] = await Promise.all([import('./pkg/flexarm.js'), import('./engine.js')]);
-    await flexarm.default({ module_or_path: await modulePromise });
+    await flexarm.default({ module_or_path: module || (await compileWasm(wasmSource())) });
     fallback = flexarm;
     const contexts = canvases.map((c) => c.getContext('2d'));
     engine = createEngine(flexarm, contexts, (msg) => deliver(msg));

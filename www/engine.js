@@ -54,7 +54,7 @@ export function createEngine(flexarm, contexts, post) {
   function single(params, key, id) {
     if (sim && sim.key === key) return;
     drop(sim);
-    post({ type: 'computing', id, what: 'run' });
+    if (id > 0) post({ type: 'computing', id, what: 'run' });
     try {
       sim = { key, value: flexarm.simulate(params) };
     } catch (e) {
@@ -251,6 +251,9 @@ export function createEngine(flexarm, contexts, post) {
         return null;
       case 'prints':
         return prints();
+      case 'resources':
+        // What this realm fetched (the worker fetches the wasm), for the page tests.
+        return performance.getEntriesByType('resource').map((e) => e.name);
       case 'layout':
         // Draws again recording every text box and curve, for the layout tests.
         drawView(msg.state, msg.ratio, true);
@@ -264,6 +267,11 @@ export function createEngine(flexarm, contexts, post) {
   }
 
   return {
+    /** Runs the defaults ahead of the first state (most links start there). */
+    warmUp() {
+      const defaults = flexarm.defaultParams();
+      single(defaults, JSON.stringify(defaults), 0);
+    },
     handle(msg) {
       if (msg.type === 'state') {
         latest = msg;

@@ -16,18 +16,39 @@ console.error = (...args) => {
   consoleError(...args);
 };
 
+/** The compiled wasm: given (a restart), embedded as base64 (offline) or fetched. */
+async function compile({ module, source }) {
+  if (module) return module;
+  if (source.base64) {
+    const text = atob(source.base64);
+    const bytes = new Uint8Array(text.length);
+    for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);
+    return WebAssembly.compile(bytes);
+  }
+  return WebAssembly.compileStreaming(fetch(source.url));
+}
+
+async function init(msg) {
+  try {
+    const module = await compile(msg);
+    flexarm.initSync({ module });
+    const contexts = msg.canvases.map((canvas) => canvas.getContext('2d'));
+    engine = createEngine(flexarm, contexts, post);
+    post({ type: 'ready', tables: tablesOf(flexarm), module });
+    // While the page builds its controls: the defaults' run, which most links need.
+    setTimeout(() => {
+      if (waiting.length === 0) engine.warmUp();
+      for (const m of waiting.splice(0)) engine.handle(m);
+    }, 0);
+  } catch (e) {
+    post({ type: 'failed', message: String(e && e.message ? e.message : e) });
+  }
+}
+
 self.onmessage = (event) => {
   const msg = event.data;
   if (msg.type === 'init') {
-    try {
-      flexarm.initSync({ module: msg.module });
-      const contexts = msg.canvases.map((canvas) => canvas.getContext('2d'));
-      engine = createEngine(flexarm, contexts, post);
-      post({ type: 'ready', tables: tablesOf(flexarm) });
-      for (const m of waiting.splice(0)) engine.handle(m);
-    } catch (e) {
-      post({ type: 'failed', message: String(e && e.message ? e.message : e) });
-    }
+    init(msg);
   } else if (msg.type === 'panic') {
     // Uncaught on purpose: the page must show its banner (the page tests check it).
     setTimeout(() => flexarm.panicForTesting(), 0);

@@ -23,7 +23,7 @@ export function buildCompare(ctx, onChoose) {
   select.addEventListener('input', () => onChoose(select.value));
   return {
     show(state) {
-      select.value = state.compare;
+      if (select.value !== state.compare) select.value = state.compare;
     },
   };
 }

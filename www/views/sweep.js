@@ -37,6 +37,7 @@ export function buildSweep(ctx, onChange) {
   });
   return {
     show(state) {
+      if (current === state.sweep) return;
       current = state.sweep;
       key.value = current.key;
       from.value = String(current.from);

@@ -126,10 +126,22 @@ fn test() -> Result<(), String> {
 
 fn bench() -> Result<(), String> {
     cargo(&["bench", "--bench", "simulate"])?;
-    build_web()?;
+    dist()?;
     ensure_browser()?;
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
-    cargo(&["test", "-p", "flexarm-e2e", "--release", "--", "--ignored", "--nocapture", "page_benchmark"])
+    // The page's figures (tests/e2e/tests/bench.rs): input and frame times, then Lighthouse.
+    cargo(&[
+        "test",
+        "-p",
+        "flexarm-e2e",
+        "--release",
+        "--test",
+        "bench",
+        "--",
+        "--ignored",
+        "--nocapture",
+        "--test-threads=1",
+    ])
 }
 
 /// Runs a program in the repository root, echoing the command.

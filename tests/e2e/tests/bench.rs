@@ -25,13 +25,25 @@ async fn page_benchmark() {
     page.client.goto(&page.url.clone()).await.unwrap();
     settle(&page, 30).await;
     let first = page.js("return window.flexarmFirstReady").await.as_f64().unwrap_or(f64::NAN);
-    let wasm = page
-        .js("return performance.getEntriesByType('resource').filter(e => e.name.endsWith('.wasm')).map(e => e.decodedBodySize)[0]")
-        .await;
+    let wasm =
+        std::fs::metadata(flexarm_e2e::repo_root().join("www/pkg/flexarm_bg.wasm")).map(|m| m.len()).unwrap_or(0);
     println!(
-        "page: first plots {first:.0} ms after navigation start; wasm {wasm} bytes; engine in a {}",
+        "page: first plots {first:.0} ms after navigation start (startup steps {}); wasm {wasm} bytes; engine in a {}",
+        page.js("return window.flexarmStartup").await,
         page.js("return window.flexarmMode").await
     );
+    let dist = Page::open_serving(&flexarm_e2e::repo_root().join("dist"), "/", 1280, 720).await;
+    for _ in 0..2 {
+        dist.client.goto("about:blank").await.unwrap();
+        dist.client.goto(&dist.url.clone()).await.unwrap();
+        settle(&dist, 30).await;
+        let first = dist.js("return window.flexarmFirstReady").await.as_f64().unwrap_or(f64::NAN);
+        println!(
+            "page: dist/, first plots {first:.0} ms after navigation start (startup steps {})",
+            dist.js("return window.flexarmStartup").await
+        );
+    }
+    dist.close().await;
     for (view, hash) in [("paper", "view=paper"), ("flexible", "view=flexible"), ("compare", "view=compare")] {
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
         settle(&page, 30).await;
@@ -69,4 +81,58 @@ async fn page_benchmark() {
         );
     }
     page.close().await;
+}
+
+/// Lighthouse (npm, default mobile preset: slow 4G, 4x slower CPU) on the served
+/// page and on dist/, with Debian's Chromium; the median of three runs of each
+/// category. This test server sends no compressed files: `cargo xtask serve`'s does.
+#[test]
+#[ignore = "benchmark: run by cargo xtask bench"]
+fn lighthouse_scores() {
+    use flexarm_e2e::{repo_root, TestServer, CHROME_FLAGS};
+    let root = repo_root();
+    let bin = root.join("node_modules/.bin/lighthouse");
+    assert!(bin.exists(), "{} is missing: cargo xtask bench installs it", bin.display());
+    for (name, dir) in [("served page", root.clone()), ("dist/", root.join("dist"))] {
+        let server = TestServer::start(&dir, "/");
+        let mut runs: Vec<serde_json::Value> = Vec::new();
+        for run in 0..3 {
+            let out = std::env::temp_dir().join(format!("flexarm-lighthouse-{}-{run}.json", std::process::id()));
+            let profile = std::env::temp_dir().join(format!("flexarm-lighthouse-profile-{}-{run}", std::process::id()));
+            let flags = format!("{} --user-data-dir={}", CHROME_FLAGS.join(" "), profile.display());
+            let status = std::process::Command::new(&bin)
+                .env("CHROME_PATH", std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_string()))
+                .args([
+                    server.url().as_str(),
+                    "--output=json",
+                    &format!("--output-path={}", out.display()),
+                    "--quiet",
+                    &format!("--chrome-flags={flags}"),
+                ])
+                .status()
+                .expect("lighthouse runs");
+            assert!(status.success(), "lighthouse failed on the {name}");
+            let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+            runs.push(report);
+            let _ = std::fs::remove_file(&out);
+            let _ = std::fs::remove_dir_all(&profile);
+        }
+        let median = |f: &dyn Fn(&serde_json::Value) -> f64| {
+            let mut v: Vec<f64> = runs.iter().map(f).collect();
+            v.sort_by(|a, b| a.total_cmp(b));
+            v[v.len() / 2]
+        };
+        let score = |c: &str| median(&|r| r["categories"][c]["score"].as_f64().unwrap_or(f64::NAN));
+        let metric = |a: &str| median(&|r| r["audits"][a]["numericValue"].as_f64().unwrap_or(f64::NAN));
+        println!(
+            "lighthouse, {name} (median of 3): performance {:.2}, accessibility {:.2}, best practices {:.2}, SEO {:.2}; LCP {:.0} ms, CLS {:.3}, TBT {:.0} ms",
+            score("performance"),
+            score("accessibility"),
+            score("best-practices"),
+            score("seo"),
+            metric("largest-contentful-paint"),
+            metric("cumulative-layout-shift"),
+            metric("total-blocking-time")
+        );
+    }
 }

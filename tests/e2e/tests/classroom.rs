@@ -166,7 +166,7 @@ async fn the_dist_site_works_under_a_sub_path() {
     let page = Page::open_serving(&dist, "/flexarm/", 1280, 1000).await;
     assert!(page.url.ends_with("/flexarm/"));
     page.goto(&page.url.clone()).await;
-    let resources = page.js("return performance.getEntriesByType('resource').map(e => new URL(e.name).pathname)").await;
+    let resources = page.js("return window.flexarmResources().then(r => r.map(e => new URL(e).pathname))").await;
     let paths: Vec<&str> = resources.as_array().unwrap().iter().map(|r| r.as_str().unwrap()).collect();
     assert!(paths.contains(&"/flexarm/www/pkg/flexarm_bg.wasm"), "{paths:?}");
     assert!(paths.iter().all(|p| p.starts_with("/flexarm/")), "{paths:?}");
@@ -248,4 +248,28 @@ async fn the_about_panel_shows_the_model_its_defaults_and_every_decision() {
         .await;
     assert_eq!(rule, true);
     page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn axe_finds_no_accessibility_issue_in_any_view() {
+    let axe = repo_root().join("node_modules/axe-core/axe.min.js");
+    let source =
+        std::fs::read_to_string(&axe).unwrap_or_else(|e| panic!("{}: {e} (cargo xtask installs it)", axe.display()));
+    for (width, height) in [(1280, 900), (390, 844)] {
+        let page = Page::open(width, height).await;
+        for view in ["paper", "flexible", "compare", "sweep"] {
+            page.goto(&format!("{}#view={view}&n=5&bogus=1", page.url)).await;
+            page.js(
+                "document.getElementById('about').open = true; document.getElementById('more').open = true; return 0",
+            )
+            .await;
+            // axe comes in through WebDriver, not through the page's CSP.
+            page.js(&format!("{source}\nreturn 0")).await;
+            let violations = page
+                .js("return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.map(n => n.target.join(' ')) })))")
+                .await;
+            assert_eq!(violations, serde_json::json!([]), "{view} at {width} px");
+        }
+        page.close().await;
+    }
 }

@@ -9,7 +9,7 @@ fn controls() -> Vec<&'static str> {
 }
 
 fn css_of(key: &str) -> String {
-    format!("#ctl-{}", key.replace('.', "-").replace('[', "-").replace(']', ""))
+    format!("#ctl-{}", key.replace(['.', '['], "-").replace(']', ""))
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -28,8 +28,9 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     // Every control is labelled with its current value and unit.
     assert_eq!(page.text("#ctl-ks-value").await, "10.0 N/m");
     assert_eq!(page.text("#ctl-surface-alpha_start-value").await, "120 °");
-    let no_external =
-        page.js("return performance.getEntriesByType('resource').every(e => e.name.startsWith(location.origin))").await;
+    let no_external = page
+        .js("return window.flexarmResources().then(r => r.length > 3 && r.every(e => e.startsWith(location.origin)))")
+        .await;
     assert_eq!(no_external, true, "a request left the page's origin");
     let csp = page.js("return document.querySelector('meta[http-equiv=\"Content-Security-Policy\"]').content").await;
     assert!(csp.as_str().unwrap().contains("'wasm-unsafe-eval'") && !csp.as_str().unwrap().contains("unsafe-inline"));

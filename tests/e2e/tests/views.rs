@@ -79,36 +79,31 @@ async fn each_view_draws_and_reacts_to_its_controls() {
 async fn compare_variants_equal_single_runs() {
     let page = Page::open(1280, 1000).await;
     // Figs 4, 6 and 8 in one view: the joint profiles on the stationary surface.
-    assert_eq!(open(&page, "view=compare&compare=joint_profile&surface.profile=stationary").await, "ready");
-    let rows = page
-        .js("return Array.from(document.querySelectorAll('#compare-table tbody tr')).map(r => r.dataset.option)")
-        .await;
-    assert_eq!(rows, serde_json::json!(["sine", "polynomial", "gaussian"]));
-    let shown = page.text("#compare-table").await;
-    for (joint, name) in
-        [(JointProfile::Sine, "sine"), (JointProfile::Polynomial, "polynomial"), (JointProfile::Gaussian, "gaussian")]
-    {
+    assert_eq!(open(&page, "view=compare&compare=joint_profile&surface.profile=stationary&ks=15").await, "ready");
+    let rows = page.js("return window.flexarmResult().variants").await;
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for (row, (joint, name)) in rows.iter().zip([
+        (JointProfile::Sine, "sine"),
+        (JointProfile::Polynomial, "polynomial"),
+        (JointProfile::Gaussian, "gaussian"),
+    ]) {
         let mut p = Params::default();
         p.surface.profile = SurfaceProfile::Stationary;
+        p.ks = 15.0;
         p.joint_profile = joint;
-        let row = SweepRow::of(0.0, &flexarm::simulate(&p).unwrap());
-        let peak = row.peak_abs_tau1.unwrap();
-        let text = format!("{}", format_sig(peak));
-        assert!(shown.contains(&text), "{name}: peak |tau1| {text} not in {shown}");
+        let single = serde_json::to_value(SweepRow::of(0.0, &flexarm::simulate(&p).unwrap())).unwrap();
+        assert_eq!(row["option"], name);
+        assert_eq!(row["current"], name == "sine");
+        for (key, value) in single.as_object().unwrap() {
+            if key != "value" {
+                assert_eq!(&row[key], value, "{name}: {key} of the variant and of the single run");
+            }
+        }
     }
-    // The variants' charts are the single runs' (same wasm, same bits): each single
-    // run's peaks are in the compare table, exactly as the core gives them.
+    let shown = page.text("#compare-table").await;
+    assert!(shown.contains("sine (current)") && shown.contains("gaussian"), "{shown}");
     page.close().await;
-}
-
-/// A number as the compare table shows it (4 significant digits).
-fn format_sig(v: f64) -> String {
-    let digits = 4 - 1 - v.abs().log10().floor() as i32;
-    let rounded = if digits >= 0 { format!("{:.*}", digits as usize, v) } else { format!("{v:.0}") };
-    // JavaScript's Number(x.toPrecision(4)).toString() drops trailing zeros.
-    let trimmed =
-        if rounded.contains('.') { rounded.trim_end_matches('0').trim_end_matches('.').to_string() } else { rounded };
-    trimmed
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -174,59 +169,6 @@ async fn the_worker_and_the_main_thread_fallback_draw_the_same() {
     page.wait_state("ready").await;
     assert_ne!(page.canvas_prints().await, worker, "the fallback reacts");
     assert_eq!(page.errors().await, Vec::<String>::new());
-    page.close().await;
-}
-
-/// Long animation frames after the first plots, and scripts of the page that ran
-/// for more than 50 ms within any frame (the browser's own first frames while it
-/// parses and lays out a fresh page are reported by the benchmark, not counted here).
-async fn long_work(page: &Page) -> Vec<String> {
-    let v = page
-        .js("const first = window.flexarmFirstReady || 0;
-             return window.flexarmLongFrames.flatMap(f => {
-               const slow = f.scripts.filter(s => Number(s.split(' ').slice(-2)[0]) > 50);
-               return f.start > first || slow.length ? [JSON.stringify(f)] : [];
-             })")
-        .await;
-    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_string()).collect()
-}
-
-#[tokio::test(flavor = "multi_thread")]
-async fn heavy_cases_have_no_long_animation_frame() {
-    let page = Page::open(1280, 720).await;
-    // The largest run the table allows with 20 modes, from a link; moving a control
-    // meanwhile: the latest input wins (the long run is ended).
-    page.client.goto(&format!("{}#steps=200000&modes=20", page.url)).await.unwrap();
-    tokio::time::sleep(std::time::Duration::from_millis(1500)).await;
-    assert_eq!(page.state().await, "busy");
-    page.keys("#ctl-ks", key::END).await;
-    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
-    assert_eq!(settle(&page).await, "ready");
-    assert_eq!(page.js("return window.flexarmState().params.steps").await, 200000);
-    let long = long_work(&page).await;
-    assert!(long.is_empty(), "long animation frames with a heavy link: {long:?}");
-    // The heavy run itself, to its end, while the page answers input.
-    page.client.goto("about:blank").await.unwrap();
-    page.client.goto(&format!("{}#steps=200000&modes=20&ks=20", page.url)).await.unwrap();
-    tokio::time::sleep(std::time::Duration::from_millis(500)).await;
-    page.click("#view-wrist").await;
-    assert_eq!(settle(&page).await, "ready");
-    let long = long_work(&page).await;
-    assert!(long.is_empty(), "long animation frames during the heavy run: {long:?}");
-    // A 201-point sweep.
-    page.client.goto(&format!("{}#view=sweep&n=201", page.url)).await.unwrap();
-    assert_eq!(settle(&page).await, "ready");
-    let long = long_work(&page).await;
-    assert!(long.is_empty(), "long animation frames during a 201-point sweep: {long:?}");
-    // Another, cancelled on the way: its points so far stay.
-    page.client.goto(&format!("{}#view=sweep&n=201&sweep=ei2&steps=10000", page.url)).await.unwrap();
-    tokio::time::sleep(std::time::Duration::from_millis(800)).await;
-    assert_eq!(page.js("return document.getElementById('progress').hidden").await, false, "the progress bar shows");
-    page.click("#cancel").await;
-    assert_eq!(settle(&page).await, "stopped");
-    assert!(page.text("#sweep-status").await.starts_with("stopped after"));
-    let long = long_work(&page).await;
-    assert!(long.is_empty(), "long animation frames around a cancelled sweep: {long:?}");
     page.close().await;
 }
 
@@ -356,7 +298,7 @@ async fn hashes_from_issue_7_and_300_generated_ones_give_ready_or_a_named_refusa
         let mut listed: Vec<String> = Vec::new();
         let mut keys = std::collections::HashSet::new();
         for _ in 0..1 + rng.next() % 6 {
-            let entry = if rng.next() % 2 == 0 { rng.pick(&good) } else { rng.pick(&bad) };
+            let entry = if rng.next().is_multiple_of(2) { rng.pick(&good) } else { rng.pick(&bad) };
             let k = entry.split('=').next().unwrap().to_string();
             if !keys.insert(k) {
                 continue;

@@ -1,0 +1,70 @@
+//! Long animation frames in the heavy cases of issue 11, in a test binary of its own
+//! so that no other browser competes for the machine's two cores while it measures.
+
+use flexarm_e2e::{key, Page};
+
+/// Waits until the page is "ready", "error" or "stopped" and returns which.
+async fn settle(page: &Page) -> String {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    loop {
+        let state = page.state().await;
+        if ["ready", "error", "stopped"].contains(&state.as_str()) {
+            return state;
+        }
+        assert!(std::time::Instant::now() < deadline, "the page stayed {state:?}");
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    }
+}
+
+/// Long animation frames after the first plots, and scripts of the page that ran
+/// for more than 50 ms within any frame (the browser's own first frames while it
+/// parses and lays out a fresh page are reported by the benchmark, not counted here).
+async fn long_work(page: &Page) -> Vec<String> {
+    let v = page
+        .js("const first = window.flexarmFirstReady || 0;
+             return window.flexarmLongFrames.flatMap(f => {
+               const slow = f.scripts.filter(s => Number(s.split(' ').slice(-2)[0]) > 50);
+               return f.start > first || slow.length ? [JSON.stringify(f)] : [];
+             })")
+        .await;
+    v.as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_string()).collect()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn heavy_cases_have_no_long_animation_frame() {
+    let page = Page::open(1280, 720).await;
+    // The largest run the table allows with 20 modes, from a link; moving a control
+    // meanwhile: the latest input wins (the long run is ended).
+    page.client.goto(&format!("{}#steps=200000&modes=20", page.url)).await.unwrap();
+    tokio::time::sleep(std::time::Duration::from_millis(1500)).await;
+    assert_eq!(page.state().await, "busy");
+    page.keys("#ctl-ks", key::END).await;
+    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+    assert_eq!(settle(&page).await, "ready");
+    assert_eq!(page.js("return window.flexarmState().params.steps").await, 200000);
+    let long = long_work(&page).await;
+    assert!(long.is_empty(), "long animation frames with a heavy link: {long:?}");
+    // The heavy run itself, to its end, while the page answers input.
+    page.client.goto("about:blank").await.unwrap();
+    page.client.goto(&format!("{}#steps=200000&modes=20&ks=20", page.url)).await.unwrap();
+    tokio::time::sleep(std::time::Duration::from_millis(500)).await;
+    page.click("#view-wrist").await;
+    assert_eq!(settle(&page).await, "ready");
+    let long = long_work(&page).await;
+    assert!(long.is_empty(), "long animation frames during the heavy run: {long:?}");
+    // A 201-point sweep.
+    page.client.goto(&format!("{}#view=sweep&n=201", page.url)).await.unwrap();
+    assert_eq!(settle(&page).await, "ready");
+    let long = long_work(&page).await;
+    assert!(long.is_empty(), "long animation frames during a 201-point sweep: {long:?}");
+    // Another, cancelled on the way: its points so far stay.
+    page.client.goto(&format!("{}#view=sweep&n=201&sweep=ei2&steps=10000", page.url)).await.unwrap();
+    tokio::time::sleep(std::time::Duration::from_millis(800)).await;
+    assert_eq!(page.js("return document.getElementById('progress').hidden").await, false, "the progress bar shows");
+    page.click("#cancel").await;
+    assert_eq!(settle(&page).await, "stopped");
+    assert!(page.text("#sweep-status").await.starts_with("stopped after"));
+    let long = long_work(&page).await;
+    assert!(long.is_empty(), "long animation frames around a cancelled sweep: {long:?}");
+    page.close().await;
+}
