@@ -103,7 +103,7 @@ fn charts_drawn_on_a_canvas_and_an_offscreen_canvas_are_not_blank() {
     let view: JsValue = Object::new().into();
     set(&view, "timeIndex", 1000.into());
     set(&view, "record", true.into());
-    for name in ["torque", "force", "beam", "scene", "flex_torque", "deflection"] {
+    for name in ["torque", "force", "beam", "scene", "flex_torque", "deflection", "modal"] {
         let c = canvas(480, 360);
         assert_eq!(ink(&c), 0, "a fresh canvas is blank");
         let ctx: JsValue = c.get_context("2d").unwrap().unwrap().into();

@@ -26,7 +26,8 @@ const CHART_NAMES = {
   beam: 'Beam shape along link 2',
   scene: 'The arm and the surface at the current time',
   flex_torque: 'Flexible part of the joint torques against time',
-  deflection: 'Deflection at mid-span against time, with its modal part',
+  deflection: 'Deflection at mid-span against time',
+  modal: 'Modal part of the mid-span deflection against time',
 };
 const SWEEP_NAMES = {
   torque: 'Peak joint torques against the swept parameter',
@@ -160,6 +161,8 @@ function showState() {
     const names = state.view === 'sweep' ? SWEEP_NAMES : CHART_NAMES;
     PANELS[state.view].forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
   }
+  const hold = String(state.params.dwell > 0);
+  if (document.body.dataset.hold !== hold) document.body.dataset.hold = hold;
   page.controls.show(state.params);
   page.compare.show(state);
   page.sweep.show(state);

@@ -12,7 +12,7 @@
 /** The charts of each view, one per canvas, in order. */
 export const PANELS = {
   paper: ['torque', 'force', 'beam', 'scene'],
-  flexible: ['flex_torque', 'deflection', 'beam', 'scene'],
+  flexible: ['flex_torque', 'deflection', 'modal', 'scene'],
   compare: ['torque', 'force', 'beam', 'scene'],
   sweep: ['torque', 'force', 'deflection', 'energy'],
 };

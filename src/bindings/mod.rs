@@ -250,7 +250,7 @@ impl Simulation {
     }
 
     /// Draws a chart (`torque`, `force`, `beam`, `scene`, `flex_torque`,
-    /// `deflection`) on a 2D context; returns its layout.
+    /// `deflection`, `modal`) on a 2D context; returns its layout.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let r = &self.results;
         on_context(context, view, |area, view, width| match panel {
@@ -258,6 +258,7 @@ impl Simulation {
             "force" => plot::draw_time_chart(area, &plot::force_chart(r, view, width)?, view),
             "flex_torque" => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
             "deflection" => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
+            "modal" => plot::draw_time_chart(area, &plot::modal_chart(r, view, width)?, view),
             "beam" => plot::draw_beam(area, r, view),
             "scene" => plot::draw_scene(area, r, view),
             _ => Err(unknown_panel(panel)),

@@ -213,18 +213,29 @@ pub fn modal_mid_span(r: &Results) -> Vec<f64> {
     r.zeta.rows().map(|row| row.iter().zip(&shapes).map(|(z, v)| z * v).sum()).collect()
 }
 
-/// The deflection at mid-span over time, with its modal part, in mm.
+/// The deflection at mid-span over time, in mm.
 pub fn deflection_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
-    let mm = |v: &[f64]| -> Vec<f64> { v.iter().map(|x| 1e3 * x).collect() };
-    let modal = modal_mid_span(r);
-    let lines = vec![
-        Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm(&r.w_mid), width)),
-        Line::dashed("modal part", palette::VERMILLION, downsample(&r.t, &mm(&modal), width)),
-    ];
+    let mm: Vec<f64> = r.w_mid.iter().map(|x| 1e3 * x).collect();
     Ok(TimeChart {
         title: "Deflection at mid-span".to_string(),
         y_label: "w (mm)".to_string(),
-        lines,
+        lines: vec![Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm, width))],
+        bands: bands(r),
+        cursor: Some(cursor_time(r, view)?),
+        t_end: t_end(r),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+    })
+}
+
+/// The modal part of the mid-span deflection, sum_k v_k(l2/2) zeta_k, on its own
+/// scale (beside the whole deflection, which the quasi-static shapes h f + q p dominate), in mm.
+pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let mm: Vec<f64> = modal_mid_span(r).iter().map(|x| 1e3 * x).collect();
+    Ok(TimeChart {
+        title: "Modal part at mid-span, sum v_k zeta_k".to_string(),
+        y_label: "mm".to_string(),
+        lines: vec![Line::solid("modal part", palette::VERMILLION, downsample(&r.t, &mm, width))],
         bands: bands(r),
         cursor: Some(cursor_time(r, view)?),
         t_end: t_end(r),
