@@ -63,3 +63,66 @@ fn sinusoidal_load_agrees_with_a_fine_rk4() {
     assert!((z[steps] - z_ref).abs() < 1e-6 * scale, "{} vs {}", z[steps], z_ref);
     assert!((zd[steps] - zd_ref).abs() < 1e-6 * scale * omega, "{} vs {}", zd[steps], zd_ref);
 }
+
+/// Second derivative on the time grid as docs/model.md §8 prescribes: central inside,
+/// (2 y0 - 5 y1 + 4 y2 - y3) / dt^2 at the ends.
+fn second_difference(y: &[f64], dt: f64) -> Vec<f64> {
+    let n = y.len();
+    (0..n)
+        .map(|i| match i {
+            0 => (2.0 * y[0] - 5.0 * y[1] + 4.0 * y[2] - y[3]) / (dt * dt),
+            _ if i == n - 1 => (2.0 * y[n - 1] - 5.0 * y[n - 2] + 4.0 * y[n - 3] - y[n - 4]) / (dt * dt),
+            _ => (y[i + 1] - 2.0 * y[i] + y[i - 1]) / (dt * dt),
+        })
+        .collect()
+}
+
+#[test]
+fn a_very_slow_mode_follows_the_double_integral_of_its_load() {
+    // A long soft link moved fast: omega_1 dt is about 5e-10, where a step that divides
+    // the load by omega^2 and subtracts would lose everything.
+    let p = flexarm::Params { l1: 10.0, l2: 10.0, ei2: 0.001, rho2: 1000.0, duration: 0.01, ..Default::default() };
+    let r = flexarm::simulate(&p).unwrap();
+    let (l, rho, ei) = (p.l2, p.rho2, p.ei2);
+    let dt = p.duration / p.steps as f64;
+    assert!(r.omega[0] * dt < 1e-9);
+    // The modal load N_1 from the outputs and the closed forms of docs/model.md §6.
+    let hub2 = p.hub2_factor * rho * l * l * l / 3.0;
+    let inertia: Vec<f64> =
+        r.t.iter().map(|t| p.m3_start * (1.0 + p.m3_growth * t / p.duration) * p.gyration_radius.powi(2)).collect();
+    let f: Vec<f64> = (0..r.t.len()).map(|i| -(r.tau2_rigid[i] - hub2 * r.ddtheta2[i]) / ei).collect();
+    let tip: Vec<f64> = (0..r.t.len()).map(|i| -inertia[i] / ei * r.ddtheta2[i]).collect();
+    let (f_acc, tip_acc) = (second_difference(&f, dt), second_difference(&tip, dt));
+    let (beta, sgn, amp) = (std::f64::consts::PI, -1.0, (2.0 / (rho * l)).sqrt());
+    let int_sin = l * (1.0 - sgn) / beta;
+    let int_x_sin = -sgn * l * l / beta;
+    let int_x2_sin = -sgn * l.powi(3) / beta + 2.0 * (sgn - 1.0) * l.powi(3) / beta.powi(3);
+    let int_x3_sin = -sgn * l.powi(4) / beta + 6.0 * sgn * l.powi(4) / beta.powi(3);
+    let g1 = rho * amp * int_x_sin;
+    let h1 = rho * amp * (-l / 3.0 * int_x_sin + 0.5 * int_x2_sin - int_x3_sin / (6.0 * l));
+    let q1 = rho * amp * (-l / 6.0 * int_x_sin + int_x3_sin / (6.0 * l));
+    let v1 = amp * int_sin;
+    let load: Vec<f64> = (0..r.t.len())
+        .map(|i| {
+            let rel = r.theta2[i] - r.theta1[i];
+            let a1 = r.ddtheta1[i] * rel.cos() + r.dtheta1[i].powi(2) * rel.sin();
+            -(g1 * r.ddtheta2[i] + h1 * f_acc[i] + q1 * tip_acc[i]) - rho * p.l1 * a1 * v1
+        })
+        .collect();
+    // With omega t below 1e-6 the oscillator is a free mass to 1e-12: zeta'' = N, whose
+    // exact solution for a piecewise-linear N is the trapezoid of the velocity and
+    // h^2 (2 N_i + N_i+1) / 6 for the position.
+    let (mut z, mut v) = (0.0, 0.0);
+    let mut want = vec![0.0];
+    for i in 0..load.len() - 1 {
+        z += dt * v + dt * dt * (2.0 * load[i] + load[i + 1]) / 6.0;
+        v += dt * (load[i] + load[i + 1]) / 2.0;
+        want.push(z);
+    }
+    let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(scale > 0.0);
+    for (i, w) in want.iter().enumerate() {
+        let got = r.zeta[i][0];
+        assert!((got - w).abs() <= 1e-9 * scale, "t = {}: zeta_1 {got} vs {w}", r.t[i]);
+    }
+}
