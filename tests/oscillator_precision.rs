@@ -55,7 +55,7 @@ impl Dd {
 }
 
 /// pi / 2 to 32 digits, as hi + lo.
-const HALF_PI: Dd = Dd(1.5707963267948966, 6.123233995736766e-17);
+const HALF_PI: Dd = Dd(std::f64::consts::FRAC_PI_2, 6.123233995736766e-17);
 
 /// sin and cos of an f64 argument in double-double.
 fn sin_cos(x: f64) -> (Dd, Dd) {
