@@ -4,6 +4,7 @@
 //! [`model`] is the pure physics core: [`simulate`] takes [`Params`] and returns
 //! [`Results`] or a [`FlexError`].
 
+pub mod input;
 pub mod model;
 pub mod plot;
 

@@ -1,18 +1,25 @@
-//! The `flexarm` command line: the only part that knows clap and the file system.
+//! The `flexarm` command line: the only part that knows clap, the file system and
+//! the terminal.
 //!
 //! flexarm defaults                  the full default params as JSON
 //! flexarm simulate [--params FILE|-] [--set key=value]... [--format json|csv] [--out FILE]
+//! flexarm sweep --param KEY --from A --to B --n N [--log] [--params FILE|-] [--set k=v]...
+//!               [--format csv|json] [--out FILE]
 //! flexarm figures --out DIR         the paper's figure set (Figs 4 to 9) as SVG files
 //!
-//! Invalid input: a message on stderr, exit code 2, nothing on stdout.
+//! Invalid input: a message on stderr, exit code 2, nothing on stdout. An output that
+//! cannot be written: a message, exit code 1.
 
-use std::io::{Read, Write};
+use std::io::{BufWriter, IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand, ValueEnum};
+use flexarm::input::{params_of, params_value, MAX_PARAMS_BYTES};
+use flexarm::model::sweep::{sweep_csv, sweep_values, sweep_with_progress, SweepRequest};
 use flexarm::{simulate, Params};
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 /// Inverse dynamics of a rigid-flexible two-link arm pressing on a rotating parabolic surface.
 #[derive(Parser)]
@@ -28,6 +35,8 @@ enum Command {
     Defaults,
     /// Run one simulation and print its results.
     Simulate(SimulateArgs),
+    /// Run one simulation per value of a numeric parameter and print a row of figures for each.
+    Sweep(SweepArgs),
     /// Write the paper's figure set (Figs 4 to 9) as SVG files, one per figure.
     Figures {
         /// The folder to write fig4.svg .. fig9.svg into (created if missing).
@@ -36,18 +45,53 @@ enum Command {
     },
 }
 
+/// Where the params come from.
 #[derive(clap::Args)]
-struct SimulateArgs {
-    /// JSON params file ("-" reads standard input); missing keys take their defaults.
+struct ParamsArgs {
+    /// JSON params file ("-" reads standard input), at most 1 MB; missing keys take their defaults.
     #[arg(long, value_name = "FILE|-")]
     params: Option<String>,
-    /// Set one parameter, e.g. `--set ks=20` or `--set surface.profile=gaussian`
-    /// (the value is read as JSON, else as a string). Repeatable; applied after --params.
+    /// Set one parameter, e.g. `--set ks=20`, `--set surface.profile=gaussian` or
+    /// `--set surface.pivot[0]=1` (the value is read as JSON, else as text). Repeatable;
+    /// applied after --params.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    #[command(flatten)]
+    input: ParamsArgs,
     /// Output format: JSON with every series, or CSV with one row per time sample.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     format: Format,
+    /// Write the output to FILE instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct SweepArgs {
+    /// The numeric parameter to sweep, a dotted key (e.g. ks, surface.a, surface.pivot[0]).
+    #[arg(long, value_name = "KEY")]
+    param: String,
+    /// First value.
+    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    from: f64,
+    /// Last value.
+    #[arg(long, value_name = "B", allow_negative_numbers = true)]
+    to: f64,
+    /// Number of values, both ends included (2 to 1001).
+    #[arg(long, value_name = "N")]
+    n: usize,
+    /// Space the values logarithmically (A and B above 0).
+    #[arg(long)]
+    log: bool,
+    #[command(flatten)]
+    input: ParamsArgs,
+    /// Output format: CSV (a header and one line per value) or JSON (an array of rows).
+    #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
+    format: SweepFormat,
     /// Write the output to FILE instead of standard output.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
@@ -59,6 +103,12 @@ enum Format {
     Csv,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum SweepFormat {
+    Csv,
+    Json,
+}
+
 /// A failure of the command: bad input (exit 2) or an output error (exit 1).
 enum Failure {
     Input(String),
@@ -68,125 +118,166 @@ enum Failure {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match cli.command {
-        Command::Defaults => serde_json::to_string_pretty(&Params::default())
-            .map_err(|e| Failure::Output(e.to_string()))
-            .and_then(|text| emit(None, format!("{text}\n").as_bytes())),
+        Command::Defaults => write_output(None, |w| {
+            serde_json::to_writer_pretty(&mut *w, &Params::default())?;
+            w.write_all(b"\n")
+        }),
         Command::Simulate(args) => run_simulate(&args),
+        Command::Sweep(args) => run_sweep(&args),
         Command::Figures { out } => write_figures(&out),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Input(message)) => {
-            eprintln!("flexarm: {message}");
+            report(&format!("flexarm: {message}"));
             ExitCode::from(2)
         }
         Err(Failure::Output(message)) => {
-            eprintln!("flexarm: cannot write the output: {message}");
+            report(&format!("flexarm: cannot write the output: {message}"));
             ExitCode::from(1)
         }
     }
 }
 
-fn run_simulate(args: &SimulateArgs) -> Result<(), Failure> {
-    let mut value = match &args.params {
-        Some(source) => read_params(source)?,
-        None => Value::Object(Map::new()),
-    };
-    for assignment in &args.set {
-        set_key(&mut value, assignment).map_err(Failure::Input)?;
-    }
-    let params = Params::from_value(value).map_err(|e| Failure::Input(e.to_string()))?;
-    let results = simulate(&params).map_err(|e| Failure::Input(e.to_string()))?;
-    let bytes = match args.format {
-        Format::Json => serde_json::to_vec(&results).map_err(|e| Failure::Output(e.to_string()))?,
-        Format::Csv => results.to_csv().into_bytes(),
-    };
-    emit(args.out.as_ref(), &bytes)
+/// A line on standard error; if even that cannot be written, the exit code still tells.
+fn report(line: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "{line}");
 }
 
-/// Simulates every case of the paper's figures and writes one SVG per figure.
+/// The params of `--params` and `--set`.
+fn read_input(args: &ParamsArgs) -> Result<Params, Failure> {
+    let base = match &args.params {
+        Some(source) => Some(read_params(source)?),
+        None => None,
+    };
+    params_of(base, &args.set).map_err(Failure::Input)
+}
+
+/// Reads at most 1 MB of params JSON from a file, or from standard input for "-".
+fn read_params(source: &str) -> Result<Value, Failure> {
+    let limit = MAX_PARAMS_BYTES as u64 + 1;
+    let mut bytes = Vec::new();
+    let read = if source == "-" {
+        std::io::stdin().lock().take(limit).read_to_end(&mut bytes)
+    } else {
+        std::fs::File::open(source).and_then(|f| f.take(limit).read_to_end(&mut bytes))
+    };
+    let shown = flexarm::model::choice::cut(source);
+    read.map_err(|e| Failure::Input(format!("--params {shown}: cannot read it: {e}")))?;
+    if bytes.len() > MAX_PARAMS_BYTES {
+        return Err(Failure::Input(format!(
+            "--params {shown}: more than {MAX_PARAMS_BYTES} bytes (1 MB); params take well under 1 KB"
+        )));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| Failure::Input(format!("--params {shown}: not UTF-8 text")))?;
+    params_value(&shown, &text).map_err(Failure::Input)
+}
+
+fn run_simulate(args: &SimulateArgs) -> Result<(), Failure> {
+    let params = read_input(&args.input)?;
+    let results = simulate(&params).map_err(|e| Failure::Input(e.to_string()))?;
+    write_output(args.out.as_deref(), |w| match args.format {
+        Format::Json => serde_json::to_writer(w, &results).map_err(std::io::Error::from),
+        Format::Csv => results.write_csv(w),
+    })
+}
+
+fn run_sweep(args: &SweepArgs) -> Result<(), Failure> {
+    let req = SweepRequest { key: args.param.clone(), from: args.from, to: args.to, n: args.n, log: args.log };
+    // The request is checked before anything runs.
+    sweep_values(&req).map_err(|e| Failure::Input(format!("sweep --{e}")))?;
+    let base = read_input(&args.input)?;
+    let bar = Progress::new(args.n);
+    let rows = sweep_with_progress(&base, &req, || bar.tick()).map_err(|e| Failure::Input(format!("sweep --{e}")))?;
+    bar.finish();
+    write_output(args.out.as_deref(), |w| match args.format {
+        SweepFormat::Csv => w.write_all(sweep_csv(&rows).as_bytes()),
+        SweepFormat::Json => {
+            serde_json::to_writer(&mut *w, &rows)?;
+            w.write_all(b"\n")
+        }
+    })
+}
+
+/// A progress bar on standard error, shown only on a terminal and only once the
+/// sweep has run for half a second.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    start: Instant,
+    terminal: bool,
+    shown: std::sync::atomic::AtomicBool,
+}
+
+impl Progress {
+    fn new(total: usize) -> Self {
+        let bar = indicatif::ProgressBar::hidden();
+        bar.set_length(total as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {eta} left") {
+            bar.set_style(style);
+        }
+        Progress { bar, start: Instant::now(), terminal: std::io::stderr().is_terminal(), shown: false.into() }
+    }
+
+    fn tick(&self) {
+        use std::sync::atomic::Ordering;
+        if self.terminal
+            && self.start.elapsed() > Duration::from_millis(500)
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
+            self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+        self.bar.inc(1);
+    }
+
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+/// Runs `write` on a buffered standard output or file; any failure is an output error.
+fn write_output(out: Option<&Path>, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Failure> {
+    let named = |e: std::io::Error| match out {
+        Some(path) => Failure::Output(format!("{}: {e}", path.display())),
+        None => Failure::Output(format!("standard output: {e}")),
+    };
+    match out {
+        Some(path) => {
+            let file = std::fs::File::create(path).map_err(named)?;
+            let mut w = BufWriter::with_capacity(1 << 16, file);
+            write(&mut w).and_then(|()| w.flush()).map_err(named)?;
+            w.into_inner().map_err(|e| named(e.into_error()))?.sync_all().map_err(named)
+        }
+        None => {
+            let stdout = std::io::stdout().lock();
+            let mut w = BufWriter::with_capacity(1 << 16, stdout);
+            write(&mut w).and_then(|()| w.flush()).map_err(named)
+        }
+    }
+}
+
+/// Simulates every case of the paper's figures and writes one SVG per figure,
+/// printing each file's path.
 fn write_figures(dir: &Path) -> Result<(), Failure> {
-    use flexarm::model::presets::{cases_of, FIGURES};
+    use flexarm::model::presets::{cases_of, figure_id, figure_title, FIGURES};
     use flexarm::plot::figures::{draw_figure, figure_size};
     use plotters::prelude::{IntoDrawingArea, SVGBackend};
 
     std::fs::create_dir_all(dir).map_err(|e| Failure::Output(format!("{}: {e}", dir.display())))?;
+    let mut listing = Vec::new();
     for figure in FIGURES {
         let mut cases = Vec::new();
         for preset in cases_of(figure) {
             let results = simulate(&preset.params()).map_err(|e| Failure::Input(e.to_string()))?;
             cases.push((preset, results));
         }
-        let title = match cases.as_slice() {
-            [(only, _)] => only.title.to_string(),
-            _ => format!(
-                "Fig. {}: {}",
-                &figure[3..],
-                cases.iter().map(|(p, _)| &p.title[7..]).collect::<Vec<_>>().join(", ")
-            ),
-        };
-        let path = dir.join(format!("{figure}.svg"));
+        let path = dir.join(format!("{}.svg", figure_id(figure)));
         let mut svg = String::new();
         {
             let area = SVGBackend::with_string(&mut svg, figure_size(cases.len())).into_drawing_area();
-            draw_figure(&area, &title, &cases).map_err(|e| Failure::Output(e.to_string()))?;
+            draw_figure(&area, &figure_title(figure), &cases).map_err(|e| Failure::Output(e.to_string()))?;
         }
         std::fs::write(&path, svg).map_err(|e| Failure::Output(format!("{}: {e}", path.display())))?;
-        println!("{}", path.display());
+        listing.push(path.display().to_string());
     }
-    Ok(())
-}
-
-/// Reads the params JSON from a file, or from standard input for "-".
-fn read_params(source: &str) -> Result<Value, Failure> {
-    let mut text = String::new();
-    if source == "-" {
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| Failure::Input(format!("--params -: cannot read standard input: {e}")))?;
-    } else {
-        text = std::fs::read_to_string(source)
-            .map_err(|e| Failure::Input(format!("--params {source}: cannot read the file: {e}")))?;
-    }
-    let value: Value =
-        serde_json::from_str(&text).map_err(|e| Failure::Input(format!("--params {source}: not valid JSON: {e}")))?;
-    if !value.is_object() {
-        return Err(Failure::Input(format!("--params {source}: expected a JSON object of params")));
-    }
-    Ok(value)
-}
-
-/// Applies `key.path=value` to the params object, creating nested objects as needed.
-fn set_key(root: &mut Value, assignment: &str) -> Result<(), String> {
-    let (key, raw) = assignment
-        .split_once('=')
-        .ok_or_else(|| format!("--set {assignment}: expected KEY=VALUE, e.g. --set ks=20"))?;
-    let value = serde_json::from_str(raw).unwrap_or_else(|_| Value::String(raw.to_string()));
-    let parts: Vec<&str> = key.split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        return Err(format!("--set {assignment}: the key `{key}` has an empty part"));
-    }
-    let mut node = root;
-    for (depth, part) in parts.iter().enumerate() {
-        let Value::Object(map) = node else {
-            return Err(format!("--set {assignment}: `{}` is not an object of params", parts[..depth].join(".")));
-        };
-        if depth + 1 == parts.len() {
-            map.insert(part.to_string(), value);
-            return Ok(());
-        }
-        node = map.entry(part.to_string()).or_insert_with(|| Value::Object(Map::new()));
-    }
-    Ok(())
-}
-
-/// Writes the bytes to the file, or to standard output.
-fn emit(out: Option<&PathBuf>, bytes: &[u8]) -> Result<(), Failure> {
-    match out {
-        Some(path) => std::fs::write(path, bytes).map_err(|e| Failure::Output(format!("{}: {e}", path.display()))),
-        None => {
-            let mut stdout = std::io::stdout().lock();
-            stdout.write_all(bytes).and_then(|()| stdout.flush()).map_err(|e| Failure::Output(e.to_string()))
-        }
-    }
+    write_output(None, |w| listing.iter().try_for_each(|line| writeln!(w, "{line}")))
 }

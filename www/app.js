@@ -446,7 +446,7 @@ function buildPresets() {
   for (const p of presetList) {
     if (!group || group.dataset.figure !== p.figure) {
       group = document.createElement('optgroup');
-      group.label = `Fig. ${p.figure.slice(3)}`;
+      group.label = `Fig. ${p.figure}`;
       group.dataset.figure = p.figure;
       presetSelect.append(group);
     }

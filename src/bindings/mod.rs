@@ -60,18 +60,18 @@ pub fn default_params() -> Result<JsValue, JsValue> {
 pub fn presets() -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
     struct Case {
-        id: &'static str,
-        figure: &'static str,
-        title: &'static str,
+        id: String,
+        figure: u32,
+        title: String,
         joint_profile: crate::model::JointProfile,
         surface_profile: crate::model::SurfaceProfile,
     }
     let cases: Vec<Case> = crate::model::presets::PRESETS
         .iter()
         .map(|p| Case {
-            id: p.id,
+            id: p.id(),
             figure: p.figure,
-            title: p.title,
+            title: p.title(),
             joint_profile: p.joint,
             surface_profile: p.surface,
         })

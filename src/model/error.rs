@@ -120,7 +120,7 @@ impl FlexError {
     /// itself is appended to the path. Quoted input in the message and the key are cut
     /// to [`QUOTE_LIMIT`] characters.
     pub(crate) fn from_path_error(path: &str, message: &str) -> Self {
-        let mut param = if path.is_empty() || path == "." { String::new() } else { path.to_string() };
+        let mut param = if matches!(path, "" | "." | "?") { String::new() } else { path.to_string() };
         for prefix in ["unknown field `", "duplicate field `"] {
             if let Some(key) = message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()) {
                 if !param.ends_with(key) {

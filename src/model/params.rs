@@ -248,7 +248,18 @@ impl Params {
         // reach serde with the key they belong to (a `Value` keeps the last duplicate
         // and fails on 1e309 before it knows the key).
         let mut de = serde_json::Deserializer::from_str(text);
-        let params: Params = serde_path_to_error::deserialize(&mut de).map_err(|e| parse_error(&e))?;
+        let params: Params = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.inner();
+            let message = match inner.classify() {
+                serde_json::error::Category::Data => inner.to_string(),
+                _ if inner.to_string().starts_with("number out of range") => {
+                    "number out of range: beyond the largest finite number, about 1.8e308".to_string()
+                }
+                _ => format!("not valid JSON: {inner}"),
+            };
+            FlexError::from_path_error(&path, &message)
+        })?;
         de.end().map_err(|e| FlexError::from_path_error("", &format!("not valid JSON: {e}")))?;
         // serde also reads a struct from an array, by position: refuse that as `from_value` does.
         let value: serde_json::Value =

@@ -252,7 +252,7 @@ impl Results {
     }
 
     /// Writes the CSV export to `w`, in chunks.
-    pub fn write_csv<W: Write>(&self, w: &mut W) -> io::Result<()> {
+    pub fn write_csv<W: Write + ?Sized>(&self, w: &mut W) -> io::Result<()> {
         let d = &self.diagnostics;
         let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| x.to_string());
         writeln!(w, "# max_abs_w = {} m; max_abs_w_over_l2 = {}", d.max_abs_w, d.max_abs_w_over_l2)?;

@@ -28,10 +28,10 @@ pub fn draw_figure<DB: DrawingBackend>(
         let width = rows[2 * k].dim_in_pixel().0 as usize;
         let view = View { time_index: r.t.len() - 1, ..view };
         let mut torque = torque_chart(r, &view, width);
-        torque.title = format!("{}: joint torques", preset.title);
+        torque.title = format!("{}: joint torques", preset.title());
         torque.cursor = None;
         let mut force = force_chart(r, &view, width);
-        force.title = format!("{}: contact force", preset.title);
+        force.title = format!("{}: contact force", preset.title());
         force.cursor = None;
         draw_time_chart(&rows[2 * k], &torque, &view)?;
         draw_time_chart(&rows[2 * k + 1], &force, &view)?;
