@@ -169,6 +169,7 @@ prop_compose! {
         alpha in prop::array::uniform2(real(-6.0, 6.0)),
         u in prop::array::uniform2(real(-0.6, 0.6)),
         depth in real(-0.1, 0.1),
+        dwell in prop_oneof![3 => Just(0.0), 3 => 0.0f64..3.0, 1 => real(0.0, 25.0)],
     ) -> Params {
         let mut p = if keep_arm { Params::default() } else { base };
         p.steps = steps;
@@ -181,6 +182,7 @@ prop_compose! {
         p.elbow = elbow;
         p.formulation = formulation;
         p.contact = contact;
+        p.dwell = dwell;
         if !keep_arm {
             p.surface.a = a;
             p.surface.b = b;
