@@ -49,11 +49,19 @@ pub fn runs_of(t: &[f64], flag: impl Fn(usize) -> bool) -> Vec<[f64; 2]> {
 /// The actuator energy of docs/model.md §10.3: the trapezoid rule over the samples of
 /// |u1 theta1-dot| + |u2 (theta2-dot - theta1-dot)|, with u1 = tau1 + tau2, u2 = tau2, J.
 pub fn motor_energy(tau1: &[f64], tau2: &[f64], rate1: &[f64], rate2: &[f64], dt: f64) -> f64 {
-    let power = |i: usize| {
-        let (u1, u2) = (tau1[i] + tau2[i], tau2[i]);
-        (u1 * rate1[i]).abs() + (u2 * (rate2[i] - rate1[i])).abs()
-    };
-    (1..tau1.len()).map(|i| 0.5 * (power(i - 1) + power(i)) * dt).sum()
+    let power = tau1.iter().zip(tau2).zip(rate1.iter().zip(rate2)).map(|((t1, t2), (r1, r2))| {
+        let (u1, u2) = (t1 + t2, *t2);
+        (u1 * r1).abs() + (u2 * (r2 - r1)).abs()
+    });
+    let mut energy = 0.0;
+    let mut last: Option<f64> = None;
+    for p in power {
+        if let Some(prev) = last {
+            energy += 0.5 * (prev + p) * dt;
+        }
+        last = Some(p);
+    }
+    energy
 }
 
 /// mode_change of docs/model.md §10.4: max over the joints of

@@ -1,7 +1,7 @@
 //! The flexible torques (MODEL.md section 6, "Flexible torques"; eq. 1 with the
 //! deflection integrals).
 
-use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
+use nalgebra::{DVector, Matrix2, Vector2};
 
 use crate::model::beam::Beam;
 use crate::model::kinematics::{Frames, JointState};
@@ -43,28 +43,55 @@ pub struct DeflectionIntegrals {
 impl DeflectionIntegrals {
     /// Evaluates the integrals exactly from the precomputed forms of the beam.
     pub fn of(beam: &Beam, s: &BeamState) -> Self {
-        DeflectionIntegrals {
-            w: beam.mass.dot(&s.coord),
-            w_rate: beam.mass.dot(&s.rate),
-            w_accel: beam.mass.dot(&s.accel),
-            x_w_accel: beam.moment.dot(&s.accel),
-            w_w: quadratic_form(&beam.gram, &s.coord, &s.coord),
-            w_w_rate: quadratic_form(&beam.gram, &s.coord, &s.rate),
-            root_slope_accel: beam.slope_root.dot(&s.accel),
-            tip_slope_accel: beam.slope_tip.dot(&s.accel),
+        Self::with_one_dropped(beam, s, None).0
+    }
+
+    /// The integrals, and with `drop = Some(k)` also those of the same state with beam
+    /// coordinate k removed (as a run with that mode left out would have them,
+    /// docs/model.md §10.4), from the same products: a linear form L.c loses L_k c_k,
+    /// the quadratic c^T G d loses c_k (G d)_k + d_k (G c)_k - G_kk c_k d_k.
+    pub fn with_one_dropped(beam: &Beam, s: &BeamState, drop: Option<usize>) -> (Self, Option<Self>) {
+        let (c, v, a) = (s.coord.as_slice(), s.rate.as_slice(), s.accel.as_slice());
+        let dim = c.len();
+        let dot = |l: &DVector<f64>, x: &[f64]| l.iter().zip(x).map(|(li, xi)| li * xi).sum::<f64>();
+        // G c and G c-dot (G is symmetric, stored by columns).
+        let mut g_c = [0.0; MAX_DIM];
+        let mut g_v = [0.0; MAX_DIM];
+        for (j, col) in beam.gram.as_slice().chunks_exact(dim).enumerate() {
+            for (i, gij) in col.iter().enumerate() {
+                g_c[i] += gij * c[j];
+                g_v[i] += gij * v[j];
+            }
         }
+        let full = DeflectionIntegrals {
+            w: dot(&beam.mass, c),
+            w_rate: dot(&beam.mass, v),
+            w_accel: dot(&beam.mass, a),
+            x_w_accel: dot(&beam.moment, a),
+            w_w: c.iter().zip(&g_c).map(|(x, y)| x * y).sum(),
+            w_w_rate: v.iter().zip(&g_c).map(|(x, y)| x * y).sum(),
+            root_slope_accel: dot(&beam.slope_root, a),
+            tip_slope_accel: dot(&beam.slope_tip, a),
+        };
+        let dropped = drop.map(|k| {
+            let gkk = beam.gram[(k, k)];
+            DeflectionIntegrals {
+                w: full.w - beam.mass[k] * c[k],
+                w_rate: full.w_rate - beam.mass[k] * v[k],
+                w_accel: full.w_accel - beam.mass[k] * a[k],
+                x_w_accel: full.x_w_accel - beam.moment[k] * a[k],
+                w_w: full.w_w - 2.0 * c[k] * g_c[k] + gkk * c[k] * c[k],
+                w_w_rate: full.w_w_rate - c[k] * g_v[k] - v[k] * g_c[k] + gkk * c[k] * v[k],
+                root_slope_accel: full.root_slope_accel - beam.slope_root[k] * a[k],
+                tip_slope_accel: full.tip_slope_accel - beam.slope_tip[k] * a[k],
+            }
+        });
+        (full, dropped)
     }
 }
 
-/// a^T G b, without allocating (this runs once per time sample).
-fn quadratic_form(g: &DMatrix<f64>, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
-    let (a, dim) = (a.as_slice(), a.len());
-    let mut sum = 0.0;
-    for (col, bj) in g.as_slice().chunks_exact(dim).zip(b.iter()) {
-        sum += bj * col.iter().zip(a).map(|(gij, ai)| gij * ai).sum::<f64>();
-    }
-    sum
-}
+/// The most beam coordinates: the most modes and the two end curvatures.
+const MAX_DIM: usize = crate::model::spec::MAX_MODES + 2;
 
 /// The joint torques with the flexible terms:
 ///

@@ -108,7 +108,6 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let mut modal = DVector::zeros(dim);
     // mode_change: the torques with the highest mode dropped, over the motion before the stop.
     let mut fewer = if n >= 2 { Some([Vec::with_capacity(stop), Vec::with_capacity(stop)]) } else { None };
-    let mut truncated = state.clone();
     for (i, r) in pass.iter().enumerate() {
         for k in 0..n {
             state.coord[k] = zeta[k][i];
@@ -121,16 +120,12 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         state.coord[n + 1] = tip_curvature[i];
         state.rate[n + 1] = p_rate[i];
         state.accel[n + 1] = p_accel[i];
-        let integrals = DeflectionIntegrals::of(&beam, &state);
+        let drop = (fewer.is_some() && i < stop).then_some(n - 1);
+        let (integrals, dropped) = DeflectionIntegrals::with_one_dropped(&beam, &state, drop);
         let joint = &r.sample.joint;
         let tau = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &integrals);
-        if let Some(fewer) = fewer.as_mut().filter(|_| i < stop) {
-            truncated.clone_from(&state);
-            truncated.coord[n - 1] = 0.0;
-            truncated.rate[n - 1] = 0.0;
-            truncated.accel[n - 1] = 0.0;
-            let t = DeflectionIntegrals::of(&beam, &truncated);
-            let tau_fewer = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &t);
+        if let (Some(fewer), Some(d)) = (fewer.as_mut(), dropped) {
+            let tau_fewer = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &d);
             fewer[0].push(tau_fewer[0]);
             fewer[1].push(tau_fewer[1]);
         }
@@ -195,7 +190,7 @@ fn rigid_pass(p: &Params, traj: &Trajectory, rigid: &RigidArm) -> (Vec<RigidSamp
         let alpha = traj.alpha[i].pos;
         let contact = surface.closest_point(tip, alpha, u_prev, larger_on_tie);
         u_prev = contact.u;
-        ambiguous.push(surface.two_local_minima(tip, alpha));
+        ambiguous.push(contact.ambiguous);
         let force = contact_force(tip, &contact, p.ks, p.contact);
         let wrist = force + load.mass * arm.tip_acceleration_at(&frames, s);
         let contact_torque = rigid.contact_torque(&frames, force, wrist);

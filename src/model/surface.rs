@@ -29,6 +29,9 @@ pub struct ClosestPoint {
     pub normal: Vector2<f64>,
     /// Signed gap g = (p - r) . n_hat; negative is penetration, m.
     pub gap: f64,
+    /// Whether |p - S(u)|^2 has two local minima here, so the contact point can jump
+    /// (see [`Surface::two_local_minima`]).
+    pub ambiguous: bool,
 }
 
 /// A point moving on a curve with its first two time derivatives.
@@ -177,7 +180,7 @@ impl Surface {
         };
         let point = self.point_in(u, &rot);
         let normal = self.normal_in(u, &rot);
-        ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal) }
+        ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal), ambiguous: self.two_minima_at(q) }
     }
 
     /// True where |p - S(u)|^2 has two local minima in u, so the closest point can
@@ -185,10 +188,14 @@ impl Surface {
     /// in the surface frame, A = 2 a (P2 - c) + b^2 / 2 - 1 and B = a P1 + b / 2, where
     /// 2 A^3 > 27 B^2 (a != 0), i.e. the orthogonality cubic has three distinct real roots.
     pub fn two_local_minima(&self, tip: Vector2<f64>, alpha: f64) -> bool {
+        self.two_minima_at(self.local(tip, &rotation(alpha)))
+    }
+
+    /// [`Self::two_local_minima`] for the tip `q` in the surface frame.
+    fn two_minima_at(&self, q: Vector2<f64>) -> bool {
         if self.a == 0.0 {
             return false;
         }
-        let q = self.local(tip, &rotation(alpha));
         let big_a = 2.0 * self.a * (q.y - self.c) + self.b * self.b / 2.0 - 1.0;
         let big_b = self.a * q.x + self.b / 2.0;
         2.0 * big_a * big_a * big_a > 27.0 * big_b * big_b
