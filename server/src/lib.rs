@@ -1,47 +1,128 @@
-//! A small static file server for the page: serves one folder on 127.0.0.1 only,
-//! with the right content types (`application/wasm` for WebAssembly), and refuses any
-//! path that would leave the folder.
+//! The static file server of `cargo xtask serve` and the page tests: hyper on its own
+//! tokio runtime, on 127.0.0.1 only. It serves only the page's files (an allow-list)
+//! from one folder, refuses any path whose real location leaves it (symbolic links
+//! included), answers only to its own host names (DNS rebinding), serves every
+//! connection on its own task with idle and header timeouts and a bound on their
+//! number, keeps accepting once file descriptors free again, sends the page's
+//! Content-Security-Policy and `nosniff` with every response, and the precompressed
+//! `FILE.br` or `FILE.gz` the client accepts.
+
+mod accept;
+pub mod headers;
+mod idle;
+pub mod negotiate;
+pub mod paths;
+mod respond;
+mod site;
 
 use std::io;
-use std::path::{Component, Path, PathBuf};
-use std::sync::Arc;
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::PathBuf;
 use std::thread::JoinHandle;
+use std::time::Duration;
 
-use tiny_http::{Header, Method, Response, Server};
+use tokio::sync::oneshot;
+
+pub use headers::{content_type, is_compressible, meta_csp, SECURITY_HEADERS};
+
+/// The files of the page, relative to the served folder: what `dist/` holds (and the
+/// repository root holds the same page in `index.html` and `www/`). A `/` ends a folder.
+pub const PAGE_FILES: [&str; 4] = ["index.html", "www/", "flexarm-offline.html", "docs/model.html"];
+
+/// How a server is set up; `Config::new` gives the defaults.
+#[derive(Debug, Clone)]
+pub struct Config {
+    /// The folder served; it must hold an `index.html` with a CSP meta tag.
+    pub root: PathBuf,
+    /// The port on 127.0.0.1; 0 picks a free one.
+    pub port: u16,
+    /// The URL path the folder is served under, "/" or e.g. "/flexarm/".
+    pub mount: String,
+    /// The files a URL may name, relative to `root`; an entry ending in `/` is a folder.
+    pub allow: Vec<String>,
+    /// A connection idle this long (no byte either way, no new request, or a request
+    /// head not complete) is closed.
+    pub idle_timeout: Duration,
+    /// Connections served at once; more wait in the listen queue until one ends.
+    pub max_connections: usize,
+}
+
+impl Config {
+    /// Serves `root` at "/" on a free port: the page's files, 10 s idle timeout, 256
+    /// connections.
+    pub fn new(root: impl Into<PathBuf>) -> Self {
+        Config {
+            root: root.into(),
+            port: 0,
+            mount: "/".to_string(),
+            allow: PAGE_FILES.iter().map(|f| f.to_string()).collect(),
+            idle_timeout: Duration::from_secs(10),
+            max_connections: 256,
+        }
+    }
+}
+
+/// Connections waiting to be accepted that the kernel keeps (it caps this at
+/// `net.core.somaxconn`): enough that a burst of clients is queued, not dropped.
+const LISTEN_BACKLOG: i32 = 1024;
 
 /// A running server; it stops when dropped.
 pub struct StaticServer {
-    server: Arc<Server>,
     port: u16,
+    stop: Option<oneshot::Sender<()>>,
     thread: Option<JoinHandle<()>>,
 }
 
 impl StaticServer {
-    /// Serves `root` on 127.0.0.1:`port` (0 picks a free port) in a background thread.
+    /// Serves the page's files in `root` on 127.0.0.1:`port` (0 picks a free port).
     pub fn start(root: impl Into<PathBuf>, port: u16) -> io::Result<Self> {
-        Self::start_under(root, port, "/")
+        Self::start_with(Config { port, ..Config::new(root) })
     }
 
-    /// Serves `root` under the URL path `prefix` (e.g. "/flexarm/"), as a static host
-    /// serving a site from a sub-path does; other paths are not found.
+    /// Serves the page's files in `root` under the URL path `prefix` (e.g.
+    /// "/flexarm/"), as a static host serving a site from a sub-path does; other
+    /// paths are not found.
     pub fn start_under(root: impl Into<PathBuf>, port: u16, prefix: &str) -> io::Result<Self> {
-        let root = root.into();
-        let prefix = format!("/{}", prefix.trim_matches('/'));
-        let prefix = if prefix == "/" { prefix } else { format!("{prefix}/") };
-        let server = Arc::new(Server::http(("127.0.0.1", port)).map_err(io::Error::other)?);
-        let port = server.server_addr().to_ip().map(|a| a.port()).unwrap_or(port);
-        let worker = Arc::clone(&server);
-        let thread = std::thread::spawn(move || {
-            for request in worker.incoming_requests() {
-                let response = match request.url().strip_prefix(prefix.as_str()) {
-                    Some(rest) => respond(&root, request.method(), &format!("/{rest}")),
-                    None => Response::from_string("not found").with_status_code(404),
-                };
-                // A client that went away is not the server's problem.
-                let _ = request.respond(response);
+        Self::start_with(Config { port, mount: prefix.to_string(), ..Config::new(root) })
+    }
+
+    /// Starts a server as `config` says, in a background thread with its own runtime.
+    pub fn start_with(config: Config) -> io::Result<Self> {
+        let mount = match config.mount.trim_matches('/') {
+            "" => "/".to_string(),
+            inner => format!("/{inner}/"),
+        };
+        let listener = listen(config.port)?;
+        let port = listener.local_addr()?.port();
+        let allow = paths::AllowList::new(config.allow);
+        let site = std::sync::Arc::new(site::Site::new(&config.root, &mount, allow, port)?);
+        let limits =
+            accept::Limits { max_connections: config.max_connections.max(1), idle_timeout: config.idle_timeout };
+        let workers = std::thread::available_parallelism().map_or(2, |n| n.get().min(4));
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(workers)
+            .max_blocking_threads(64)
+            .thread_name("flexarm-server")
+            .enable_all()
+            .build()?;
+        let listener = {
+            let _entered = runtime.enter();
+            tokio::net::TcpListener::from_std(listener)
+        };
+        let listener = match listener {
+            Ok(listener) => listener,
+            Err(error) => {
+                // Dropping a runtime may block, which a caller's async context forbids.
+                runtime.shutdown_background();
+                return Err(error);
             }
-        });
-        Ok(StaticServer { server, port, thread: Some(thread) })
+        };
+        let (stop, stopped) = oneshot::channel();
+        let thread = std::thread::Builder::new().name("flexarm-server".to_string()).spawn(move || {
+            runtime.block_on(accept::accept_loop(listener, site, limits, stopped));
+            runtime.shutdown_timeout(Duration::from_secs(1));
+        })?;
+        Ok(StaticServer { port, stop: Some(stop), thread: Some(thread) })
     }
 
     /// The port it listens on.
@@ -54,7 +135,7 @@ impl StaticServer {
         format!("http://127.0.0.1:{}/", self.port)
     }
 
-    /// Blocks until the server stops (for `cargo xtask serve`).
+    /// Blocks for as long as the server runs (for `cargo xtask serve`, until Ctrl-C).
     pub fn wait(mut self) {
         if let Some(thread) = self.thread.take() {
             let _ = thread.join();
@@ -64,117 +145,24 @@ impl StaticServer {
 
 impl Drop for StaticServer {
     fn drop(&mut self) {
-        self.server.unblock();
+        if let Some(stop) = self.stop.take() {
+            let _ = stop.send(());
+        }
         if let Some(thread) = self.thread.take() {
             let _ = thread.join();
         }
     }
 }
 
-/// The content type of a file, by its extension.
-pub fn content_type(path: &Path) -> &'static str {
-    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
-        "html" => "text/html; charset=utf-8",
-        "js" | "mjs" => "text/javascript; charset=utf-8",
-        "css" => "text/css; charset=utf-8",
-        "wasm" => "application/wasm",
-        "json" => "application/json",
-        "svg" => "image/svg+xml",
-        "png" => "image/png",
-        "ico" => "image/x-icon",
-        "txt" | "md" => "text/plain; charset=utf-8",
-        _ => "application/octet-stream",
-    }
-}
-
-/// The file under `root` that a URL path names, or `None` if it would leave `root`.
-pub fn resolve(root: &Path, url: &str) -> Option<PathBuf> {
-    let path = url.split(['?', '#']).next().unwrap_or("");
-    let mut out = root.to_path_buf();
-    for part in Path::new(path.trim_start_matches('/')).components() {
-        match part {
-            Component::Normal(name) => out.push(name),
-            Component::CurDir => {}
-            _ => return None,
-        }
-    }
-    if path.split('/').any(|segment| segment == ".." || segment.contains('\\') || segment.contains('%')) {
-        return None;
-    }
-    if out.is_dir() {
-        out.push("index.html");
-    }
-    Some(out)
-}
-
-fn respond(root: &Path, method: &Method, url: &str) -> Response<io::Cursor<Vec<u8>>> {
-    let text = |code: u16, body: &str| {
-        Response::from_string(body)
-            .with_status_code(code)
-            .with_header(header("Content-Type", "text/plain; charset=utf-8"))
-    };
-    if !matches!(method, Method::Get | Method::Head) {
-        return text(405, "only GET and HEAD");
-    }
-    let Some(path) = resolve(root, url) else {
-        return text(403, "forbidden path");
-    };
-    match std::fs::read(&path) {
-        Ok(bytes) => Response::from_data(bytes)
-            .with_header(header("Content-Type", content_type(&path)))
-            .with_header(header("Cache-Control", "no-cache")),
-        Err(_) => text(404, "not found"),
-    }
-}
-
-fn header(name: &str, value: &str) -> Header {
-    Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("static header names and values are valid")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn paths_stay_inside_the_root() {
-        let root = Path::new("/srv/site");
-        assert_eq!(resolve(root, "/www/app.js?v=1"), Some(PathBuf::from("/srv/site/www/app.js")));
-        assert_eq!(resolve(root, "/../etc/passwd"), None);
-        assert_eq!(resolve(root, "/www/../../x"), None);
-        assert_eq!(resolve(root, "/%2e%2e/x"), None);
-        assert_eq!(content_type(Path::new("a/flexarm_bg.wasm")), "application/wasm");
-    }
-
-    /// A raw HTTP/1.0 GET, the whole response as text.
-    fn http_get(port: u16, path: &str) -> String {
-        use std::io::{Read, Write};
-        let mut s = std::net::TcpStream::connect(("127.0.0.1", port)).unwrap();
-        write!(s, "GET {path} HTTP/1.0\r\nHost: x\r\n\r\n").unwrap();
-        let mut out = String::new();
-        s.read_to_string(&mut out).ok();
-        out
-    }
-
-    #[test]
-    fn serves_files_with_their_types_and_refuses_escapes() {
-        let dir = std::env::temp_dir().join(format!("flexarm-server-{}", std::process::id()));
-        std::fs::create_dir_all(dir.join("pkg")).unwrap();
-        std::fs::write(dir.join("index.html"), "<p>hi</p>").unwrap();
-        std::fs::write(dir.join("pkg/a.wasm"), [0u8, 97, 115, 109]).unwrap();
-        let server = StaticServer::start(&dir, 0).unwrap();
-        let get = |path: &str| http_get(server.port(), path);
-        let index = get("/");
-        assert!(index.starts_with("HTTP/1.0 200") && index.contains("<p>hi</p>"), "{index}");
-        assert!(get("/pkg/a.wasm").contains("Content-Type: application/wasm"));
-        assert!(get("/../Cargo.toml").starts_with("HTTP/1.0 403"));
-        assert!(get("/missing.js").starts_with("HTTP/1.0 404"));
-        drop(server);
-        let under = StaticServer::start_under(&dir, 0, "/flexarm/").unwrap();
-        let get = |path: &str| http_get(under.port(), path);
-        assert!(get("/flexarm/").contains("<p>hi</p>"));
-        assert!(get("/flexarm/pkg/a.wasm").contains("application/wasm"));
-        assert!(get("/index.html").starts_with("HTTP/1.0 404"));
-        drop(under);
-        std::fs::remove_dir_all(&dir).ok();
-    }
+/// A listening socket on 127.0.0.1:`port`, non-blocking, with a long listen queue.
+fn listen(port: u16) -> io::Result<std::net::TcpListener> {
+    use socket2::{Domain, Protocol, Socket, Type};
+    let address = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
+    let socket = Socket::new(Domain::IPV4, Type::STREAM, Some(Protocol::TCP))?;
+    // As std does: a restarted server may bind its port while old connections linger.
+    socket.set_reuse_address(true)?;
+    socket.bind(&address.into())?;
+    socket.listen(LISTEN_BACKLOG)?;
+    socket.set_nonblocking(true)?;
+    Ok(socket.into())
 }
