@@ -182,7 +182,8 @@ fn a_host_other_than_its_own_is_refused() {
     let absolute = send(port, "GET", "http://evil.example/", &[&format!("Host: 127.0.0.1:{port}")]);
     assert_eq!(absolute.status, 421, "{absolute:?}");
     // Its own names, in any case, are answered.
-    for host in [format!("127.0.0.1:{port}"), format!("localhost:{port}"), format!("LocalHost:{port}"), format!("[::1]:{port}")]
+    for host in
+        [format!("127.0.0.1:{port}"), format!("localhost:{port}"), format!("LocalHost:{port}"), format!("[::1]:{port}")]
     {
         let reply = send(port, "GET", "/", &[&format!("Host: {host}")]);
         assert_eq!(reply.status, 200, "Host {host}: {reply:?}");
@@ -251,7 +252,9 @@ fn precompressed_siblings_follow_accept_encoding() {
     let plain_js = std::fs::read(fixture.root().join("www/app.js")).unwrap();
     let server = serve(&fixture);
     let port = server.port();
-    let cases: [(&str, Option<&str>, Option<&str>, &[u8]); 12] = [
+    // The path, the Accept-Encoding sent, the Content-Encoding expected, the body.
+    type Case<'a> = (&'a str, Option<&'a str>, Option<&'a str>, &'a [u8]);
+    let cases: [Case; 12] = [
         ("/www/app.js", Some("gzip, deflate, br, zstd"), Some("br"), b"BROTLI"),
         ("/www/app.js", Some("gzip"), Some("gzip"), b"GZIP"),
         ("/www/app.js", Some("br;q=0, gzip"), Some("gzip"), b"GZIP"),
@@ -278,8 +281,14 @@ fn precompressed_siblings_follow_accept_encoding() {
     let page = get(port, "/", &["Accept-Encoding: br"]);
     assert_eq!(page.header("content-type"), Some("text/html; charset=utf-8"));
     assert_eq!(page.header("content-security-policy"), Some(PAGE_CSP));
-    assert_eq!(get(port, "/www/app.js", &["Accept-Encoding: br"]).header("content-type"), Some("text/javascript; charset=utf-8"));
-    assert_eq!(get(port, "/www/style.css", &["Accept-Encoding: gzip"]).header("content-type"), Some("text/css; charset=utf-8"));
+    assert_eq!(
+        get(port, "/www/app.js", &["Accept-Encoding: br"]).header("content-type"),
+        Some("text/javascript; charset=utf-8")
+    );
+    assert_eq!(
+        get(port, "/www/style.css", &["Accept-Encoding: gzip"]).header("content-type"),
+        Some("text/css; charset=utf-8")
+    );
     // A file without siblings: as it is, and no Vary.
     let wasm = get(port, "/www/pkg/flexarm_bg.wasm", &["Accept-Encoding: br, gzip"]);
     assert_eq!((wasm.header("content-encoding"), wasm.header("vary")), (None, None));
