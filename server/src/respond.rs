@@ -141,9 +141,9 @@ fn common_headers(headers: &mut http::HeaderMap, csp: HeaderValue) {
 }
 
 /// Bytes read per chunk of a file body.
-const CHUNK_BYTES: usize = 64 * 1024;
+const CHUNK_BYTES: usize = 128 * 1024;
 
-/// A file's bytes as a response body, read in chunks of 64 KiB as the connection
+/// A file's bytes as a response body, read in chunks of 128 KiB as the connection
 /// takes them, so a slow reader holds one chunk, not the file.
 pub struct FileBody {
     file: Take<tokio::fs::File>,
