@@ -13,6 +13,8 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod static_site;
+
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
@@ -123,6 +125,7 @@ fn test() -> Result<(), String> {
 fn bench() -> Result<(), String> {
     cargo(&["bench", "--bench", "simulate"])?;
     build_web()?;
+    cargo(&["test", "-p", "flexarm-server", "--release", "--test", "throughput", "--", "--ignored", "--nocapture"])?;
     ensure_browser()?;
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     cargo(&["test", "-p", "flexarm-e2e", "--release", "--", "--ignored", "--nocapture", "page_benchmark"])
@@ -236,11 +239,12 @@ fn path_str(path: &Path) -> Result<&str, String> {
     path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
 }
 
-/// Builds the page and serves the repository root on http://127.0.0.1:8080.
+/// Builds `dist/` and serves it on http://127.0.0.1:8080 (FLEXARM_PORT sets the port).
 fn serve() -> Result<(), String> {
-    build_web()?;
+    dist()?;
     let port = std::env::var("FLEXARM_PORT").ok().and_then(|p| p.parse().ok()).unwrap_or(8080);
-    let server = flexarm_server::StaticServer::start(root(), port).map_err(|e| format!("port {port}: {e}"))?;
+    let server =
+        flexarm_server::StaticServer::start(root().join("dist"), port).map_err(|e| format!("port {port}: {e}"))?;
     println!("flexarm is served at {} (Ctrl-C stops it)", server.url());
     server.wait();
     Ok(())
@@ -271,6 +275,7 @@ fn dist() -> Result<(), String> {
     let offline = offline_page()?;
     let path = dist.join("flexarm-offline.html");
     std::fs::write(&path, &offline).map_err(|e| format!("{}: {e}", path.display()))?;
+    static_site::finish(&dist)?;
     println!(
         "dist: {} (static site), {} ({:.0} KB, opens from disk)",
         dist.display(),
