@@ -21,7 +21,7 @@ fn flexarm(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().unwrap()
 }
 
-/// The keys of MODEL.md section 8, plus `params`.
+/// The keys of docs/model.md §8, plus `params`.
 const KEYS: [&str; 32] = [
     "t",
     "theta1",

@@ -1,4 +1,4 @@
-//! The closest surface point (MODEL.md section 3) for many random tips and surfaces.
+//! The closest surface point (docs/model.md §3) for many random tips and surfaces.
 
 use flexarm::model::params::SurfaceParams;
 use flexarm::model::surface::Surface;

@@ -1,4 +1,4 @@
-//! Convergence of the default run in time steps and in modes (MODEL.md section 6).
+//! Convergence of the default run in time steps and in modes (docs/model.md §6).
 
 use flexarm::{simulate, Params};
 

@@ -1,4 +1,4 @@
-//! The step-exact Duhamel recurrence (MODEL.md section 6) against closed forms and RK4.
+//! The step-exact Duhamel recurrence (docs/model.md §6) against closed forms and RK4.
 
 use flexarm::model::duhamel::Oscillator;
 

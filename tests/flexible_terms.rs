@@ -1,4 +1,4 @@
-//! The flexible terms of eq. 1 (MODEL.md section 6) against a direct evaluation of
+//! The flexible terms of eq. 1 (docs/model.md §6) against a direct evaluation of
 //! int rho2 r-ddot . dr/dtheta_i over the deflected link, by Simpson's rule.
 
 use flexarm::model::beam::{mode_shape, shift_h, shift_h_slope, shift_q, shift_q_slope, Beam};

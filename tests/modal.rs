@@ -1,4 +1,4 @@
-//! The assumed-mode basis of link 2 (MODEL.md section 6) against closed forms and
+//! The assumed-mode basis of link 2 (docs/model.md §6) against closed forms and
 //! independent quadrature.
 
 use std::f64::consts::PI;
@@ -20,7 +20,7 @@ fn simpson(f: impl Fn(f64) -> f64, l: f64, n: usize) -> f64 {
     sum * h / 3.0
 }
 
-/// The closed forms printed in MODEL.md section 6 (beta = k pi, sgn = (-1)^k).
+/// The closed forms printed in docs/model.md §6 (beta = k pi, sgn = (-1)^k).
 struct ClosedForm {
     int_sin: f64,
     int_x_sin: f64,
@@ -119,7 +119,7 @@ fn shifting_functions_satisfy_their_boundary_conditions() {
         assert!(second(&v, 0.0).abs() < 1e-3 && second(&v, L).abs() < 1e-3);
     }
     // The slopes used by the flexible torques: h'(0) = -l2/3, q'(0) = -l2/6,
-    // h'(l2) = l2/6, q'(l2) = l2/3 (MODEL.md section 6), and they are the derivatives.
+    // h'(l2) = l2/6, q'(l2) = l2/3 (docs/model.md §6), and they are the derivatives.
     let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
     assert!(close(shift_h_slope(0.0, L), -L / 3.0) && close(shift_q_slope(0.0, L), -L / 6.0));
     assert!(close(shift_h_slope(L, L), L / 6.0) && close(shift_q_slope(L, L), L / 3.0));

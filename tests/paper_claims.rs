@@ -1,4 +1,4 @@
-//! The paper's claims as MODEL.md section 9 states them, on the default parameters.
+//! The paper's claims as docs/model.md §9 states them, on the default parameters.
 
 use flexarm::model::params::{Formulation, JointProfile, Params, SurfaceProfile};
 use flexarm::{simulate, Results};

@@ -1,5 +1,5 @@
 //! Every combination of profiles, planning, elbow, formulation and contact runs, and
-//! the geometric invariants of MODEL.md sections 3 and 4 hold in each.
+//! the geometric invariants of docs/model.md §3 to §4 hold in each.
 
 use flexarm::model::params::{Contact, Elbow, Formulation, JointProfile, Params, Planning, SurfaceProfile};
 use flexarm::model::WarningKind;

@@ -1,4 +1,4 @@
-//! Motion profiles (MODEL.md section 4): end values, rest-to-rest, and the analytic
+//! Motion profiles (docs/model.md §4): end values, rest-to-rest, and the analytic
 //! derivatives against finite differences.
 
 use flexarm::model::params::{JointProfile, SurfaceProfile};

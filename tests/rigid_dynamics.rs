@@ -1,4 +1,4 @@
-//! Rigid torques (w = 0, MODEL.md section 5) against an Euler-Lagrange computation
+//! Rigid torques (w = 0, docs/model.md §5) against an Euler-Lagrange computation
 //! done here by numerically differentiating the kinetic energy of the rigid arm.
 
 use flexarm::model::params::{Formulation, Params};

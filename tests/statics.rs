@@ -1,5 +1,5 @@
 //! Statics: constant angles and a constant contact force give tau = J^T F and the
-//! quasi-static beam shape w = h f (MODEL.md sections 5 and 6).
+//! quasi-static beam shape w = h f (docs/model.md §5 to §6).
 
 use flexarm::model::params::{Formulation, Params, SurfaceProfile};
 use flexarm::simulate;

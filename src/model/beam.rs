@@ -1,5 +1,5 @@
 //! The flexible link: shifting functions, assumed modes and their integrals
-//! (MODEL.md section 6, the paper's eq. 9-12 and 14).
+//! (docs/model.md §6, the paper's eq. 9-12 and 14).
 //!
 //! The deflection from the chord is expanded in n + 2 basis functions,
 //!
@@ -42,7 +42,7 @@ pub fn shift_q_slope(x: f64, l: f64) -> f64 {
     -l / 6.0 + x * x / (2.0 * l)
 }
 
-/// The modal integrals of MODEL.md section 6 (the paper's G_n, H_n, Q_n and the load
+/// The modal integrals of docs/model.md §6 (the paper's G_n, H_n, Q_n and the load
 /// integral of eq. 14), k = 1..n, each over [0, l2].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalIntegrals {
@@ -85,7 +85,7 @@ impl Beam {
     /// Precomputes the modes of a beam of length `length`, mass per length `rho`,
     /// flexural rigidity `ei`, with `modes` assumed modes.
     ///
-    /// The integrals use one Gauss-Legendre rule of 4 n + 24 points (MODEL.md asks for
+    /// The integrals use one Gauss-Legendre rule of 4 n + 24 points (docs/model.md §6 asks for
     /// at least 2 n + 8): exact for the polynomial parts and, for the products of two
     /// sines of up to 2 n half-waves, accurate to rounding.
     pub fn new(length: f64, rho: f64, ei: f64, modes: usize) -> Self {

@@ -7,7 +7,7 @@ use std::marker::PhantomData;
 
 use serde::de::{self, Visitor};
 
-/// Longest quoted input a message repeats (MODEL.md says nothing about it; a 50 MB
+/// Longest quoted input a message repeats (docs/model.md §2, "Limits"; a 50 MB
 /// value must not come back as a 50 MB message).
 pub const QUOTE_LIMIT: usize = 80;
 

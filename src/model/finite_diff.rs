@@ -1,4 +1,4 @@
-//! Second-order finite differences on the uniform time grid (MODEL.md section 8),
+//! Second-order finite differences on the uniform time grid (docs/model.md §8),
 //! for f-dot, f-ddot, p_tip-dot and p_tip-ddot.
 
 /// First derivative: central (y[i+1] - y[i-1]) / (2 dt) inside; at the ends the

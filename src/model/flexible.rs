@@ -1,4 +1,4 @@
-//! The flexible torques (MODEL.md section 6, "Flexible torques"; eq. 1 with the
+//! The flexible torques (docs/model.md §6, "Flexible torques"; eq. 1 with the
 //! deflection integrals).
 
 use nalgebra::{DVector, Matrix2, Vector2};

@@ -1,4 +1,4 @@
-//! Kinematics of the two-link arm in absolute angles (MODEL.md sections 1 and 5):
+//! Kinematics of the two-link arm in absolute angles (docs/model.md §1 to §5):
 //! tip p = l1 e1 + l2 e2, e_i = (cos theta_i, sin theta_i), exact in the virtual link
 //! frame whatever the beam deflection.
 
@@ -85,7 +85,7 @@ impl Arm {
         self.l1 * f.e1 + self.l2 * f.e2
     }
 
-    /// Jacobian dp/dtheta = [l1 e1_perp, l2 e2_perp] for absolute angles (MODEL.md section 5).
+    /// Jacobian dp/dtheta = [l1 e1_perp, l2 e2_perp] for absolute angles (docs/model.md §5).
     pub fn jacobian(&self, theta: Vector2<f64>) -> Matrix2<f64> {
         self.jacobian_at(&Frames::new(theta))
     }
@@ -132,7 +132,7 @@ impl Arm {
 
     /// Joint rates and accelerations for a prescribed tip motion:
     /// theta-dot = J^-1 p-dot, theta-ddot = J^-1 (p-ddot - J-dot theta-dot)
-    /// (MODEL.md section 4). `None` where J is singular.
+    /// (docs/model.md §4). `None` where J is singular.
     pub fn rates_for(&self, theta: Vector2<f64>, vel: Vector2<f64>, acc: Vector2<f64>) -> Option<JointState> {
         let frames = Frames::new(theta);
         let inv = self.jacobian_at(&frames).try_inverse()?;

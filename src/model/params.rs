@@ -1,4 +1,4 @@
-//! `Params`: every input of one simulation, with `Default` = MODEL.md section 2.
+//! `Params`: every input of one simulation, with `Default` = docs/model.md §2.
 //!
 //! Partial input is allowed (missing keys take their defaults, also inside the nested
 //! `surface` and `path` objects); unknown keys are rejected. Nothing here checks ranges:
@@ -11,7 +11,7 @@ use crate::model::choice::choice;
 use crate::model::error::FlexError;
 
 choice! {
-    /// Rest-to-rest joint motion profile P(sigma) (MODEL.md section 4).
+    /// Rest-to-rest joint motion profile P(sigma) (docs/model.md §4).
     JointProfile ("joint motion profile") {
         /// Cycloidal: P = sigma - sin(2 pi sigma) / (2 pi).
         Sine = "sine",
@@ -39,7 +39,7 @@ choice! {
 }
 
 choice! {
-    /// How theta1(t), theta2(t) are prescribed (MODEL.md section 4, "Planning").
+    /// How theta1(t), theta2(t) are prescribed (docs/model.md §4, "Planning").
     Planning ("planning") {
         /// The paper: joint-space interpolation between the planned end points.
         Joint = "joint",
@@ -61,9 +61,9 @@ choice! {
 }
 
 choice! {
-    /// Which set of equations gives the torques (MODEL.md section 7).
+    /// Which set of equations gives the torques (docs/model.md §7).
     Formulation ("formulation") {
-        /// Dimensionally and physically consistent (the fixes of MODEL.md).
+        /// Dimensionally and physically consistent (the fixes of docs/model.md).
         Consistent = "consistent",
         /// The paper's equations as printed, where they can be computed at all.
         Paper = "paper",
@@ -93,7 +93,7 @@ choice! {
 }
 
 /// The parabolic surface S(u, alpha) = C + u t(alpha) + (a u^2 + b u + c) n(alpha)
-/// (MODEL.md section 3).
+/// (docs/model.md §3).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SurfaceParams {
@@ -145,7 +145,7 @@ impl Default for PathParams {
     }
 }
 
-/// Every input of one simulation. `Default` is MODEL.md section 2.
+/// Every input of one simulation. `Default` is docs/model.md §2.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {

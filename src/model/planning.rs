@@ -1,4 +1,4 @@
-//! Motion planning (MODEL.md section 4): theta1(t), theta2(t) and the surface angle
+//! Motion planning (docs/model.md §4): theta1(t), theta2(t) and the surface angle
 //! alpha(t) at every time sample, in the "joint", "task" or "track" mode.
 
 use nalgebra::Vector2;
@@ -104,7 +104,7 @@ fn plan_joint(p: &Params, t: &[f64]) -> Result<Vec<JointState>, FlexError> {
     };
     let start = end_angles(p.path.u_start, "path.u_start", "planned start point")?;
     let raw_end = end_angles(p.path.u_end, "path.u_end", "planned end point")?;
-    // End angles within pi of the start angles (MODEL.md section 8).
+    // End angles within pi of the start angles (docs/model.md §8).
     let end = start + (raw_end - start).map(wrap_pi);
     Ok(t.iter()
         .map(|&ti| {

@@ -1,4 +1,4 @@
-//! Motion profiles (MODEL.md section 4): the rest-to-rest shape P(sigma) of the joint
+//! Motion profiles (docs/model.md §4): the rest-to-rest shape P(sigma) of the joint
 //! motion and the surface rotation shape Q(sigma), each with its analytic derivatives.
 
 use std::f64::consts::PI;
@@ -60,7 +60,7 @@ fn gaussian(sigma: f64, s: f64) -> Shape {
     }
 }
 
-/// The joint motion shape P(sigma) of MODEL.md section 4.
+/// The joint motion shape P(sigma) of docs/model.md §4.
 pub fn joint_shape(profile: JointProfile, sigma: f64, gaussian_sigma: f64) -> Shape {
     match profile {
         JointProfile::Sine => cycloidal(sigma),
@@ -69,7 +69,7 @@ pub fn joint_shape(profile: JointProfile, sigma: f64, gaussian_sigma: f64) -> Sh
     }
 }
 
-/// The surface rotation shape Q(sigma) of MODEL.md section 4:
+/// The surface rotation shape Q(sigma) of docs/model.md §4:
 /// stationary 0, sine sin(pi sigma / 2) **[choice]**, polynomial and Gaussian as the
 /// joint shapes, parabolic sigma^2.
 pub fn surface_shape(profile: SurfaceProfile, sigma: f64, gaussian_sigma: f64) -> Shape {

@@ -1,4 +1,4 @@
-//! Rigid inverse dynamics of the arm (MODEL.md section 5, the paper's eq. 1 with
+//! Rigid inverse dynamics of the arm (docs/model.md §5, the paper's eq. 1 with
 //! w = 0) and the contact torque of either formulation (sections 5 and 7).
 
 use nalgebra::{Matrix2, Vector2};

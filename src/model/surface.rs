@@ -1,5 +1,5 @@
 //! The moving parabolic surface, its closest point to the tip and the contact spring
-//! (MODEL.md section 3).
+//! (docs/model.md §3).
 //!
 //! In the surface frame (origin C, tangent t(alpha) = (cos alpha, sin alpha), normal
 //! n(alpha) = (-sin alpha, cos alpha)) the surface is the parabola
@@ -298,7 +298,7 @@ fn bisect(c: &[f64; 4], mut lo: f64, mut hi: f64) -> Option<f64> {
     Some(0.5 * (lo + hi))
 }
 
-/// Contact force the tip applies to the surface, F = ks (p - r) (MODEL.md section 3);
+/// Contact force the tip applies to the surface, F = ks (p - r) (docs/model.md §3);
 /// zero in unilateral mode where the gap is open (g > 0).
 pub fn contact_force(tip: Vector2<f64>, cp: &ClosestPoint, ks: f64, contact: Contact) -> Vector2<f64> {
     match contact {
