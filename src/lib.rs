@@ -1,7 +1,7 @@
 //! flexarm: inverse dynamics of a planar rigid-flexible two-link arm whose tip presses
 //! on a rotating parabolic surface (Ata & Johar), as specified in docs/model.md.
 //!
-//! [`model`] is the pure physics core: [`simulate`] takes [`Params`] and returns
+//! [`model`] is the pure physics core: [`simulate()`] takes [`Params`] and returns
 //! [`Results`] or a [`FlexError`].
 
 pub mod input;

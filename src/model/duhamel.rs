@@ -1,5 +1,5 @@
 //! The Duhamel integral of one undamped modal oscillator (docs/model.md §6; the
-//! paper's eq. 13 with its sin(t - tau) read as sin omega_k (t - tau) **[fix]**).
+//! paper's eq. 13 with its sin(t - tau) read as sin omega_k (t - tau) **\[fix\]**).
 //!
 //!   zeta'' + omega^2 zeta = N(t),   zeta(t) = (1/omega) int_0^t N(tau) sin omega (t - tau) d tau
 //!

@@ -13,7 +13,7 @@ pub fn first_derivative(y: &[f64], dt: f64) -> Vec<f64> {
     d
 }
 
-/// Second derivative: central (y[i+1] - 2 y[i] + y[i-1]) / dt^2 inside; at the ends
+/// Second derivative: central `(y[i+1] - 2 y[i] + y[i-1]) / dt^2` inside; at the ends
 /// the 4-point one-sided (2 y0 - 5 y1 + 4 y2 - y3) / dt^2 and its mirror. Needs >= 4 samples.
 pub fn second_derivative(y: &[f64], dt: f64) -> Vec<f64> {
     let n = y.len();

@@ -98,8 +98,8 @@ const MAX_DIM: usize = crate::model::spec::MAX_MODES + 2;
 /// M12 += -l1 s int rho2 w,  M22 += int rho2 w^2,
 /// v11 += l1 c (int rho2 w-ddot - theta2-dot^2 int rho2 w) - 2 l1 s theta2-dot int rho2 w-dot,
 /// v21 += int rho2 x w-ddot + 2 theta2-dot int rho2 w w-dot + l1 c theta1-dot^2 int rho2 w
-///        (the paper prints -2, a sign slip **[fix]**; "paper" keeps it),
-/// tau2 += I3 w-ddot'(l2) + Ih2 w-ddot'(0)  ("consistent" only **[fix]**).
+///        (the paper prints -2, a sign slip **\[fix\]**; "paper" keeps it),
+/// tau2 += I3 w-ddot'(l2) + Ih2 w-ddot'(0)  ("consistent" only **\[fix\]**).
 pub fn flexible_torque(
     rigid: &RigidArm,
     frames: &Frames,

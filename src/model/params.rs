@@ -2,7 +2,7 @@
 //!
 //! Partial input is allowed (missing keys take their defaults, also inside the nested
 //! `surface` and `path` objects); unknown keys are rejected. Nothing here checks ranges:
-//! that is [`crate::model::validate`], run by [`crate::model::simulate`] before any
+//! that is [`crate::model::validate`], run by [`crate::model::simulate()`] before any
 //! computation.
 
 use serde::{Deserialize, Serialize};

@@ -36,7 +36,7 @@ fn quintic(sigma: f64) -> Shape {
     }
 }
 
-/// Gaussian velocity profile **[choice]** of width `s` (fraction of T):
+/// Gaussian velocity profile **\[choice\]** of width `s` (fraction of T):
 ///
 /// P' = C (exp(-(sigma - 1/2)^2 / (2 s^2)) - E),  E = exp(-1 / (8 s^2)),
 ///
@@ -70,7 +70,7 @@ pub fn joint_shape(profile: JointProfile, sigma: f64, gaussian_sigma: f64) -> Sh
 }
 
 /// The surface rotation shape Q(sigma) of docs/model.md §4:
-/// stationary 0, sine sin(pi sigma / 2) **[choice]**, polynomial and Gaussian as the
+/// stationary 0, sine sin(pi sigma / 2) **\[choice\]**, polynomial and Gaussian as the
 /// joint shapes, parabolic sigma^2.
 pub fn surface_shape(profile: SurfaceProfile, sigma: f64, gaussian_sigma: f64) -> Shape {
     match profile {

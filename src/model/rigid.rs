@@ -101,7 +101,7 @@ impl RigidArm {
     }
 
     /// The moment at the root of the beam, tau2_root: in "paper" the rigid joint
-    /// torque itself (step ii); in "consistent" **[fix]** less the hub's own inertia
+    /// torque itself (step ii); in "consistent" **\[fix\]** less the hub's own inertia
     /// torque Ih2 theta2-ddot, which does not pass through the beam.
     pub fn root_moment(&self, tau2_rigid: f64, accel2: f64) -> f64 {
         match self.formulation {

@@ -93,6 +93,8 @@ fn test() -> Result<(), String> {
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
     dist()?;
+    // After dist: it installs the wasm32 target the bindings' documentation needs.
+    rustdoc()?;
     cargo(&[
         "clippy",
         "--target",
@@ -120,6 +122,26 @@ fn test() -> Result<(), String> {
         .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
+}
+
+/// The documentation of every crate, native and the wasm bindings, with warnings as errors.
+fn rustdoc() -> Result<(), String> {
+    for args in [
+        &["doc", "--no-deps", "--workspace"][..],
+        &["doc", "--no-deps", "--lib", "--target", "wasm32-unknown-unknown", "--no-default-features"][..],
+    ] {
+        eprintln!("+ RUSTDOCFLAGS='-D warnings' cargo {}", args.join(" "));
+        let status = Command::new(env!("CARGO"))
+            .args(args)
+            .env("RUSTDOCFLAGS", "-D warnings")
+            .current_dir(root())
+            .status()
+            .map_err(|e| format!("cannot run cargo doc: {e}"))?;
+        if !status.success() {
+            return Err(format!("`cargo {}` found documentation warnings", args.join(" ")));
+        }
+    }
+    Ok(())
 }
 
 fn bench() -> Result<(), String> {
@@ -152,18 +174,25 @@ fn output_of(program: &str, args: &[&str]) -> Option<String> {
     out.status.success().then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// The version of a package in Cargo.lock.
+/// The version of a package in the locked dependency graph, from `cargo metadata`.
 fn locked_version(package: &str) -> Result<String, String> {
-    let lock = std::fs::read_to_string(root().join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;
-    let mut lines = lock.lines();
-    while let Some(line) = lines.next() {
-        if line == format!("name = \"{package}\"") {
-            if let Some(v) = lines.next().and_then(|l| l.strip_prefix("version = \"")) {
-                return Ok(v.trim_end_matches('"').to_string());
-            }
-        }
+    let out = Command::new(env!("CARGO"))
+        .args(["metadata", "--format-version", "1", "--locked"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("cargo metadata failed: {}", String::from_utf8_lossy(&out.stderr)));
     }
-    Err(format!("{package} is not in Cargo.lock"))
+    let metadata: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata printed no JSON: {e}"))?;
+    let packages = metadata["packages"].as_array().ok_or("cargo metadata lists no packages")?;
+    packages
+        .iter()
+        .find(|p| p["name"] == package)
+        .and_then(|p| p["version"].as_str())
+        .map(str::to_string)
+        .ok_or_else(|| format!("{package} is not among the locked dependencies"))
 }
 
 /// The wasm32 target of the toolchain.
