@@ -95,10 +95,35 @@ fn task_space_rates_are_the_time_derivatives_of_the_angles() {
 
 #[test]
 fn joint_planning_reaches_the_planned_end_points_at_rest() {
-    let r = simulate(&Params::default()).unwrap();
-    let n = r.t.len() - 1;
-    for v in [&r.dtheta1, &r.dtheta2] {
-        assert!(v[0].abs() < 1e-15 && v[n].abs() < 1e-15);
+    // q(u) = S0(u) - d n_hat0(u) on the stationary surface (docs/model.md §4), written
+    // out: S0 = C + u t + a u^2 n, n_hat = (n - 2 a u t) / sqrt(1 + (2 a u)^2).
+    let planned = |p: &Params, u: f64| {
+        let s = &p.surface;
+        let (t, n) = ((s.alpha_start.cos(), s.alpha_start.sin()), (-s.alpha_start.sin(), s.alpha_start.cos()));
+        let slope = 2.0 * s.a * u + s.b;
+        let h = s.a * u * u + s.b * u + s.c;
+        let r = (1.0 + slope * slope).sqrt();
+        let d = p.path.preload_depth;
+        (
+            s.pivot[0] + u * t.0 + h * n.0 - d * (n.0 - slope * t.0) / r,
+            s.pivot[1] + u * t.1 + h * n.1 - d * (n.1 - slope * t.1) / r,
+        )
+    };
+    let mut other = Params { dwell: 1.0, ..Params::default() };
+    other.surface.a = -0.8;
+    other.surface.b = 0.3;
+    other.path.u_start = -0.1;
+    other.path.u_end = 0.2;
+    for p in [Params::default(), other] {
+        let r = simulate(&p).unwrap();
+        let last = r.t.len() - 1;
+        for (i, u) in [(0, p.path.u_start), (p.steps, p.path.u_end), (last, p.path.u_end)] {
+            let q = planned(&p, u);
+            assert!((r.tip_x[i] - q.0).abs() < 1e-12 && (r.tip_y[i] - q.1).abs() < 1e-12, "sample {i}: {q:?}");
+            for v in [&r.dtheta1, &r.dtheta2] {
+                assert!(v[i].abs() < 1e-15, "sample {i} is not at rest");
+            }
+        }
     }
 }
 

@@ -75,11 +75,6 @@ impl Arm {
         ((self.l1 - self.l2).abs(), self.l1 + self.l2)
     }
 
-    /// Tip position p = l1 e1 + l2 e2.
-    pub fn tip(&self, theta: Vector2<f64>) -> Vector2<f64> {
-        self.tip_at(&Frames::new(theta))
-    }
-
     /// Tip position p = l1 e1 + l2 e2 from the link frames.
     pub fn tip_at(&self, f: &Frames) -> Vector2<f64> {
         self.l1 * f.e1 + self.l2 * f.e2
@@ -96,12 +91,8 @@ impl Arm {
     }
 
     /// Tip acceleration p-ddot = J theta-ddot + J-dot theta-dot
-    /// = sum_i l_i (theta_i-ddot e_i_perp - theta_i-dot^2 e_i).
-    pub fn tip_acceleration(&self, s: &JointState) -> Vector2<f64> {
-        self.tip_acceleration_at(&Frames::new(s.theta), s)
-    }
-
-    /// The tip acceleration from the link frames of the pose `s.theta`.
+    /// = sum_i l_i (theta_i-ddot e_i_perp - theta_i-dot^2 e_i), from the link frames of
+    /// the pose `s.theta`.
     pub fn tip_acceleration_at(&self, f: &Frames, s: &JointState) -> Vector2<f64> {
         self.jacobian_at(f) * s.accel + self.centripetal(f, s)
     }
