@@ -13,6 +13,7 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod bench_memory;
 mod static_site;
 
 fn main() -> ExitCode {
@@ -146,6 +147,8 @@ fn rustdoc() -> Result<(), String> {
 
 fn bench() -> Result<(), String> {
     cargo(&["bench", "--bench", "simulate"])?;
+    cargo(&["build", "--release", "--bin", "flexarm"])?;
+    bench_memory::largest_run(&root())?;
     build_web()?;
     cargo(&["test", "-p", "flexarm-server", "--release", "--test", "throughput", "--", "--ignored", "--nocapture"])?;
     ensure_browser()?;
