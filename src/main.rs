@@ -248,11 +248,24 @@ fn write_output(out: Option<&Path>, write: impl FnOnce(&mut dyn Write) -> std::i
             w.into_inner().map_err(|e| named(e.into_error()))?.sync_all().map_err(named)
         }
         None => {
-            let stdout = std::io::stdout().lock();
-            let mut w = BufWriter::with_capacity(1 << 16, stdout);
+            let mut w = BufWriter::with_capacity(1 << 16, raw_stdout().map_err(named)?);
             write(&mut w).and_then(|()| w.flush()).map_err(named)
         }
     }
+}
+
+/// Standard output without the standard library's line buffer, which would search
+/// every chunk of megabytes of numbers for its last line break.
+#[cfg(unix)]
+fn raw_stdout() -> std::io::Result<Box<dyn Write>> {
+    use std::os::fd::AsFd;
+    Ok(Box::new(std::fs::File::from(std::io::stdout().as_fd().try_clone_to_owned()?)))
+}
+
+/// Standard output, line-buffered as the standard library keeps it.
+#[cfg(not(unix))]
+fn raw_stdout() -> std::io::Result<Box<dyn Write>> {
+    Ok(Box::new(std::io::stdout().lock()))
 }
 
 /// Simulates every case of the paper's figures and writes one SVG per figure,
