@@ -69,6 +69,17 @@ pub enum FlexError {
         /// The parameter most likely responsible.
         param: String,
     },
+    /// The forward model of the replay (MODEL.md section 11) could not be integrated
+    /// on, or was given inputs it cannot replay.
+    #[error("the replay cannot go on at t = {t:.3} s: {reason} (change {param})")]
+    Replay {
+        /// What went wrong, in one plain phrase.
+        reason: String,
+        /// Time reached, s.
+        t: f64,
+        /// The parameter most likely responsible.
+        param: String,
+    },
 }
 
 impl FlexError {
@@ -79,7 +90,8 @@ impl FlexError {
             | FlexError::OutOfRange { param, .. }
             | FlexError::Unreachable { param, .. }
             | FlexError::Singular { param, .. }
-            | FlexError::NonFinite { param, .. } => param,
+            | FlexError::NonFinite { param, .. }
+            | FlexError::Replay { param, .. } => param,
         }
     }
 

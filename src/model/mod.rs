@@ -12,6 +12,7 @@ pub mod params;
 pub mod planning;
 pub mod presets;
 pub mod profiles;
+pub mod replay;
 pub mod results;
 pub mod rigid;
 mod series;

@@ -1,0 +1,689 @@
+//! Radau IIA of order 5 (three stages) with step-size control, for a second-order
+//! system x-ddot = a(t, x, x-dot) (MODEL.md section 11, "Integration").
+//!
+//! Radau IIA is L-stable and stiffly accurate, so beam modes far above the step's
+//! resolution (omega h >> 1) follow their quasi-static response instead of ringing or
+//! blowing up, while the slow motion is integrated to fifth order. The scheme and its
+//! step control are those of Hairer and Wanner's RADAU5 (Solving ODEs II, section IV.8):
+//!
+//! - Stages Y_i = y0 + Z_i at t0 + c_i h, Z = h (A (x) I) F(Y), solved by simplified
+//!   Newton iterations with one Jacobian J = df/dy per several steps. For y = (x, v)
+//!   the position increments follow from the velocity ones, Zx = h c (x) v0 + h (A (x) I) Zv,
+//!   so Newton runs on Zv alone with the matrix I - h A (x) Jv - h^2 A^2 (x) Jx
+//!   (Jx = da/dx, Jv = da/dv, by forward differences).
+//! - The local error estimate err = (gamma/h - J)^-1 (f(y0) + sum_i d_i Z_i / h),
+//!   gamma the real eigenvalue of A^-1, measured in the weighted RMS norm
+//!   sqrt(mean((e_k / scale_k)^2)); a step is accepted when err < 1, and the next step
+//!   is h / clamp(err^(1/4) / fac, 1/8, 5) with Gustafsson's predictive correction.
+//! - Steps end exactly on the caller's sample times (each interval is split into
+//!   equal steps), so the piecewise-cubic torques are never integrated across a knot.
+
+use nalgebra::{DMatrix, DVector, LU};
+
+/// Machine epsilon, the unit roundoff of Hairer's code.
+const UROUND: f64 = f64::EPSILON;
+/// Largest number of Newton iterations per step.
+const NEWTON_MAX: usize = 7;
+/// Safety factor of the step-size controller.
+const SAFE: f64 = 0.9;
+/// The step may shrink by at most this factor at once.
+const FAC_LEFT: f64 = 5.0;
+/// The step may grow by at most 1 / this factor at once.
+const FAC_RIGHT: f64 = 0.125;
+
+/// A second-order system x-ddot = a(t, x, x-dot) of dimension `dim`.
+pub trait SecondOrder {
+    /// Number of coordinates.
+    fn dim(&self) -> usize;
+    /// Writes a(t, x, v) into `acc`; `Err` with a plain reason if it cannot be evaluated.
+    fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], acc: &mut [f64]) -> Result<(), &'static str>;
+    /// Called after each accepted step with the new state.
+    fn accepted(&mut self, _t: f64, _x: &[f64], _v: &[f64]) {}
+}
+
+/// Why the integration stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// The step size fell below `min_step` at time `t`.
+    StepTooSmall {
+        /// Time reached, s.
+        t: f64,
+    },
+    /// More than `max_steps` steps were needed.
+    TooManySteps {
+        /// Time reached, s.
+        t: f64,
+        /// The limit.
+        steps: usize,
+    },
+    /// The system could not be evaluated at time `t`.
+    Model {
+        /// Time reached, s.
+        t: f64,
+        /// What the system said.
+        reason: &'static str,
+    },
+}
+
+/// Counters of one integration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps (error too large or Newton not converging).
+    pub rejected: usize,
+    /// Evaluations of a(t, x, v), the Jacobian's included.
+    pub evaluations: usize,
+    /// Jacobians computed.
+    pub jacobians: usize,
+    /// LU factorisations of the Newton matrix.
+    pub factorizations: usize,
+}
+
+/// What the integrator is asked for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Control {
+    /// Error weight of each of the 2 d components (x then v): a step's local error is
+    /// accepted when the RMS of error / scale is below 1.
+    pub scale: Vec<f64>,
+    /// Largest step, s.
+    pub max_step: f64,
+    /// Smallest step before giving up, s.
+    pub min_step: f64,
+    /// Most accepted plus rejected steps.
+    pub max_steps: usize,
+    /// Newton stops when its estimated remaining error is below this fraction of the
+    /// error weight (Hairer's FNEWT).
+    pub newton_tol: f64,
+    /// The Jacobian is kept for the next step while Newton contracts by at least
+    /// this factor per iteration (Hairer's THET).
+    pub jacobian_reuse: f64,
+}
+
+/// The Radau IIA tableau: nodes c, matrix A, A^2, the error weights d and gamma.
+struct Tableau {
+    c: [f64; 3],
+    a: [[f64; 3]; 3],
+    a2: [[f64; 3]; 3],
+    d: [f64; 3],
+    gamma: f64,
+}
+
+impl Tableau {
+    fn new() -> Self {
+        let s6 = libm::sqrt(6.0);
+        let a = [
+            [(88.0 - 7.0 * s6) / 360.0, (296.0 - 169.0 * s6) / 1800.0, (-2.0 + 3.0 * s6) / 225.0],
+            [(296.0 + 169.0 * s6) / 1800.0, (88.0 + 7.0 * s6) / 360.0, (-2.0 - 3.0 * s6) / 225.0],
+            [(16.0 - s6) / 36.0, (16.0 + s6) / 36.0, 1.0 / 9.0],
+        ];
+        let mut a2 = [[0.0; 3]; 3];
+        for (i, row) in a2.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = (0..3).map(|k| a[i][k] * a[k][j]).sum();
+            }
+        }
+        Tableau {
+            c: [(4.0 - s6) / 10.0, (4.0 + s6) / 10.0, 1.0],
+            a,
+            a2,
+            d: [-(13.0 + 7.0 * s6) / 3.0, (-13.0 + 7.0 * s6) / 3.0, -1.0 / 3.0],
+            gamma: 30.0 / (6.0 + libm::cbrt(81.0) - libm::cbrt(9.0)),
+        }
+    }
+}
+
+/// Outcome of one Newton solve.
+enum Newton {
+    /// Converged after this many iterations.
+    Converged(usize),
+    /// Retry with the step multiplied by this factor.
+    Retry(f64),
+}
+
+/// The integrator's state, kept from one sample interval to the next.
+pub struct Radau5 {
+    d: usize,
+    tab: Tableau,
+    ctl: Control,
+    /// The step the controller proposes next, s.
+    h_want: f64,
+    first: bool,
+    reject: bool,
+    need_jacobian: bool,
+    jacobian_fresh: bool,
+    jx: DMatrix<f64>,
+    jv: DMatrix<f64>,
+    newton_lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    error_lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    lu_h: f64,
+    faccon: f64,
+    theta: f64,
+    h_acc: f64,
+    err_acc: f64,
+    /// Velocity stage increments of the last accepted step and its size, for the
+    /// starting values of the next Newton solve.
+    last: Option<(f64, Vec<f64>)>,
+    stats: Stats,
+    // Scratch.
+    a0: Vec<f64>,
+    zx: Vec<f64>,
+    zv: Vec<f64>,
+    fa: Vec<f64>,
+    xs: Vec<f64>,
+    vs: Vec<f64>,
+    rhs: DVector<f64>,
+    small: DVector<f64>,
+}
+
+impl Radau5 {
+    /// An integrator for a system of dimension `d` (so 2 d scales) starting with step `h0`.
+    pub fn new(d: usize, ctl: Control, h0: f64) -> Self {
+        Radau5 {
+            d,
+            tab: Tableau::new(),
+            h_want: h0.min(ctl.max_step),
+            ctl,
+            first: true,
+            reject: false,
+            need_jacobian: true,
+            jacobian_fresh: false,
+            jx: DMatrix::zeros(d, d),
+            jv: DMatrix::zeros(d, d),
+            newton_lu: None,
+            error_lu: None,
+            lu_h: 0.0,
+            faccon: 1.0,
+            theta: 1.0,
+            h_acc: 0.0,
+            err_acc: 0.0,
+            last: None,
+            stats: Stats::default(),
+            a0: vec![0.0; d],
+            zx: vec![0.0; 3 * d],
+            zv: vec![0.0; 3 * d],
+            fa: vec![0.0; 3 * d],
+            xs: vec![0.0; d],
+            vs: vec![0.0; d],
+            rhs: DVector::zeros(3 * d),
+            small: DVector::zeros(d),
+        }
+    }
+
+    /// The counters so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// Integrates from t0 to t1, updating x and v, in as many steps as the error
+    /// control needs; the last step ends exactly at t1.
+    pub fn advance<S: SecondOrder>(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+        v: &mut [f64],
+    ) -> Result<(), Failure> {
+        let mut t = t0;
+        // Each step returns exactly t1 when it ends within rounding of it.
+        while t < t1 {
+            t = self.step(sys, t, t1, x, v)?;
+        }
+        Ok(())
+    }
+
+    /// The step that splits what is left before `t_end` into equal steps no longer
+    /// than the controller's proposal.
+    fn fitted_step(&self, remaining: f64) -> f64 {
+        let want = self.h_want.min(self.ctl.max_step);
+        if want >= remaining * (1.0 - 1e-9) {
+            remaining
+        } else {
+            let pieces = (remaining / want).ceil();
+            remaining / pieces
+        }
+    }
+
+    /// One accepted step from t (with as many rejected tries as needed); returns the new time.
+    fn step<S: SecondOrder>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        t_end: f64,
+        x: &mut [f64],
+        v: &mut [f64],
+    ) -> Result<f64, Failure> {
+        let d = self.d;
+        self.evaluate(sys, t, x, v, 0)?;
+        let a0 = self.fa[..d].to_vec();
+        self.a0.copy_from_slice(&a0);
+        loop {
+            if self.need_jacobian {
+                self.jacobian(sys, t, x, v)?;
+            }
+            let h = self.fitted_step(t_end - t);
+            if h < self.ctl.min_step {
+                return Err(Failure::StepTooSmall { t });
+            }
+            if self.stats.steps + self.stats.rejected >= self.ctl.max_steps {
+                return Err(Failure::TooManySteps { t, steps: self.ctl.max_steps });
+            }
+            // The Newton matrix only steers the iterations, so the factors of a step
+            // that differs by rounding (sample intervals do) serve as they are.
+            if self.newton_lu.is_none() || (h - self.lu_h).abs() > 1e-9 * h {
+                self.factor(h)?;
+                if self.newton_lu.is_none() {
+                    return Err(Failure::Model { t, reason: "the Newton matrix is singular" });
+                }
+            }
+            self.starting_values(h, v);
+            match self.newton(sys, t, h, x, v)? {
+                Newton::Retry(factor) => {
+                    self.stats.rejected += 1;
+                    self.reject = true;
+                    self.h_want = h * factor;
+                    if !self.jacobian_fresh {
+                        self.need_jacobian = true;
+                    }
+                    continue;
+                }
+                Newton::Converged(iterations) => {
+                    let err = self.error_estimate(sys, t, h, x, v)?;
+                    let fac = SAFE.min(SAFE * (1.0 + 2.0 * NEWTON_MAX as f64) / (iterations + 2 * NEWTON_MAX) as f64);
+                    let mut quot = (libm::sqrt(libm::sqrt(err)) / fac).clamp(FAC_RIGHT, FAC_LEFT);
+                    let mut h_new = h / quot;
+                    if err < 1.0 {
+                        if self.stats.steps > 0 {
+                            // Gustafsson's predictive controller.
+                            let gus = (self.h_acc / h) * libm::sqrt(libm::sqrt(err * err / self.err_acc)) / SAFE;
+                            quot = quot.max(gus.clamp(FAC_RIGHT, FAC_LEFT));
+                            h_new = h / quot;
+                        }
+                        self.h_acc = h;
+                        self.err_acc = err.max(1e-2);
+                        self.stats.steps += 1;
+                        let t_new = t + h;
+                        for k in 0..d {
+                            x[k] += self.zx[2 * d + k];
+                            v[k] += self.zv[2 * d + k];
+                        }
+                        self.last = Some((h, self.zv.clone()));
+                        if self.reject {
+                            h_new = h_new.min(h);
+                        }
+                        self.first = false;
+                        self.reject = false;
+                        self.jacobian_fresh = false;
+                        let keep_jacobian = self.theta <= self.ctl.jacobian_reuse;
+                        let ratio = h_new / h;
+                        self.h_want = if keep_jacobian && (1.0..=1.2).contains(&ratio) { h } else { h_new };
+                        self.need_jacobian = !keep_jacobian;
+                        sys.accepted(t_new, x, v);
+                        return Ok(if t_end - t_new <= 1e-9 * h { t_end } else { t_new });
+                    }
+                    self.stats.rejected += 1;
+                    self.h_want = if self.first { 0.1 * h } else { h_new };
+                    self.reject = true;
+                }
+            }
+        }
+    }
+
+    /// a at stage `stage` (0, 1, 2) into `fa`, from the state (x, v).
+    fn evaluate<S: SecondOrder>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        v: &[f64],
+        stage: usize,
+    ) -> Result<(), Failure> {
+        let d = self.d;
+        self.stats.evaluations += 1;
+        sys.acceleration(t, x, v, &mut self.fa[stage * d..(stage + 1) * d])
+            .map_err(|reason| Failure::Model { t, reason })?;
+        if self.fa[stage * d..(stage + 1) * d].iter().all(|a| a.is_finite()) {
+            Ok(())
+        } else {
+            Err(Failure::Model { t, reason: "the accelerations are not finite numbers" })
+        }
+    }
+
+    /// Forward-difference Jacobians Jx = da/dx, Jv = da/dv at (t, x, v), a0 = a(t, x, v).
+    fn jacobian<S: SecondOrder>(&mut self, sys: &mut S, t: f64, x: &[f64], v: &[f64]) -> Result<(), Failure> {
+        let d = self.d;
+        let mut xp = x.to_vec();
+        let mut vp = v.to_vec();
+        let mut acc = vec![0.0; d];
+        for j in 0..2 * d {
+            let (target, k) = if j < d { (&mut xp, j) } else { (&mut vp, j - d) };
+            let saved = target[k];
+            let delta = libm::sqrt(UROUND * saved.abs().max(1e-5));
+            target[k] = saved + delta;
+            self.stats.evaluations += 1;
+            sys.acceleration(t, &xp, &vp, &mut acc).map_err(|reason| Failure::Model { t, reason })?;
+            let target = if j < d { &mut xp } else { &mut vp };
+            target[k] = saved;
+            let column = if j < d { self.jx.column_mut(k) } else { self.jv.column_mut(k) };
+            for (jac, (ap, a0)) in column.into_iter().zip(acc.iter().zip(&self.a0)) {
+                *jac = (ap - a0) / delta;
+            }
+        }
+        if !(self.jx.iter().chain(self.jv.iter()).all(|v| v.is_finite())) {
+            return Err(Failure::Model { t, reason: "the Jacobian is not finite" });
+        }
+        self.stats.jacobians += 1;
+        self.need_jacobian = false;
+        self.jacobian_fresh = true;
+        self.newton_lu = None;
+        Ok(())
+    }
+
+    /// LU of the Newton matrix I - h A (x) Jv - h^2 A^2 (x) Jx (3 d x 3 d) and of the
+    /// error matrix (gamma/h)^2 I - (gamma/h) Jv - Jx (d x d).
+    fn factor(&mut self, h: f64) -> Result<(), Failure> {
+        let d = self.d;
+        let mut e = DMatrix::zeros(3 * d, 3 * d);
+        for bi in 0..3 {
+            for bj in 0..3 {
+                let (ca, ca2) = (h * self.tab.a[bi][bj], h * h * self.tab.a2[bi][bj]);
+                for r in 0..d {
+                    for s in 0..d {
+                        let mut value = -ca * self.jv[(r, s)] - ca2 * self.jx[(r, s)];
+                        if bi == bj && r == s {
+                            value += 1.0;
+                        }
+                        e[(bi * d + r, bj * d + s)] = value;
+                    }
+                }
+            }
+        }
+        let g = self.tab.gamma / h;
+        let mut es = -&self.jx - g * &self.jv;
+        for k in 0..d {
+            es[(k, k)] += g * g;
+        }
+        self.stats.factorizations += 1;
+        let newton = LU::new(e);
+        let error = LU::new(es);
+        let usable = |lu: &LU<f64, nalgebra::Dyn, nalgebra::Dyn>| lu.is_invertible();
+        self.newton_lu = usable(&newton).then_some(newton);
+        self.error_lu = usable(&error).then_some(error);
+        if self.error_lu.is_none() {
+            self.newton_lu = None;
+        }
+        self.lu_h = h;
+        Ok(())
+    }
+
+    /// Starting values of the stage velocity increments: the last step's collocation
+    /// polynomial extrapolated to the new stages (zero on the first step).
+    fn starting_values(&mut self, h: f64, v0: &[f64]) {
+        let d = self.d;
+        match &self.last {
+            Some((h_old, z_old)) => {
+                // u(s), s in units of the old step from its start, interpolates
+                // u(0) = 0 and u(c_j) = Z_j; the new stage i lies at s = 1 + c_i h / h_old.
+                let nodes = [0.0, self.tab.c[0], self.tab.c[1], self.tab.c[2]];
+                for i in 0..3 {
+                    let s = 1.0 + self.tab.c[i] * h / h_old;
+                    let mut weights = [0.0; 4];
+                    for (j, w) in weights.iter_mut().enumerate() {
+                        *w = (0..4).filter(|&k| k != j).map(|k| (s - nodes[k]) / (nodes[j] - nodes[k])).product();
+                    }
+                    for k in 0..d {
+                        let u_s: f64 = (1..4).map(|j| weights[j] * z_old[(j - 1) * d + k]).sum();
+                        self.zv[i * d + k] = u_s - z_old[2 * d + k];
+                    }
+                }
+            }
+            None => self.zv.fill(0.0),
+        }
+        self.positions_from_velocities(h, v0);
+    }
+
+    /// Zx_i = h c_i v0 + h sum_j A_ij Zv_j.
+    fn positions_from_velocities(&mut self, h: f64, v0: &[f64]) {
+        let d = self.d;
+        for i in 0..3 {
+            for (k, v0k) in v0.iter().enumerate() {
+                let mut z = self.tab.c[i] * v0k;
+                for j in 0..3 {
+                    z += self.tab.a[i][j] * self.zv[j * d + k];
+                }
+                self.zx[i * d + k] = h * z;
+            }
+        }
+    }
+
+    /// Simplified Newton iterations for the stages (Hairer's convergence control).
+    fn newton<S: SecondOrder>(&mut self, sys: &mut S, t: f64, h: f64, x: &[f64], v: &[f64]) -> Result<Newton, Failure> {
+        let d = self.d;
+        let tab_c = self.tab.c;
+        self.faccon = libm::pow(self.faccon.max(UROUND), 0.8);
+        self.theta = self.ctl.jacobian_reuse;
+        let mut dyno_old = 0.0;
+        let mut thq_old = 0.0;
+        let mut newt = 0;
+        loop {
+            if newt >= NEWTON_MAX {
+                return Ok(Newton::Retry(0.5));
+            }
+            for (i, ci) in tab_c.iter().enumerate() {
+                for k in 0..d {
+                    self.xs[k] = x[k] + self.zx[i * d + k];
+                    self.vs[k] = v[k] + self.zv[i * d + k];
+                }
+                let (xs, vs) = (std::mem::take(&mut self.xs), std::mem::take(&mut self.vs));
+                let result = self.evaluate(sys, t + ci * h, &xs, &vs, i);
+                self.xs = xs;
+                self.vs = vs;
+                result?;
+            }
+            // rhs = -(Zv - h (A (x) I) F).
+            for i in 0..3 {
+                for k in 0..d {
+                    let mut hf = 0.0;
+                    for j in 0..3 {
+                        hf += self.tab.a[i][j] * self.fa[j * d + k];
+                    }
+                    self.rhs[i * d + k] = h * hf - self.zv[i * d + k];
+                }
+            }
+            let Some(lu) = &self.newton_lu else {
+                return Err(Failure::Model { t, reason: "the Newton matrix is singular" });
+            };
+            if !lu.solve_mut(&mut self.rhs) {
+                return Err(Failure::Model { t, reason: "the Newton matrix is singular" });
+            }
+            newt += 1;
+            let dyno = self.increment_norm(h);
+            if !dyno.is_finite() {
+                return Ok(Newton::Retry(0.5));
+            }
+            if newt > 1 && newt < NEWTON_MAX {
+                let thq = dyno / dyno_old;
+                self.theta = if newt == 2 { thq } else { libm::sqrt(thq * thq_old) };
+                thq_old = thq;
+                if self.theta < 0.99 {
+                    self.faccon = self.theta / (1.0 - self.theta);
+                    let left = (NEWTON_MAX - 1 - newt) as f64;
+                    let dyth = self.faccon * dyno * libm::pow(self.theta, left) / self.ctl.newton_tol;
+                    if dyth >= 1.0 {
+                        let qnewt = dyth.clamp(1e-4, 20.0);
+                        return Ok(Newton::Retry(0.8 * libm::pow(qnewt, -1.0 / (4.0 + left))));
+                    }
+                } else {
+                    return Ok(Newton::Retry(0.5));
+                }
+            }
+            dyno_old = dyno.max(UROUND);
+            for (z, dz) in self.zv.iter_mut().zip(self.rhs.iter()) {
+                *z += dz;
+            }
+            self.positions_from_velocities(h, v);
+            if self.faccon * dyno <= self.ctl.newton_tol {
+                return Ok(Newton::Converged(newt));
+            }
+        }
+    }
+
+    /// Weighted RMS of the Newton increment (Delta Zx, Delta Zv), Delta Zx = h (A (x) I) Delta Zv.
+    fn increment_norm(&self, h: f64) -> f64 {
+        let d = self.d;
+        let mut sum = 0.0;
+        for i in 0..3 {
+            for k in 0..d {
+                let mut dzx = 0.0;
+                for j in 0..3 {
+                    dzx += self.tab.a[i][j] * self.rhs[j * d + k];
+                }
+                let ex = h * dzx / self.ctl.scale[k];
+                let ev = self.rhs[i * d + k] / self.ctl.scale[d + k];
+                sum += ex * ex + ev * ev;
+            }
+        }
+        libm::sqrt(sum / (6 * d) as f64)
+    }
+
+    /// Hairer's error estimate e = (gamma/h - J)^-1 (f(y0) + sum_i d_i Z_i / h), refined
+    /// once by f(y0 + e) on the first step and after a rejection. For J = [[0, I], [Jx, Jv]]
+    /// it reduces to ((gamma/h)^2 - (gamma/h) Jv - Jx) ex = rv + (gamma/h - Jv) rx,
+    /// ev = (gamma/h) ex - rx.
+    fn error_estimate<S: SecondOrder>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+        x: &[f64],
+        v: &[f64],
+    ) -> Result<f64, Failure> {
+        let d = self.d;
+        let g = self.tab.gamma / h;
+        let dd = self.tab.d;
+        let mut sum_x = vec![0.0; d];
+        let mut sum_v = vec![0.0; d];
+        for k in 0..d {
+            for (i, di) in dd.iter().enumerate() {
+                sum_x[k] += di * self.zx[i * d + k] / h;
+                sum_v[k] += di * self.zv[i * d + k] / h;
+            }
+        }
+        let rx: Vec<f64> = (0..d).map(|k| v[k] + sum_x[k]).collect();
+        let rv: Vec<f64> = (0..d).map(|k| self.a0[k] + sum_v[k]).collect();
+        let (mut ex, mut ev) =
+            self.solve_error(g, &rx, &rv).ok_or(Failure::Model { t, reason: "the error matrix is singular" })?;
+        let mut err = self.error_norm(&ex, &ev);
+        if err >= 1.0 && (self.first || self.reject) {
+            let xe: Vec<f64> = (0..d).map(|k| x[k] + ex[k]).collect();
+            let ve: Vec<f64> = (0..d).map(|k| v[k] + ev[k]).collect();
+            self.evaluate(sys, t, &xe, &ve, 0)?;
+            let rx: Vec<f64> = (0..d).map(|k| ve[k] + sum_x[k]).collect();
+            let rv: Vec<f64> = (0..d).map(|k| self.fa[k] + sum_v[k]).collect();
+            (ex, ev) =
+                self.solve_error(g, &rx, &rv).ok_or(Failure::Model { t, reason: "the error matrix is singular" })?;
+            err = self.error_norm(&ex, &ev);
+        }
+        Ok(err.max(1e-10))
+    }
+
+    fn solve_error(&mut self, g: f64, rx: &[f64], rv: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+        let d = self.d;
+        for k in 0..d {
+            let jv_rx: f64 = self.jv.row(k).iter().zip(rx).map(|(j, r)| j * r).sum();
+            self.small[k] = rv[k] + g * rx[k] - jv_rx;
+        }
+        let lu = self.error_lu.as_ref()?;
+        if !lu.solve_mut(&mut self.small) {
+            return None;
+        }
+        let ex: Vec<f64> = self.small.iter().copied().collect();
+        let ev: Vec<f64> = (0..d).map(|k| g * ex[k] - rx[k]).collect();
+        Some((ex, ev))
+    }
+
+    fn error_norm(&self, ex: &[f64], ev: &[f64]) -> f64 {
+        let d = self.d;
+        let mut sum = 0.0;
+        for k in 0..d {
+            let a = ex[k] / self.ctl.scale[k];
+            let b = ev[k] / self.ctl.scale[d + k];
+            sum += a * a + b * b;
+        }
+        let err = libm::sqrt(sum / (2 * d) as f64);
+        if err.is_finite() {
+            err
+        } else {
+            f64::MAX
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Control, Radau5, SecondOrder};
+
+    /// x'' = -omega^2 x - 2 zeta omega x' + f sin(t): a damped driven oscillator.
+    struct Oscillator {
+        omega: f64,
+        damping: f64,
+    }
+
+    impl SecondOrder for Oscillator {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], acc: &mut [f64]) -> Result<(), &'static str> {
+            acc[0] = -self.omega * self.omega * x[0] - 2.0 * self.damping * self.omega * v[0] + libm::sin(t);
+            Ok(())
+        }
+    }
+
+    fn control(tol: f64) -> Control {
+        Control {
+            scale: vec![tol, tol],
+            max_step: 1.0,
+            min_step: 1e-14,
+            max_steps: 1_000_000,
+            newton_tol: 0.03,
+            jacobian_reuse: 0.001,
+        }
+    }
+
+    /// The forced undamped oscillator x'' + w^2 x = sin t from rest has
+    /// x = (sin t - sin(w t) / w) / (w^2 - 1).
+    #[test]
+    fn follows_a_driven_oscillator_to_its_tolerance() {
+        let omega = 3.0;
+        let exact = |t: f64| (libm::sin(t) - libm::sin(omega * t) / omega) / (omega * omega - 1.0);
+        for tol in [1e-6, 1e-9] {
+            let mut sys = Oscillator { omega, damping: 0.0 };
+            let mut radau = Radau5::new(1, control(tol), 0.01);
+            let (mut x, mut v) = ([0.0], [0.0]);
+            let mut worst: f64 = 0.0;
+            for i in 0..100 {
+                let (t0, t1) = (0.1 * i as f64, 0.1 * (i + 1) as f64);
+                radau.advance(&mut sys, t0, t1, &mut x, &mut v).unwrap();
+                worst = worst.max((x[0] - exact(t1)).abs());
+            }
+            assert!(worst < 100.0 * tol, "tol {tol}: error {worst}");
+        }
+    }
+
+    /// A very stiff damped mode (omega h = 1e4) follows its quasi-static response
+    /// sin(t) / omega^2 without ringing.
+    #[test]
+    fn a_stiff_mode_stays_quasi_static() {
+        let omega = 1e5;
+        let mut sys = Oscillator { omega, damping: 0.5 };
+        let mut radau = Radau5::new(1, control(1e-12), 0.1);
+        let (mut x, mut v) = ([0.0], [1.0 / (omega * omega)]);
+        for i in 0..50 {
+            radau.advance(&mut sys, 0.1 * i as f64, 0.1 * (i + 1) as f64, &mut x, &mut v).unwrap();
+        }
+        let t: f64 = 5.0;
+        assert!((x[0] - libm::sin(t) / (omega * omega)).abs() < 1e-3 / (omega * omega));
+        assert!(radau.stats().steps < 2000, "{:?}", radau.stats());
+    }
+}
