@@ -32,6 +32,11 @@ use lagrangian::Lagrangian;
 /// (MODEL.md section 11, "Stop").
 pub const STOP_DISTANCE_M: f64 = 0.1;
 
+/// The integrator may take at most this many steps per time sample (plus 5000) before
+/// the replay is refused: a budget that keeps a forward model ringing far faster than
+/// the samples from running for minutes. The replays of section 11 need one to five.
+pub const STEPS_PER_SAMPLE: usize = 50;
+
 /// The integrator's default local error tolerance, m (see [`Settings::tolerance_m`]).
 pub const DEFAULT_TOLERANCE_M: f64 = 1e-9;
 
@@ -59,7 +64,7 @@ pub struct ReplayInput<'a> {
     pub beam0: [f64; 4],
 }
 
-/// How accurately to integrate.
+/// How accurately to integrate, and where to stop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
     /// Local error tolerance per step, m: the error of each step, measured as a
@@ -69,11 +74,14 @@ pub struct Settings {
     pub tolerance_m: f64,
     /// Largest step, s; `None`: the sample interval.
     pub max_step_s: Option<f64>,
+    /// The replay stops after the first sample where the tip is farther than this
+    /// from the plan, m ([`STOP_DISTANCE_M`], MODEL.md section 11; infinite: never).
+    pub stop_distance_m: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { tolerance_m: DEFAULT_TOLERANCE_M, max_step_s: None }
+        Settings { tolerance_m: DEFAULT_TOLERANCE_M, max_step_s: None, stop_distance_m: STOP_DISTANCE_M }
     }
 }
 
@@ -119,7 +127,7 @@ pub struct ReplayOutput {
     #[serde(skip)]
     pub force_error: Option<f64>,
     /// `replay_stopped_at`: the first sample time where the tip is more than
-    /// [`STOP_DISTANCE_M`] from the plan, s; `None` if it never is.
+    /// [`STOP_DISTANCE_M`] (or the chosen stop distance) from the plan, s; `None` if it never is.
     #[serde(skip)]
     pub stopped_at: Option<f64>,
     /// The integrator's counters.
@@ -167,12 +175,13 @@ pub fn replay_with(input: &ReplayInput, settings: &Settings) -> Result<ReplayOut
         scale: error_scales(p, span, settings.tolerance_m),
         max_step: settings.max_step_s.unwrap_or(f64::INFINITY),
         min_step: 1e-10 * span,
-        max_steps: 100 * t.len() + 10_000,
+        max_steps: STEPS_PER_SAMPLE * t.len() + 5_000,
         newton_tol: 0.03,
         jacobian_reuse: 0.001,
     };
     let mut radau = Radau5::new(d, control, t[1] - t[0]);
-    let mut stopped_at = (deviation > STOP_DISTANCE_M).then_some(t[0]);
+    let stop = settings.stop_distance_m;
+    let mut stopped_at = (deviation > stop).then_some(t[0]);
     for i in 0..t.len() - 1 {
         if stopped_at.is_some() {
             break;
@@ -180,7 +189,7 @@ pub fn replay_with(input: &ReplayInput, settings: &Settings) -> Result<ReplayOut
         arm.set_interval(i);
         radau.advance(&mut arm, t[i], t[i + 1], &mut x, &mut v).map_err(|f| failure(f, span))?;
         deviation = out.record(&mut arm, t[i + 1], &x, &v, input.plan_tip[i + 1]);
-        if deviation > STOP_DISTANCE_M {
+        if deviation > stop {
             stopped_at = Some(t[i + 1]);
         }
     }
@@ -232,10 +241,13 @@ fn failure(f: Failure, span: f64) -> FlexError {
             ),
             t,
         ),
-        Failure::TooManySteps { t, steps } => refusal(
-            &format!("the integrator needed more than {steps} steps, the forward model is too stiff to follow"),
+        Failure::TooManySteps { t, steps } => FlexError::Replay {
+            reason: format!(
+                "the integrator needed more than {steps} steps ({STEPS_PER_SAMPLE} per time sample), the beam rings too fast for this time grid"
+            ),
             t,
-        ),
+            param: "steps".to_string(),
+        },
         Failure::Model { t, reason } => refusal(reason, t),
     }
 }
@@ -271,10 +283,12 @@ fn check_input(input: &ReplayInput, settings: &Settings) -> Result<(), FlexError
     if t.windows(2).any(|w| w[1] <= w[0]) {
         return Err(refusal("the sample times do not increase", t[0]));
     }
-    if !(settings.tolerance_m > 0.0 && settings.tolerance_m.is_finite())
-        || settings.max_step_s.is_some_and(|h| !(h > 0.0 && h.is_finite()))
-    {
+    let positive = |v: f64| v > 0.0 && v.is_finite();
+    if !positive(settings.tolerance_m) || settings.max_step_s.is_some_and(|h| !positive(h)) {
         return Err(refusal("the integrator's tolerance and largest step must be positive", t[0]));
+    }
+    if settings.stop_distance_m.is_nan() || settings.stop_distance_m < 0.0 {
+        return Err(refusal("the stop distance must be zero or more", t[0]));
     }
     Ok(())
 }
