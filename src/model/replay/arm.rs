@@ -25,6 +25,7 @@ pub struct ForwardArm<'a> {
     hv: Vec<f64>,
     q: Vec<f64>,
     scratch: Vec<f64>,
+    inverse_diagonal: Vec<f64>,
 }
 
 impl<'a> ForwardArm<'a> {
@@ -44,6 +45,7 @@ impl<'a> ForwardArm<'a> {
             hv: vec![0.0; d],
             q: vec![0.0; d],
             scratch: vec![0.0; d],
+            inverse_diagonal: vec![0.0; d],
         }
     }
 
@@ -82,11 +84,13 @@ impl SecondOrder for ForwardArm<'_> {
         generalized_forces(&self.arm, e, torque, contact.force, self.model.basis.slope_root.as_slice(), &mut self.q);
         // s = e1 x e2 = sin(theta2 - theta1), c = e1 . e2.
         let rel = (e[0].x * e[1].y - e[0].y * e[1].x, e[0].dot(&e[1]));
+        // M is ill-conditioned (h and q lie close to the span of the sines in mass, not
+        // in stiffness), so it is factorised whole, by the backward-stable Cholesky.
         self.model.assemble(x, v, rel, load, &mut self.mass, &mut self.hv, &mut self.scratch);
         for (a, (q, hv)) in acc.iter_mut().zip(self.q.iter().zip(&self.hv)) {
             *a = q - hv;
         }
-        if cholesky_solve(&mut self.mass, acc) {
+        if cholesky_solve(&mut self.mass, acc, &mut self.inverse_diagonal) {
             Ok(())
         } else {
             Err("the mass matrix is not positive definite")
@@ -101,8 +105,9 @@ impl SecondOrder for ForwardArm<'_> {
 /// Solves M z = b in place (b becomes z) by the Cholesky factorisation M = U^T U of
 /// the symmetric d x d matrix M (column-major; its upper triangle becomes U, so every
 /// inner loop runs down a contiguous column). False if M is not positive definite or
-/// the result is not finite.
-fn cholesky_solve(m: &mut [f64], b: &mut [f64]) -> bool {
+/// the result is not finite. `inverse_diagonal` is scratch of d values (1 / U[i][i]:
+/// one division per row instead of one per entry).
+fn cholesky_solve(m: &mut [f64], b: &mut [f64], inverse_diagonal: &mut [f64]) -> bool {
     let d = b.len();
     for j in 0..d {
         // Column j holds U[0..j][j] above the diagonal once it is done.
@@ -111,23 +116,25 @@ fn cholesky_solve(m: &mut [f64], b: &mut [f64]) -> bool {
         for i in 0..j {
             let col_i = &done[i * d..i * d + i];
             let s: f64 = col_i.iter().zip(&col_j[..i]).map(|(a, b)| a * b).sum();
-            col_j[i] = (col_j[i] - s) / done[i * d + i];
+            col_j[i] = (col_j[i] - s) * inverse_diagonal[i];
         }
         let diag = col_j[j] - col_j[..j].iter().map(|u| u * u).sum::<f64>();
         if diag.is_nan() || diag <= 0.0 {
             return false;
         }
-        col_j[j] = libm::sqrt(diag);
+        let root = libm::sqrt(diag);
+        col_j[j] = root;
+        inverse_diagonal[j] = 1.0 / root;
     }
     // U^T y = b: y_i = (b_i - sum_{k<i} U[k][i] y_k) / U[i][i].
     for i in 0..d {
         let col = &m[i * d..i * d + i];
         let s: f64 = col.iter().zip(&b[..i]).map(|(u, y)| u * y).sum();
-        b[i] = (b[i] - s) / m[i * d + i];
+        b[i] = (b[i] - s) * inverse_diagonal[i];
     }
     // U z = y, column by column from the last.
     for i in (0..d).rev() {
-        b[i] /= m[i * d + i];
+        b[i] *= inverse_diagonal[i];
         let zi = b[i];
         for (bk, u) in b[..i].iter_mut().zip(&m[i * d..i * d + i]) {
             *bk -= u * zi;
@@ -146,11 +153,11 @@ mod tests {
         let z = [1.0, -2.0, 0.5];
         let mut b: Vec<f64> = (0..3).map(|i| (0..3).map(|k| a[k * 3 + i] * z[k]).sum()).collect();
         let mut m = a.to_vec();
-        assert!(cholesky_solve(&mut m, &mut b));
+        assert!(cholesky_solve(&mut m, &mut b, &mut [0.0; 3]));
         for (bi, zi) in b.iter().zip(z) {
             assert!((bi - zi).abs() < 1e-14);
         }
         let mut not_positive = vec![1.0, 2.0, 2.0, 1.0];
-        assert!(!cholesky_solve(&mut not_positive, &mut [1.0, 1.0]));
+        assert!(!cholesky_solve(&mut not_positive, &mut [1.0, 1.0], &mut [0.0; 2]));
     }
 }

@@ -38,7 +38,7 @@ pub const STOP_DISTANCE_M: f64 = 0.1;
 pub const STEPS_PER_SAMPLE: usize = 50;
 
 /// The integrator's default local error tolerance, m (see [`Settings::tolerance_m`]).
-pub const DEFAULT_TOLERANCE_M: f64 = 1e-9;
+pub const DEFAULT_TOLERANCE_M: f64 = 1e-8;
 
 /// Inputs of one replay: the run's params and what the inverse dynamics computed.
 #[derive(Debug, Clone, Copy)]
@@ -204,9 +204,11 @@ pub fn replay_with(input: &ReplayInput, settings: &Settings) -> Result<ReplayOut
 ///   max |h| = 0.057 l2^2 and max |q| = 0.064 l2^2;
 /// - theta-dot_j: the angle weight / span, since a rate error grows into an angle
 ///   error over the rest of the run;
-/// - eta-dot_j: the coordinate weight times omega_1 = (pi / l2)^2 sqrt(EI / rho2), the
-///   lowest beam frequency (MODEL.md section 6, eq. 12), since a beam rate error is an
-///   oscillation of amplitude rate / omega.
+/// - eta-dot_j: the coordinate weight times omega_1 = (pi / l2)^2 sqrt(EI / rho2) (MODEL.md
+///   section 6, eq. 12), since a beam rate error is an oscillation of amplitude
+///   rate / omega. (The forward model's slowest beam mode, hub 2 turning against the
+///   beam, is slower, 5 rad/s at the defaults against 53; the halving checks of the
+///   tests show that the weights hold the tip error where they should.)
 pub fn error_scales(p: &Params, span: f64, tol: f64) -> Vec<f64> {
     let n = p.modes;
     let d = n + 4;
