@@ -25,7 +25,94 @@ pub struct ForwardArm<'a> {
     hv: Vec<f64>,
     q: Vec<f64>,
     scratch: Vec<f64>,
+    factor: MassFactor,
+}
+
+/// The Cholesky factor Mee = U^T U of the beam block of M, kept while I3 (all it depends
+/// on) is unchanged, and the scratch of the block solve.
+struct MassFactor {
+    /// The I3 the factor belongs to (NaN before the first).
+    inertia: f64,
+    /// Whether Mee was positive definite.
+    valid: bool,
+    /// U, column-major m x m (upper triangle).
+    upper: Vec<f64>,
+    /// 1 / U[i][i].
     inverse_diagonal: Vec<f64>,
+    /// W = U^-T Meθ, the two columns.
+    w: [Vec<f64>; 2],
+}
+
+impl MassFactor {
+    fn new(m: usize) -> Self {
+        MassFactor {
+            inertia: f64::NAN,
+            valid: false,
+            upper: vec![0.0; m * m],
+            inverse_diagonal: vec![0.0; m],
+            w: [vec![0.0; m], vec![0.0; m]],
+        }
+    }
+
+    /// Solves M z = b in place for the assembled d x d M (column-major) by the Cholesky
+    /// factorisation of M with the beam coordinates ordered first:
+    ///
+    /// [[Mee, Meθ], [Mθe, Mθθ]] = L L^T,  L = [[U^T, 0], [W^T, Ls]],  W = U^-T Meθ,
+    /// Ls Ls^T = S = Mθθ - W^T W (the 2 x 2 Schur complement),
+    ///
+    /// so only W and S change from call to call while I3 stays. False if M is not
+    /// positive definite. (M is ill-conditioned: h and q lie close to the span of the
+    /// sines in mass, not in stiffness; a Cholesky factorisation is backward stable
+    /// whatever the conditioning, which an explicit inverse of Mee would not be.)
+    fn solve(&mut self, mass: &[f64], inertia: f64, b: &mut [f64]) -> bool {
+        let d = b.len();
+        let m = d - 2;
+        if inertia.to_bits() != self.inertia.to_bits() {
+            for j in 0..m {
+                self.upper[j * m..(j + 1) * m].copy_from_slice(&mass[(2 + j) * d + 2..(3 + j) * d]);
+            }
+            self.valid = cholesky(&mut self.upper, &mut self.inverse_diagonal);
+            self.inertia = inertia;
+        }
+        if !self.valid {
+            return false;
+        }
+        let (u, inv) = (&self.upper, &self.inverse_diagonal);
+        for (j, w) in self.w.iter_mut().enumerate() {
+            // Column j of Mθe^T = Meθ: rows 2.. of column j of M.
+            w.copy_from_slice(&mass[j * d + 2..(j + 1) * d]);
+            solve_lower(u, inv, w);
+        }
+        let [w0, w1] = &self.w;
+        let s11 = mass[0] - dot(w0, w0);
+        let s21 = mass[1] - dot(w0, w1);
+        let s22 = mass[d + 1] - dot(w1, w1);
+        if s11.is_nan() || s11 <= 0.0 {
+            return false;
+        }
+        let l11 = libm::sqrt(s11);
+        let l21 = s21 / l11;
+        let rest = s22 - l21 * l21;
+        if rest.is_nan() || rest <= 0.0 {
+            return false;
+        }
+        let l22 = libm::sqrt(rest);
+        let (b_theta, b_eta) = b.split_at_mut(2);
+        // Forward: U^T z_e = b_e, Ls z_θ = b_θ - W^T z_e.
+        solve_lower(u, inv, b_eta);
+        let z1 = (b_theta[0] - dot(w0, b_eta)) / l11;
+        let z2 = (b_theta[1] - dot(w1, b_eta) - l21 * z1) / l22;
+        // Backward: Ls^T y_θ = z_θ, U y_e = z_e - W y_θ.
+        let y2 = z2 / l22;
+        let y1 = (z1 - l21 * y2) / l11;
+        for ((be, a), c) in b_eta.iter_mut().zip(w0).zip(w1) {
+            *be -= a * y1 + c * y2;
+        }
+        solve_upper(u, inv, b_eta);
+        b_theta[0] = y1;
+        b_theta[1] = y2;
+        b.iter().all(|v| v.is_finite())
+    }
 }
 
 impl<'a> ForwardArm<'a> {
@@ -45,7 +132,7 @@ impl<'a> ForwardArm<'a> {
             hv: vec![0.0; d],
             q: vec![0.0; d],
             scratch: vec![0.0; d],
-            inverse_diagonal: vec![0.0; d],
+            factor: MassFactor::new(d - 2),
         }
     }
 
@@ -77,20 +164,21 @@ impl SecondOrder for ForwardArm<'_> {
     /// x-ddot = M^-1 (Q - hv), with m3, I3 and alpha held at their values at T past T.
     fn acceleration(&mut self, t: f64, x: &[f64], v: &[f64], acc: &mut [f64]) -> Result<(), &'static str> {
         let load = held_payload(self.p, t);
-        let e = [unit(x[0]), unit(x[1])];
+        let e = [x[0], x[1]].map(|theta| {
+            let (sin, cos) = libm::sincos(theta);
+            Vector2::new(cos, sin)
+        });
         let tip = self.arm.l1 * e[0] + self.arm.l2 * e[1];
         let contact = self.contact.at(tip, held_surface_angle(self.p, t), self.u_guess);
         let torque = self.torques.at(self.interval, t);
         generalized_forces(&self.arm, e, torque, contact.force, self.model.basis.slope_root.as_slice(), &mut self.q);
         // s = e1 x e2 = sin(theta2 - theta1), c = e1 . e2.
         let rel = (e[0].x * e[1].y - e[0].y * e[1].x, e[0].dot(&e[1]));
-        // M is ill-conditioned (h and q lie close to the span of the sines in mass, not
-        // in stiffness), so it is factorised whole, by the backward-stable Cholesky.
         self.model.assemble(x, v, rel, load, &mut self.mass, &mut self.hv, &mut self.scratch);
         for (a, (q, hv)) in acc.iter_mut().zip(self.q.iter().zip(&self.hv)) {
             *a = q - hv;
         }
-        if cholesky_solve(&mut self.mass, acc, &mut self.inverse_diagonal) {
+        if self.factor.solve(&self.mass, load.inertia, acc) {
             Ok(())
         } else {
             Err("the mass matrix is not positive definite")
@@ -102,23 +190,21 @@ impl SecondOrder for ForwardArm<'_> {
     }
 }
 
-/// Solves M z = b in place (b becomes z) by the Cholesky factorisation M = U^T U of
-/// the symmetric d x d matrix M (column-major; its upper triangle becomes U, so every
-/// inner loop runs down a contiguous column). False if M is not positive definite or
-/// the result is not finite. `inverse_diagonal` is scratch of d values (1 / U[i][i]:
-/// one division per row instead of one per entry).
-fn cholesky_solve(m: &mut [f64], b: &mut [f64], inverse_diagonal: &mut [f64]) -> bool {
-    let d = b.len();
-    for j in 0..d {
+/// The Cholesky factorisation M = U^T U of the symmetric n x n matrix in `m`
+/// (column-major; its upper triangle becomes U, so every inner loop runs down a
+/// contiguous column), with 1 / U[i][i] in `inverse_diagonal` (one division per row
+/// instead of one per entry). False if M is not positive definite.
+fn cholesky(m: &mut [f64], inverse_diagonal: &mut [f64]) -> bool {
+    let n = inverse_diagonal.len();
+    for j in 0..n {
         // Column j holds U[0..j][j] above the diagonal once it is done.
-        let (done, rest) = m.split_at_mut(j * d);
-        let col_j = &mut rest[..d];
+        let (done, rest) = m.split_at_mut(j * n);
+        let col_j = &mut rest[..n];
         for i in 0..j {
-            let col_i = &done[i * d..i * d + i];
-            let s: f64 = col_i.iter().zip(&col_j[..i]).map(|(a, b)| a * b).sum();
+            let s = dot(&done[i * n..i * n + i], &col_j[..i]);
             col_j[i] = (col_j[i] - s) * inverse_diagonal[i];
         }
-        let diag = col_j[j] - col_j[..j].iter().map(|u| u * u).sum::<f64>();
+        let diag = col_j[j] - dot(&col_j[..j], &col_j[..j]);
         if diag.is_nan() || diag <= 0.0 {
             return false;
         }
@@ -126,38 +212,78 @@ fn cholesky_solve(m: &mut [f64], b: &mut [f64], inverse_diagonal: &mut [f64]) ->
         col_j[j] = root;
         inverse_diagonal[j] = 1.0 / root;
     }
-    // U^T y = b: y_i = (b_i - sum_{k<i} U[k][i] y_k) / U[i][i].
-    for i in 0..d {
-        let col = &m[i * d..i * d + i];
-        let s: f64 = col.iter().zip(&b[..i]).map(|(u, y)| u * y).sum();
+    true
+}
+
+/// U^T y = b in place: y_i = (b_i - sum_{k<i} U[k][i] y_k) / U[i][i].
+fn solve_lower(u: &[f64], inverse_diagonal: &[f64], b: &mut [f64]) {
+    let n = b.len();
+    for i in 0..n {
+        let s = dot(&u[i * n..i * n + i], &b[..i]);
         b[i] = (b[i] - s) * inverse_diagonal[i];
     }
-    // U z = y, column by column from the last.
-    for i in (0..d).rev() {
+}
+
+/// U z = y in place, column by column from the last.
+fn solve_upper(u: &[f64], inverse_diagonal: &[f64], b: &mut [f64]) {
+    let n = b.len();
+    for i in (0..n).rev() {
         b[i] *= inverse_diagonal[i];
         let zi = b[i];
-        for (bk, u) in b[..i].iter_mut().zip(&m[i * d..i * d + i]) {
-            *bk -= u * zi;
+        for (bk, uki) in b[..i].iter_mut().zip(&u[i * n..i * n + i]) {
+            *bk -= uki * zi;
         }
     }
-    b.iter().all(|v| v.is_finite())
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 #[cfg(test)]
 mod tests {
-    use super::cholesky_solve;
+    use nalgebra::{DMatrix, DVector};
+
+    use super::{cholesky, solve_lower, solve_upper, MassFactor};
+
+    /// A symmetric positive definite n x n matrix with condition number about 10^k.
+    fn spd(n: usize, k: f64) -> DMatrix<f64> {
+        let q = DMatrix::from_fn(n, n, |i, j| libm::sin(1.0 + 3.7 * i as f64 + 1.3 * (j * j) as f64)).qr().q();
+        let d = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| libm::pow(10.0, -k * i as f64 / (n - 1) as f64)));
+        &q * d * q.transpose()
+    }
 
     #[test]
     fn cholesky_solves_a_symmetric_positive_system() {
-        let a = [4.0, 1.0, 0.5, 1.0, 3.0, 0.2, 0.5, 0.2, 2.0];
-        let z = [1.0, -2.0, 0.5];
-        let mut b: Vec<f64> = (0..3).map(|i| (0..3).map(|k| a[k * 3 + i] * z[k]).sum()).collect();
-        let mut m = a.to_vec();
-        assert!(cholesky_solve(&mut m, &mut b, &mut [0.0; 3]));
-        for (bi, zi) in b.iter().zip(z) {
-            assert!((bi - zi).abs() < 1e-14);
+        let a = spd(5, 3.0);
+        let z = DVector::from_fn(5, |i, _| 1.0 - 0.4 * i as f64);
+        let mut b = (&a * &z).as_slice().to_vec();
+        let mut u = a.as_slice().to_vec();
+        let mut inv = vec![0.0; 5];
+        assert!(cholesky(&mut u, &mut inv));
+        solve_lower(&u, &inv, &mut b);
+        solve_upper(&u, &inv, &mut b);
+        for (bi, zi) in b.iter().zip(z.iter()) {
+            assert!((bi - zi).abs() < 1e-11);
         }
-        let mut not_positive = vec![1.0, 2.0, 2.0, 1.0];
-        assert!(!cholesky_solve(&mut not_positive, &mut [1.0, 1.0], &mut [0.0; 2]));
+        assert!(!cholesky(&mut [1.0, 2.0, 2.0, 1.0], &mut [0.0; 2]));
+    }
+
+    /// The block solve (beam block first, its factor kept) has the residual of a
+    /// backward-stable solve even for an ill-conditioned M, and refactors when I3 changes.
+    #[test]
+    fn block_solve_is_a_backward_stable_solve() {
+        for (d, k) in [(3, 1.0), (7, 8.0), (24, 14.0)] {
+            let mut factor = MassFactor::new(d - 2);
+            for inertia in [0.1, 0.1, 0.2] {
+                let a = spd(d, k) * (1.0 + inertia);
+                let b = DVector::from_fn(d, |i, _| libm::cos(2.0 * i as f64));
+                let mut z = b.as_slice().to_vec();
+                assert!(factor.solve(a.as_slice(), inertia, &mut z));
+                let residual = (&a * DVector::from_column_slice(&z) - &b).amax();
+                let scale = a.amax() * z.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!(residual < 1e-13 * scale, "d {d}: residual {residual} against {scale}");
+            }
+        }
     }
 }

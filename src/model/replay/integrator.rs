@@ -161,9 +161,10 @@ pub struct Radau5 {
     theta: f64,
     h_acc: f64,
     err_acc: f64,
-    /// Velocity stage increments of the last accepted step and its size, for the
+    /// The size of the last accepted step and its velocity stage increments, for the
     /// starting values of the next Newton solve.
-    last: Option<(f64, Vec<f64>)>,
+    last_h: Option<f64>,
+    last_zv: Vec<f64>,
     stats: Stats,
     // Scratch.
     a0: Vec<f64>,
@@ -174,6 +175,12 @@ pub struct Radau5 {
     vs: Vec<f64>,
     rhs: DVector<f64>,
     small: DVector<f64>,
+    /// sum_i d_i Z_i / h (x part, then v part).
+    sums: Vec<f64>,
+    /// The right side r = f + sum_i d_i Z_i / h of the error estimate.
+    residual: Vec<f64>,
+    /// The error estimate (ex, ev).
+    estimate: Vec<f64>,
 }
 
 impl Radau5 {
@@ -197,7 +204,11 @@ impl Radau5 {
             theta: 1.0,
             h_acc: 0.0,
             err_acc: 0.0,
-            last: None,
+            last_h: None,
+            last_zv: vec![0.0; 3 * d],
+            sums: vec![0.0; 2 * d],
+            residual: vec![0.0; 2 * d],
+            estimate: vec![0.0; 2 * d],
             stats: Stats::default(),
             a0: vec![0.0; d],
             zx: vec![0.0; 3 * d],
@@ -256,8 +267,7 @@ impl Radau5 {
     ) -> Result<f64, Failure> {
         let d = self.d;
         self.evaluate(sys, t, x, v, 0)?;
-        let a0 = self.fa[..d].to_vec();
-        self.a0.copy_from_slice(&a0);
+        self.a0.copy_from_slice(&self.fa[..d]);
         loop {
             if self.need_jacobian {
                 self.jacobian(sys, t, x, v)?;
@@ -308,7 +318,8 @@ impl Radau5 {
                             x[k] += self.zx[2 * d + k];
                             v[k] += self.zv[2 * d + k];
                         }
-                        self.last = Some((h, self.zv.clone()));
+                        self.last_zv.copy_from_slice(&self.zv);
+                        self.last_h = Some(h);
                         if self.reject {
                             h_new = h_new.min(h);
                         }
@@ -421,8 +432,9 @@ impl Radau5 {
     /// polynomial extrapolated to the new stages (zero on the first step).
     fn starting_values(&mut self, h: f64, v0: &[f64]) {
         let d = self.d;
-        match &self.last {
-            Some((h_old, z_old)) => {
+        let z_old = &self.last_zv;
+        match self.last_h {
+            Some(h_old) => {
                 // u(s), s in units of the old step from its start, interpolates
                 // u(0) = 0 and u(c_j) = Z_j; the new stage i lies at s = 1 + c_i h / h_old.
                 let nodes = [0.0, self.tab.c[0], self.tab.c[1], self.tab.c[2]];
@@ -560,58 +572,67 @@ impl Radau5 {
         v: &[f64],
     ) -> Result<f64, Failure> {
         let d = self.d;
-        let g = self.tab.gamma / h;
         let dd = self.tab.d;
-        let mut sum_x = vec![0.0; d];
-        let mut sum_v = vec![0.0; d];
-        for k in 0..d {
+        for (k, vk) in v.iter().enumerate() {
+            let (mut sx, mut sv) = (0.0, 0.0);
             for (i, di) in dd.iter().enumerate() {
-                sum_x[k] += di * self.zx[i * d + k] / h;
-                sum_v[k] += di * self.zv[i * d + k] / h;
+                sx += di * self.zx[i * d + k];
+                sv += di * self.zv[i * d + k];
             }
+            self.sums[k] = sx / h;
+            self.sums[d + k] = sv / h;
+            // f(y0) = (v0, a0).
+            self.residual[k] = vk + self.sums[k];
+            self.residual[d + k] = self.a0[k] + self.sums[d + k];
         }
-        let rx: Vec<f64> = (0..d).map(|k| v[k] + sum_x[k]).collect();
-        let rv: Vec<f64> = (0..d).map(|k| self.a0[k] + sum_v[k]).collect();
-        let (mut ex, mut ev) =
-            self.solve_error(g, &rx, &rv).ok_or(Failure::Model { t, reason: "the error matrix is singular" })?;
-        let mut err = self.error_norm(&ex, &ev);
+        let singular = Failure::Model { t, reason: "the error matrix is singular" };
+        self.solve_error(h).ok_or(singular.clone())?;
+        let mut err = self.error_norm();
         if err >= 1.0 && (self.first || self.reject) {
-            let xe: Vec<f64> = (0..d).map(|k| x[k] + ex[k]).collect();
-            let ve: Vec<f64> = (0..d).map(|k| v[k] + ev[k]).collect();
-            self.evaluate(sys, t, &xe, &ve, 0)?;
-            let rx: Vec<f64> = (0..d).map(|k| ve[k] + sum_x[k]).collect();
-            let rv: Vec<f64> = (0..d).map(|k| self.fa[k] + sum_v[k]).collect();
-            (ex, ev) =
-                self.solve_error(g, &rx, &rv).ok_or(Failure::Model { t, reason: "the error matrix is singular" })?;
-            err = self.error_norm(&ex, &ev);
+            // Refine with f(y0 + e): the stiff components' estimate without their transient.
+            for k in 0..d {
+                self.xs[k] = x[k] + self.estimate[k];
+                self.vs[k] = v[k] + self.estimate[d + k];
+            }
+            let (xs, vs) = (std::mem::take(&mut self.xs), std::mem::take(&mut self.vs));
+            let result = self.evaluate(sys, t, &xs, &vs, 0);
+            for (k, vk) in vs.iter().enumerate() {
+                self.residual[k] = vk + self.sums[k];
+                self.residual[d + k] = self.fa[k] + self.sums[d + k];
+            }
+            self.xs = xs;
+            self.vs = vs;
+            result?;
+            self.solve_error(h).ok_or(singular)?;
+            err = self.error_norm();
         }
         Ok(err.max(1e-10))
     }
 
-    fn solve_error(&mut self, g: f64, rx: &[f64], rv: &[f64]) -> Option<(Vec<f64>, Vec<f64>)> {
+    /// Solves (gamma/h - J) e = r for the residual r, into `estimate`.
+    fn solve_error(&mut self, h: f64) -> Option<()> {
         let d = self.d;
-        for k in 0..d {
+        let g = self.tab.gamma / h;
+        let (rx, rv) = self.residual.split_at(d);
+        for (k, (rxk, rvk)) in rx.iter().zip(rv).enumerate() {
             let jv_rx: f64 = self.jv.row(k).iter().zip(rx).map(|(j, r)| j * r).sum();
-            self.small[k] = rv[k] + g * rx[k] - jv_rx;
+            self.small[k] = rvk + g * rxk - jv_rx;
         }
         let lu = self.error_lu.as_ref()?;
         if !lu.solve_mut(&mut self.small) {
             return None;
         }
-        let ex: Vec<f64> = self.small.iter().copied().collect();
-        let ev: Vec<f64> = (0..d).map(|k| g * ex[k] - rx[k]).collect();
-        Some((ex, ev))
+        for (k, rxk) in rx.iter().enumerate() {
+            self.estimate[k] = self.small[k];
+            self.estimate[d + k] = g * self.small[k] - rxk;
+        }
+        Some(())
     }
 
-    fn error_norm(&self, ex: &[f64], ev: &[f64]) -> f64 {
-        let d = self.d;
-        let mut sum = 0.0;
-        for k in 0..d {
-            let a = ex[k] / self.ctl.scale[k];
-            let b = ev[k] / self.ctl.scale[d + k];
-            sum += a * a + b * b;
-        }
-        let err = libm::sqrt(sum / (2 * d) as f64);
+    /// Weighted RMS of the error estimate.
+    fn error_norm(&self) -> f64 {
+        let sum: f64 = self.estimate.iter().zip(&self.ctl.scale).map(|(e, s)| (e / s) * (e / s)).sum();
+        let err = libm::sqrt(sum / self.estimate.len() as f64);
         if err.is_finite() {
             err
         } else {
