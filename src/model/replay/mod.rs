@@ -176,6 +176,7 @@ pub fn replay_with(input: &ReplayInput, settings: &Settings) -> Result<ReplayOut
         max_step: settings.max_step_s.unwrap_or(f64::INFINITY),
         min_step: 1e-10 * span,
         max_steps: STEPS_PER_SAMPLE * t.len() + 5_000,
+        // RADAU5's defaults: FNEWT at its cap, THET.
         newton_tol: 0.03,
         jacobian_reuse: 0.001,
     };
