@@ -93,6 +93,17 @@ pub enum FlexError {
         /// The parameter most likely responsible.
         param: String,
     },
+    /// The forward model of the replay (docs/model.md §11) could not be integrated
+    /// on, or was given inputs it cannot replay.
+    #[error("the replay cannot go on at t = {t:.3} s: {reason} (change {param})")]
+    Replay {
+        /// What went wrong, in one plain phrase.
+        reason: String,
+        /// Time reached, s.
+        t: f64,
+        /// The parameter most likely responsible.
+        param: String,
+    },
 }
 
 impl FlexError {
@@ -105,7 +116,8 @@ impl FlexError {
             | FlexError::Singular { param, .. }
             | FlexError::TooLarge { param, .. }
             | FlexError::Request { param, .. }
-            | FlexError::NonFinite { param, .. } => param,
+            | FlexError::NonFinite { param, .. }
+            | FlexError::Replay { param, .. } => param,
         }
     }
 
