@@ -13,6 +13,7 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod docs;
 mod static_site;
 
 fn main() -> ExitCode {
@@ -275,6 +276,7 @@ fn dist() -> Result<(), String> {
     let offline = offline_page()?;
     let path = dist.join("flexarm-offline.html");
     std::fs::write(&path, &offline).map_err(|e| format!("{}: {e}", path.display()))?;
+    docs::write(&root, &dist)?;
     static_site::finish(&dist)?;
     println!(
         "dist: {} (static site), {} ({:.0} KB, opens from disk)",
