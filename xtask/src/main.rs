@@ -6,7 +6,8 @@
 //!   cargo xtask web     only build the page into www/pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
-//!   cargo xtask test    formatting, lints and every test (what .ci/run runs)
+//!   cargo xtask test    formatting, lints, actionlint on the workflows and every
+//!                       test (what .ci/run and .github/workflows/ci.yml run)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 use std::io::{BufRead, BufReader};
@@ -14,6 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
 mod docs;
+mod lint;
 mod static_site;
 
 fn main() -> ExitCode {
@@ -93,6 +95,7 @@ fn ensure_browser() -> Result<(), String> {
 fn test() -> Result<(), String> {
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    lint::actionlint(&root())?;
     dist()?;
     cargo(&[
         "clippy",
