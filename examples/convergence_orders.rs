@@ -9,8 +9,11 @@
 
 use flexarm::{simulate, Params, Results};
 
+/// Reads one output series of a run.
+type Series = fn(&Results) -> &[f64];
+
 /// The compared outputs: name and how to read them.
-const QUANTITIES: [(&str, fn(&Results) -> &[f64]); 5] = [
+const QUANTITIES: [(&str, Series); 5] = [
     ("tau1", |r| &r.tau1),
     ("tau2", |r| &r.tau2),
     ("tau2_rigid", |r| &r.tau2_rigid),
