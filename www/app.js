@@ -283,10 +283,10 @@ function buildPresets() {
   const select = $('preset');
   let group = null;
   for (const p of page.tables.presets) {
-    if (!group || group.dataset.figure !== p.figure) {
+    if (!group || group.dataset.figure !== String(p.figure)) {
       group = document.createElement('optgroup');
       group.label = p.figureLabel;
-      group.dataset.figure = p.figure;
+      group.dataset.figure = String(p.figure);
       select.append(group);
     }
     group.append(new Option(p.title, p.id));

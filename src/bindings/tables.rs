@@ -56,19 +56,19 @@ pub fn presets() -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
     #[serde(rename_all = "camelCase")]
     struct Case {
-        id: &'static str,
-        figure: &'static str,
+        id: String,
+        figure: u32,
         figure_label: String,
-        title: &'static str,
+        title: String,
         params: Params,
     }
     let cases: Vec<Case> = PRESETS
         .iter()
         .map(|p| Case {
-            id: p.id,
+            id: p.id(),
             figure: p.figure,
-            figure_label: format!("Fig. {}", p.figure.strip_prefix("fig").unwrap_or(p.figure)),
-            title: p.title,
+            figure_label: format!("Fig. {}", p.figure),
+            title: p.title(),
             params: p.params(),
         })
         .collect();

@@ -93,6 +93,17 @@ pub enum FlexError {
         /// The parameter most likely responsible.
         param: String,
     },
+    /// The forward model of the replay (docs/model.md §11) could not be integrated
+    /// on, or was given inputs it cannot replay.
+    #[error("the replay cannot go on at t = {t:.3} s: {reason} (change {param})")]
+    Replay {
+        /// What went wrong, in one plain phrase.
+        reason: String,
+        /// Time reached, s.
+        t: f64,
+        /// The parameter most likely responsible.
+        param: String,
+    },
 }
 
 impl FlexError {
@@ -105,7 +116,8 @@ impl FlexError {
             | FlexError::Singular { param, .. }
             | FlexError::TooLarge { param, .. }
             | FlexError::Request { param, .. }
-            | FlexError::NonFinite { param, .. } => param,
+            | FlexError::NonFinite { param, .. }
+            | FlexError::Replay { param, .. } => param,
         }
     }
 
@@ -120,7 +132,7 @@ impl FlexError {
     /// itself is appended to the path. Quoted input in the message and the key are cut
     /// to [`QUOTE_LIMIT`] characters.
     pub(crate) fn from_path_error(path: &str, message: &str) -> Self {
-        let mut param = if path.is_empty() || path == "." { String::new() } else { path.to_string() };
+        let mut param = if matches!(path, "" | "." | "?") { String::new() } else { path.to_string() };
         for prefix in ["unknown field `", "duplicate field `"] {
             if let Some(key) = message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()) {
                 if !param.ends_with(key) {

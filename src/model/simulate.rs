@@ -13,9 +13,10 @@ use crate::model::error::FlexError;
 use crate::model::finite_diff::{first_derivative, second_derivative};
 use crate::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
 use crate::model::kinematics::Frames;
-use crate::model::params::Params;
+use crate::model::params::{Params, Replay};
 use crate::model::planning::{plan, Trajectory};
-use crate::model::results::{Results, Sample, Series, Table};
+use crate::model::replay::{replay, ReplayInput};
+use crate::model::results::{ReplayDiagnostics, ReplaySeries, Results, Sample, Series, Table};
 use crate::model::rigid::{Payload, RigidArm};
 use crate::model::surface::{contact_force, Surface};
 use crate::model::validate::validate;
@@ -108,7 +109,6 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let mut modal = DVector::zeros(dim);
     // mode_change: the torques with the highest mode dropped, over the motion before the stop.
     let mut fewer = if n >= 2 { Some([Vec::with_capacity(stop), Vec::with_capacity(stop)]) } else { None };
-    let mut truncated = state.clone();
     for (i, r) in pass.iter().enumerate() {
         for k in 0..n {
             state.coord[k] = zeta[k][i];
@@ -121,16 +121,12 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         state.coord[n + 1] = tip_curvature[i];
         state.rate[n + 1] = p_rate[i];
         state.accel[n + 1] = p_accel[i];
-        let integrals = DeflectionIntegrals::of(&beam, &state);
+        let drop = (fewer.is_some() && i < stop).then_some(n - 1);
+        let (integrals, dropped) = DeflectionIntegrals::with_one_dropped(&beam, &state, drop);
         let joint = &r.sample.joint;
         let tau = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &integrals);
-        if let Some(fewer) = fewer.as_mut().filter(|_| i < stop) {
-            truncated.clone_from(&state);
-            truncated.coord[n - 1] = 0.0;
-            truncated.rate[n - 1] = 0.0;
-            truncated.accel[n - 1] = 0.0;
-            let t = DeflectionIntegrals::of(&beam, &truncated);
-            let tau_fewer = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &t);
+        if let (Some(fewer), Some(d)) = (fewer.as_mut(), dropped) {
+            let tau_fewer = flexible_torque(&rigid, &r.frames, joint, r.load, r.contact_torque, &d);
             fewer[0].push(tau_fewer[0]);
             fewer[1].push(tau_fewer[1]);
         }
@@ -164,7 +160,7 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         dt,
     };
     let diagnostics = diagnose(p, &measured);
-    let results = Results {
+    let mut results = Results {
         series,
         beam_x: output_grid.xs,
         w: w_rows,
@@ -174,8 +170,49 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         diagnostics,
         params: p.clone(),
     };
+    if p.replay != Replay::None {
+        attach_replay(&mut results, [root_curvature[0], tip_curvature[0], f_rate[0], p_rate[0]])?;
+    }
     check_finite(&results)?;
     Ok(results)
+}
+
+/// The replay of docs/model.md §11: the run's motor torques (or the rigid ones) drive
+/// the forward model from the state the inverse dynamics starts in; `beam0` holds
+/// f(0), p_tip(0), f-dot(0), p_tip-dot(0).
+fn attach_replay(results: &mut Results, beam0: [f64; 4]) -> Result<(), FlexError> {
+    let s = &results.series;
+    let (u1, u2): (Vec<f64>, &[f64]) = match results.params.replay {
+        Replay::Rigid => (s.tau1_rigid.iter().zip(&s.tau2_rigid).map(|(a, b)| a + b).collect(), &s.tau2_rigid),
+        _ => (s.motor1.clone(), &s.motor2),
+    };
+    let plan_tip: Vec<[f64; 2]> = s.tip_x.iter().zip(&s.tip_y).map(|(x, y)| [*x, *y]).collect();
+    let input = ReplayInput {
+        params: &results.params,
+        t: &s.t,
+        u1: &u1,
+        u2,
+        theta0: [s.theta1[0], s.theta2[0]],
+        rate0: [s.dtheta1[0], s.dtheta2[0]],
+        plan_tip: &plan_tip,
+        fn_plan: &s.f_normal,
+        beam0,
+    };
+    let out = replay(&input)?;
+    results.diagnostics.replay = Some(ReplayDiagnostics {
+        replay_tip_error: out.tip_error,
+        replay_force_error: out.force_error,
+        replay_stopped_at: out.stopped_at,
+    });
+    results.replay = Some(ReplaySeries {
+        t: out.t,
+        theta1: out.theta1,
+        theta2: out.theta2,
+        tip_x: out.tip_x,
+        tip_y: out.tip_y,
+        f_normal: out.fn_,
+    });
+    Ok(())
 }
 
 /// Step (ii) at every sample: the closest point (continued from the previous one,
@@ -195,7 +232,7 @@ fn rigid_pass(p: &Params, traj: &Trajectory, rigid: &RigidArm) -> (Vec<RigidSamp
         let alpha = traj.alpha[i].pos;
         let contact = surface.closest_point(tip, alpha, u_prev, larger_on_tie);
         u_prev = contact.u;
-        ambiguous.push(surface.two_local_minima(tip, alpha));
+        ambiguous.push(contact.ambiguous);
         let force = contact_force(tip, &contact, p.ks, p.contact);
         let wrist = force + load.mass * arm.tip_acceleration_at(&frames, s);
         let contact_torque = rigid.contact_torque(&frames, force, wrist);
@@ -255,6 +292,24 @@ fn check_finite(r: &Results) -> Result<(), FlexError> {
         if !all_finite(table.as_slice()) {
             let i = table.rows().position(|row| !all_finite(row)).unwrap_or(0);
             return Err(bad(name, i));
+        }
+    }
+    if let Some(replay) = &r.replay {
+        for (name, values) in [
+            ("replay.theta1", &replay.theta1),
+            ("replay.theta2", &replay.theta2),
+            ("replay.tip_x", &replay.tip_x),
+            ("replay.tip_y", &replay.tip_y),
+            ("replay.fn", &replay.f_normal),
+        ] {
+            if !all_finite(values) {
+                let i = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+                return Err(FlexError::Replay {
+                    reason: format!("{name} is not a finite number"),
+                    t: replay.t.get(i).copied().unwrap_or(0.0),
+                    param: "replay".to_string(),
+                });
+            }
         }
     }
     let d = &r.diagnostics;

@@ -1,5 +1,5 @@
 //! The moving parabolic surface, its closest point to the tip and the contact spring
-//! (MODEL.md section 3).
+//! (docs/model.md §3).
 //!
 //! In the surface frame (origin C, tangent t(alpha) = (cos alpha, sin alpha), normal
 //! n(alpha) = (-sin alpha, cos alpha)) the surface is the parabola
@@ -29,6 +29,9 @@ pub struct ClosestPoint {
     pub normal: Vector2<f64>,
     /// Signed gap g = (p - r) . n_hat; negative is penetration, m.
     pub gap: f64,
+    /// Whether |p - S(u)|^2 has two local minima here, so the contact point can jump
+    /// (see [`Surface::two_local_minima`]).
+    pub ambiguous: bool,
 }
 
 /// A point moving on a curve with its first two time derivatives.
@@ -177,7 +180,7 @@ impl Surface {
         };
         let point = self.point_in(u, &rot);
         let normal = self.normal_in(u, &rot);
-        ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal) }
+        ClosestPoint { u, point, normal, gap: (tip - point).dot(&normal), ambiguous: self.two_minima_at(q) }
     }
 
     /// True where |p - S(u)|^2 has two local minima in u, so the closest point can
@@ -185,10 +188,14 @@ impl Surface {
     /// in the surface frame, A = 2 a (P2 - c) + b^2 / 2 - 1 and B = a P1 + b / 2, where
     /// 2 A^3 > 27 B^2 (a != 0), i.e. the orthogonality cubic has three distinct real roots.
     pub fn two_local_minima(&self, tip: Vector2<f64>, alpha: f64) -> bool {
+        self.two_minima_at(self.local(tip, &rotation(alpha)))
+    }
+
+    /// [`Self::two_local_minima`] for the tip `q` in the surface frame.
+    fn two_minima_at(&self, q: Vector2<f64>) -> bool {
         if self.a == 0.0 {
             return false;
         }
-        let q = self.local(tip, &rotation(alpha));
         let big_a = 2.0 * self.a * (q.y - self.c) + self.b * self.b / 2.0 - 1.0;
         let big_b = self.a * q.x + self.b / 2.0;
         2.0 * big_a * big_a * big_a > 27.0 * big_b * big_b
@@ -291,7 +298,7 @@ fn bisect(c: &[f64; 4], mut lo: f64, mut hi: f64) -> Option<f64> {
     Some(0.5 * (lo + hi))
 }
 
-/// Contact force the tip applies to the surface, F = ks (p - r) (MODEL.md section 3);
+/// Contact force the tip applies to the surface, F = ks (p - r) (docs/model.md §3);
 /// zero in unilateral mode where the gap is open (g > 0).
 pub fn contact_force(tip: Vector2<f64>, cp: &ClosestPoint, ks: f64, contact: Contact) -> Vector2<f64> {
     match contact {

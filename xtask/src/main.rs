@@ -6,7 +6,8 @@
 //!   cargo xtask web     only build the page into www/pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
-//!   cargo xtask test    formatting, lints and every test (what .ci/run runs)
+//!   cargo xtask test    formatting, lints, actionlint on the workflows and every
+//!                       test (what .ci/run and .github/workflows/ci.yml run)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 mod page;
@@ -14,6 +15,11 @@ mod page;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
+
+mod bench_memory;
+mod docs;
+mod lint;
+mod static_site;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
@@ -92,7 +98,10 @@ fn ensure_browser() -> Result<(), String> {
 fn test() -> Result<(), String> {
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    lint::actionlint(&root())?;
     dist()?;
+    // After dist: it installs the wasm32 target the bindings' documentation needs.
+    rustdoc()?;
     cargo(&[
         "clippy",
         "--target",
@@ -124,9 +133,32 @@ fn test() -> Result<(), String> {
     outcome
 }
 
+/// The documentation of every crate, native and the wasm bindings, with warnings as errors.
+fn rustdoc() -> Result<(), String> {
+    for args in [
+        &["doc", "--no-deps", "--workspace"][..],
+        &["doc", "--no-deps", "--lib", "--target", "wasm32-unknown-unknown", "--no-default-features"][..],
+    ] {
+        eprintln!("+ RUSTDOCFLAGS='-D warnings' cargo {}", args.join(" "));
+        let status = Command::new(env!("CARGO"))
+            .args(args)
+            .env("RUSTDOCFLAGS", "-D warnings")
+            .current_dir(root())
+            .status()
+            .map_err(|e| format!("cannot run cargo doc: {e}"))?;
+        if !status.success() {
+            return Err(format!("`cargo {}` found documentation warnings", args.join(" ")));
+        }
+    }
+    Ok(())
+}
+
 fn bench() -> Result<(), String> {
     cargo(&["bench", "--bench", "simulate"])?;
+    cargo(&["build", "--release", "--bin", "flexarm"])?;
+    bench_memory::largest_run(&root())?;
     dist()?;
+    cargo(&["test", "-p", "flexarm-server", "--release", "--test", "throughput", "--", "--ignored", "--nocapture"])?;
     ensure_browser()?;
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     // The page's figures (tests/e2e/tests/bench.rs): input and frame times, then Lighthouse.
@@ -165,18 +197,25 @@ fn output_of(program: &str, args: &[&str]) -> Option<String> {
     out.status.success().then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// The version of a package in Cargo.lock.
+/// The version of a package in the locked dependency graph, from `cargo metadata`.
 fn locked_version(package: &str) -> Result<String, String> {
-    let lock = std::fs::read_to_string(root().join("Cargo.lock")).map_err(|e| format!("Cargo.lock: {e}"))?;
-    let mut lines = lock.lines();
-    while let Some(line) = lines.next() {
-        if line == format!("name = \"{package}\"") {
-            if let Some(v) = lines.next().and_then(|l| l.strip_prefix("version = \"")) {
-                return Ok(v.trim_end_matches('"').to_string());
-            }
-        }
+    let out = Command::new(env!("CARGO"))
+        .args(["metadata", "--format-version", "1", "--locked"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("cargo metadata failed: {}", String::from_utf8_lossy(&out.stderr)));
     }
-    Err(format!("{package} is not in Cargo.lock"))
+    let metadata: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata printed no JSON: {e}"))?;
+    let packages = metadata["packages"].as_array().ok_or("cargo metadata lists no packages")?;
+    packages
+        .iter()
+        .find(|p| p["name"] == package)
+        .and_then(|p| p["version"].as_str())
+        .map(str::to_string)
+        .ok_or_else(|| format!("{package} is not among the locked dependencies"))
 }
 
 /// The wasm32 target of the toolchain.
@@ -253,11 +292,12 @@ fn path_str(path: &Path) -> Result<&str, String> {
     path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
 }
 
-/// Builds the page and serves the repository root on http://127.0.0.1:8080.
+/// Builds `dist/` and serves it on http://127.0.0.1:8080 (FLEXARM_PORT sets the port).
 fn serve() -> Result<(), String> {
-    build_web()?;
+    dist()?;
     let port = std::env::var("FLEXARM_PORT").ok().and_then(|p| p.parse().ok()).unwrap_or(8080);
-    let server = flexarm_server::StaticServer::start(root(), port).map_err(|e| format!("port {port}: {e}"))?;
+    let server =
+        flexarm_server::StaticServer::start(root().join("dist"), port).map_err(|e| format!("port {port}: {e}"))?;
     println!("flexarm is served at {} (Ctrl-C stops it)", server.url());
     server.wait();
     Ok(())
@@ -277,6 +317,8 @@ fn dist() -> Result<(), String> {
     let offline = offline_page()?;
     let path = dist.join("flexarm-offline.html");
     std::fs::write(&path, &offline).map_err(|e| format!("{}: {e}", path.display()))?;
+    docs::write(&root, &dist)?;
+    static_site::finish(&dist)?;
     println!(
         "dist: {} (static site), {} ({:.0} KB, opens from disk)",
         dist.display(),

@@ -9,11 +9,9 @@ use std::time::{Duration, Instant};
 
 use fantoccini::actions::{InputSource, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
 use fantoccini::{Client, ClientBuilder, Locator};
+use flexarm_server::StaticServer;
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{json, Value};
-
-mod serve;
-pub use serve::TestServer;
 
 /// The repository root.
 pub fn repo_root() -> PathBuf {
@@ -43,7 +41,7 @@ pub struct Page {
     /// The page's URL.
     pub url: String,
     /// Serves the page for as long as the page lives (stops when dropped).
-    _server: TestServer,
+    _server: StaticServer,
     driver: Child,
     profile: PathBuf,
 }
@@ -62,7 +60,7 @@ impl Page {
 
     /// As `open`, serving the folder `root` under the URL path `prefix`.
     pub async fn open_serving(root: &Path, prefix: &str, width: u32, height: u32) -> Page {
-        let server = TestServer::start(root, prefix);
+        let server = StaticServer::start_under(root, 0, prefix).expect("the static server starts");
         let port = free_port();
         let driver_bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".to_string());
         let driver = Command::new(&driver_bin)

@@ -85,16 +85,17 @@ async fn page_benchmark() {
 
 /// Lighthouse (npm, default mobile preset: slow 4G, 4x slower CPU) on the served
 /// page and on dist/, with Debian's Chromium; the median of three runs of each
-/// category. This test server sends no compressed files: `cargo xtask serve`'s does.
+/// category, through the project's server (which sends dist/'s precompressed files).
 #[test]
 #[ignore = "benchmark: run by cargo xtask bench"]
 fn lighthouse_scores() {
-    use flexarm_e2e::{repo_root, TestServer, CHROME_FLAGS};
+    use flexarm_e2e::{repo_root, CHROME_FLAGS};
+    use flexarm_server::StaticServer;
     let root = repo_root();
     let bin = root.join("node_modules/.bin/lighthouse");
     assert!(bin.exists(), "{} is missing: cargo xtask bench installs it", bin.display());
     for (name, dir) in [("served page", root.clone()), ("dist/", root.join("dist"))] {
-        let server = TestServer::start(&dir, "/");
+        let server = StaticServer::start(&dir, 0).expect("the server starts");
         let mut runs: Vec<serde_json::Value> = Vec::new();
         for run in 0..3 {
             let out = std::env::temp_dir().join(format!("flexarm-lighthouse-{}-{run}.json", std::process::id()));
