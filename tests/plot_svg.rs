@@ -111,3 +111,40 @@ fn exaggeration_is_round_and_brings_the_deflection_to_a_tenth_of_the_link() {
     let shown = f * r.diagnostics.max_abs_w / r.params.l2;
     assert!(shown <= 0.1 + 1e-12 && shown > 0.04, "{shown}");
 }
+
+#[test]
+fn charts_of_empty_results_are_errors_not_panics() {
+    let mut r = simulate(&Params::default()).unwrap();
+    r.series = Default::default();
+    let view = View::default();
+    assert!(plot::torque_chart(&r, &view, 300).is_err());
+    assert!(plot::force_chart(&r, &view, 300).is_err());
+    assert!(plot::flex_torque_chart(&r, &view, 300).is_err());
+    assert!(plot::deflection_chart(&r, &view, 300).is_err());
+    assert!(plot::modal_chart(&r, &view, 300).is_err());
+    let mut svg = String::new();
+    let root = SVGBackend::with_string(&mut svg, (400, 300)).into_drawing_area();
+    let beam = plot::draw_beam(&root, &r, &view).unwrap_err();
+    assert!(beam.to_string().contains("no samples"), "{beam}");
+    assert!(plot::draw_scene(&root, &r, &view).is_err());
+    assert!(plot::draw_compare_beam(&root, &[("sine", &r)], &view).is_err());
+}
+
+/// The plotting module's rules as a check of its sources: transcendental functions
+/// only through libm (so wasm and native draw the same), and no planning or solving.
+#[test]
+fn plot_uses_libm_and_never_plans_or_solves() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/plot");
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for call in
+            [".sin()", ".cos()", ".tan()", ".hypot(", ".log10()", ".ln()", ".exp()", ".powf(", ".powi(", ".atan2("]
+        {
+            assert!(!text.contains(call), "{}: `{call}` (use libm)", path.display());
+        }
+        for name in ["planning", "simulate(", "SURFACE_PROFILES", "len() - 1"] {
+            assert!(!text.contains(name), "{}: `{name}`", path.display());
+        }
+    }
+}
