@@ -210,7 +210,10 @@ function onResult(msg) {
   if (s) page.samples = s.samples;
   if (msg.samples) page.samples = msg.samples;
   $('time').max = String(Math.max(0, page.samples - 1));
-  if (msg.time !== undefined) $('time-value').textContent = `${msg.time.toFixed(2)} s`;
+  if (msg.time !== undefined) {
+    const text = `${msg.time.toFixed(2)} s`;
+    if ($('time-value').textContent !== text) $('time-value').textContent = text;
+  }
   const figures = $('figures');
   const { view } = page.state;
   if (view === 'paper' && s) renderFigures(figures, paperFigures(s));
@@ -224,7 +227,7 @@ function onResult(msg) {
       ? `stopped after ${msg.sweep.done} of ${msg.sweep.total} values`
       : `${msg.sweep.total} values, ${msg.sweep.rows.filter((r) => r.error).length} refused`;
   }
-  if (msg.timing) {
+  if (msg.timing && !page.playing) {
     $('timing').textContent = `computed in ${msg.timing.compute.toFixed(1)} ms, drawn in ${msg.timing.draw.toFixed(1)} ms (${page.client.mode === 'worker' ? 'in a worker' : 'on the page'})`;
   }
   document.body.dataset.state = msg.stopped ? 'stopped' : 'ready';

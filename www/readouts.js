@@ -4,8 +4,18 @@ const mm = (m) => `${(1e3 * m).toFixed(2)} mm`;
 const pct = (x) => `${(100 * x).toFixed(2)} %`;
 const nm = (x) => `${x.toFixed(4)} N m`;
 
+/** The last content of each list, so an unchanged one is not rebuilt (no layout). */
+const shown = new WeakMap();
+const unchanged = (el, content) => {
+  const key = JSON.stringify(content);
+  if (shown.get(el) === key) return true;
+  shown.set(el, key);
+  return false;
+};
+
 /** Replaces a <dl> with rows of [term, description]. */
 export function renderFigures(dl, rows) {
+  if (unchanged(dl, rows)) return;
   dl.replaceChildren(...rows.flatMap(([k, v]) => {
     const dt = document.createElement('dt');
     dt.textContent = k;
@@ -50,6 +60,7 @@ export function flexibleFigures(summary) {
 
 /** The warnings as list items: each by its kind's label and meaning, with its span. */
 export function renderWarnings(ul, warnings, kinds) {
+  if (unchanged(ul, warnings || [])) return;
   const byKind = new Map(kinds.map((k) => [k.kind, k]));
   if (!warnings || warnings.length === 0) {
     const li = document.createElement('li');

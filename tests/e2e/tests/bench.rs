@@ -54,6 +54,9 @@ async fn page_benchmark() {
         }
         let times = page.input_times().await;
         let frames = page.long_frames().await;
+        if !frames.is_empty() {
+            println!("page: {view} view, the long frames: {}", page.long_frame_details().await);
+        }
         println!(
             "page: {view} view, ks dragged ({} input events): main thread per input event p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms; long animation frames {} (longest {:.0} ms)",
             times.len(),
