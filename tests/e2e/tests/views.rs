@@ -5,7 +5,7 @@
 
 use flexarm::model::sweep::{sweep, sweep_csv, SweepRequest, SweepRow};
 use flexarm::model::{JointProfile, Params, SurfaceProfile};
-use flexarm_e2e::{key, Page};
+use flexarm_e2e::{key, repo_root, Page};
 use serde_json::Value;
 
 /// Opens a hash on the page and waits until it is drawn or refused (a fresh load).
@@ -124,6 +124,21 @@ async fn the_sweep_csv_equals_the_cores() {
         let csv = page.js("return window.flexarmExport('sweep-csv')").await;
         let native = sweep_csv(&sweep(&Params::default(), &req).unwrap());
         assert_eq!(csv.as_str().unwrap(), native, "{hash}");
+        // And the command line with the same arguments, byte for byte.
+        let (from, to, n) = (req.from.to_string(), req.to.to_string(), req.n.to_string());
+        let mut args = vec!["run", "-q", "--bin", "flexarm", "--", "sweep", "--param", &req.key, "--from", &from];
+        args.extend(["--to", &to, "--n", &n, "--format", "csv"]);
+        if req.log {
+            args.push("--log");
+        }
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+        let out = std::process::Command::new(cargo).args(&args).current_dir(repo_root()).output().unwrap();
+        assert!(out.status.success(), "flexarm sweep: {}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            csv.as_str().unwrap(),
+            String::from_utf8(out.stdout).unwrap(),
+            "{hash}: the page and `flexarm sweep`"
+        );
         let refused = native.lines().skip(1).filter(|l| l.split(',').nth(1).is_some_and(|e| !e.is_empty())).count();
         let listed = page.js("return document.querySelectorAll('#sweep-refused li').length").await;
         assert_eq!(listed.as_u64().unwrap() as usize, refused, "{hash}: every refused value is listed");
