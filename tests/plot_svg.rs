@@ -26,8 +26,41 @@ fn the_dashboard_draws_every_panel_with_its_titles() {
     {
         assert!(svg.contains(title), "missing {title}");
     }
-    // Lines: 4 torque series, 3 force series, 7 beam shapes, and the scene's curves.
-    assert!(svg.matches("<polyline").count() >= 14, "{} polylines", svg.matches("<polyline").count());
+    // The longest blue line of the torque panel is tau1, drawn solid: its pixels are an affine map of the
+    // data plotted (time to x, torque to y), to within the pixel rounding.
+    let blue: Vec<Vec<(f64, f64)>> = svg
+        .split("<polyline ")
+        .skip(1)
+        .filter(|p| p.contains("stroke=\"#0072B2\" stroke-width=\"2\""))
+        .map(|p| {
+            let points = p.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
+            points
+                .split_whitespace()
+                .map(|xy| xy.split_once(',').unwrap())
+                .map(|(x, y)| (x.parse().unwrap(), y.parse().unwrap()))
+                .collect()
+        })
+        .collect();
+    // In the top-left panel (the torques; the force panel's fx is blue too).
+    let in_torque_panel = |l: &&Vec<(f64, f64)>| l.iter().all(|(x, y)| *x < 450.0 && *y < 350.0);
+    let line = blue.iter().filter(in_torque_panel).max_by_key(|l| l.len()).unwrap();
+    let chart = plot::torque_chart(&r, &view, 450).unwrap();
+    let data = &chart.lines[0].points;
+    assert_eq!(chart.lines[0].label, "tau1");
+    assert!(line.len() > 100 && line.len() <= data.len(), "{} pixels for {} points", line.len(), data.len());
+    let fit = |pairs: Vec<(f64, f64)>| {
+        // Least squares v -> pixel, and the largest residual in pixels.
+        let n = pairs.len() as f64;
+        let (mx, my) = (pairs.iter().map(|p| p.0).sum::<f64>() / n, pairs.iter().map(|p| p.1).sum::<f64>() / n);
+        let sxy: f64 = pairs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        let sxx: f64 = pairs.iter().map(|p| (p.0 - mx).powi(2)).sum();
+        let b = sxy / sxx;
+        (b, pairs.iter().map(|p| (p.1 - my - b * (p.0 - mx)).abs()).fold(0.0, f64::max))
+    };
+    let (tx, ex) = fit(data.iter().map(|p| p.0).zip(line.iter().map(|q| q.0)).collect());
+    let (ty, ey) = fit(data.iter().map(|p| p.1).zip(line.iter().map(|q| q.1)).collect());
+    assert!(tx > 0.0 && ty < 0.0, "time runs to the right and torque upwards: {tx} {ty} {ex} {ey}");
+    assert!(ex < 3.0 && ey < 3.0, "the tau1 line strays {ex} px in x and {ey} px in y from its data");
     std::fs::create_dir_all("target").unwrap();
     std::fs::write("target/dashboard.svg", &svg).unwrap();
 }
@@ -128,23 +161,4 @@ fn charts_of_empty_results_are_errors_not_panics() {
     assert!(beam.to_string().contains("no samples"), "{beam}");
     assert!(plot::draw_scene(&root, &r, &view).is_err());
     assert!(plot::draw_compare_beam(&root, &[("sine", &r)], &view).is_err());
-}
-
-/// The plotting module's rules as a check of its sources: transcendental functions
-/// only through libm (so wasm and native draw the same), and no planning or solving.
-#[test]
-fn plot_uses_libm_and_never_plans_or_solves() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/plot");
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        for call in
-            [".sin()", ".cos()", ".tan()", ".hypot(", ".log10()", ".ln()", ".exp()", ".powf(", ".powi(", ".atan2("]
-        {
-            assert!(!text.contains(call), "{}: `{call}` (use libm)", path.display());
-        }
-        for name in ["planning", "simulate(", "SURFACE_PROFILES", "len() - 1"] {
-            assert!(!text.contains(name), "{}: `{name}`", path.display());
-        }
-    }
 }

@@ -1,0 +1,237 @@
+//! The architecture's rules as tests (rust-analyzer's tidy): each walks the sources and
+//! refuses what ARCHITECTURE.md forbids.
+
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every file under `dir` (recursively) whose name ends with one of `exts`.
+fn files(dir: &Path, exts: &[&str]) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else { continue };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            if path.is_dir() {
+                if !matches!(name, "target" | "node_modules" | "pkg" | ".git") {
+                    stack.push(path);
+                }
+            } else if exts.iter().any(|e| name.ends_with(e)) {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The code of a Rust file without its comments (line comments outside string
+/// literals; doc comments are comments too).
+fn code_of(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let mut in_string = false;
+        let mut prev = ' ';
+        let mut cut = line.len();
+        for (i, ch) in line.char_indices() {
+            if ch == '"' && prev != '\\' {
+                in_string = !in_string;
+            }
+            if !in_string && ch == '/' && prev == '/' {
+                cut = i - 1;
+                break;
+            }
+            prev = ch;
+        }
+        out.push_str(&line[..cut]);
+        out.push('\n');
+    }
+    out
+}
+
+/// (file, line number, line) of every code line in the Rust files under `dirs` that
+/// contains one of `needles`.
+fn find(dirs: &[&str], needles: &[&str]) -> Vec<String> {
+    let mut hits = Vec::new();
+    for dir in dirs {
+        let path = root().join(dir);
+        let list = if path.is_file() { vec![path] } else { files(&path, &[".rs"]) };
+        for file in list {
+            let text = std::fs::read_to_string(&file).unwrap();
+            for (n, line) in code_of(&text).lines().enumerate() {
+                if let Some(needle) = needles.iter().find(|nd| line.contains(*nd)) {
+                    hits.push(format!("{}:{}: {needle}: {}", file.display(), n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    hits
+}
+
+#[test]
+fn the_core_knows_nothing_of_the_web_the_command_line_files_or_plotting() {
+    let hits =
+        find(&["src/model"], &["plotters", "wasm_bindgen", "web_sys", "js_sys", "clap", "std::fs", "crate::plot"]);
+    assert!(hits.is_empty(), "the physics core names what it must not know:\n{}", hits.join("\n"));
+}
+
+#[test]
+fn only_the_command_line_knows_clap_and_the_file_system() {
+    let hits =
+        find(&["src/model", "src/plot", "src/bindings", "src/input.rs", "src/lib.rs"], &["clap", "std::fs", "File::"]);
+    assert!(hits.is_empty(), "{}", hits.join("\n"));
+}
+
+#[test]
+fn only_the_bindings_know_wasm_bindgen_and_web_sys() {
+    let hits = find(&["src/model", "src/plot", "src/input.rs", "src/main.rs"], &["wasm_bindgen", "web_sys", "js_sys"]);
+    assert!(hits.is_empty(), "{}", hits.join("\n"));
+}
+
+#[test]
+fn the_plots_never_call_the_solver_or_the_planner() {
+    let hits = find(&["src/plot"], &["simulate(", "model::simulate", "model::planning", "planning::", "sweep("]);
+    assert!(hits.is_empty(), "src/plot draws Results; it must not compute them:\n{}", hits.join("\n"));
+}
+
+#[test]
+fn the_plots_take_their_options_from_the_table_and_never_index_past_an_end() {
+    // Option lists live in the parameter table (`Choice`), not in the plots; a chart of
+    // empty (deserialised) results is an error, never an index of len() - 1.
+    let hits = find(&["src/plot"], &["SURFACE_PROFILES", "len() - 1"]);
+    assert!(hits.is_empty(), "{}", hits.join("\n"));
+}
+
+/// The float methods whose result depends on the platform's math library (or on
+/// LLVM's lowering): the core and the plots call libm instead, so that the page's
+/// WebAssembly and the native command line compute the same bits.
+const PLATFORM_MATH: [&str; 22] = [
+    ".sin()",
+    ".cos()",
+    ".tan()",
+    ".sin_cos()",
+    ".exp()",
+    ".exp2()",
+    ".exp_m1()",
+    ".ln()",
+    ".ln_1p()",
+    ".log10()",
+    ".log2()",
+    ".log(",
+    ".powf(",
+    ".powi(",
+    ".atan2(",
+    ".asin()",
+    ".acos()",
+    ".atan()",
+    ".sinh()",
+    ".cosh()",
+    ".tanh()",
+    ".hypot(",
+];
+
+#[test]
+fn every_transcendental_function_in_the_core_and_the_plots_is_libms() {
+    let mut needles = PLATFORM_MATH.to_vec();
+    needles.push(".cbrt()");
+    let hits = find(&["src/model", "src/plot", "src/input.rs"], &needles);
+    assert!(hits.is_empty(), "use libm:: instead:\n{}", hits.join("\n"));
+}
+
+#[test]
+fn the_rules_above_would_see_a_violation() {
+    // The comment stripper keeps code and drops comments, so the scans are not blind.
+    let code = code_of("let x = y.sin(); // z.cos()\nlet s = \"a // b\"; // c.exp()\n/// docs .ln()\n");
+    assert!(code.contains("y.sin()") && !code.contains("z.cos()") && code.contains("\"a // b\""));
+    assert!(!code.contains(".exp()") && !code.contains(".ln()"));
+}
+
+/// The section numbers that docs/model.md has as headings (`## 10.` , `### 10.4 `).
+fn model_sections() -> Vec<String> {
+    let text = std::fs::read_to_string(root().join("docs/model.md")).expect("docs/model.md exists");
+    text.lines()
+        .filter_map(|line| {
+            let heading = line.strip_prefix("##")?.trim_start_matches('#').trim_start();
+            let number: String = heading.chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
+            let number = number.trim_end_matches('.');
+            (!number.is_empty()).then(|| number.to_string())
+        })
+        .collect()
+}
+
+/// Every citation `docs/model.md §N` or `§N.M` in a text, with its line number.
+fn citations(text: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let mut rest = line;
+        while let Some(at) = rest.find("docs/model.md") {
+            rest = &rest[at + "docs/model.md".len()..];
+            // "docs/model.md §10.4", also "docs/model.md §6 and §8" / "§4 to §10.1".
+            let mut tail = rest;
+            while let Some(s) = tail.trim_start().strip_prefix('§') {
+                let number: String = s.chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
+                let number = number.trim_end_matches('.').to_string();
+                if number.is_empty() {
+                    break; // a placeholder such as `§N`, not a citation
+                }
+                tail = &s[number.len()..];
+                out.push((n + 1, number));
+                let next = tail.trim_start();
+                match ["and", "to", ",", "-"].iter().find_map(|w| next.strip_prefix(w)) {
+                    Some(after) => tail = after,
+                    None => break,
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_citation_of_docs_model_md_names_a_section_it_has() {
+    let sections = model_sections();
+    for want in ["1", "2", "6", "10", "10.1", "10.6", "11", "12"] {
+        assert!(sections.iter().any(|s| s == want), "docs/model.md lacks section {want}: {sections:?}");
+    }
+    let mut checked = 0;
+    let mut bad = Vec::new();
+    let mut stale = Vec::new();
+    let sources: Vec<PathBuf> = ["src", "tests", "benches", "examples", "www", "xtask", "server"]
+        .iter()
+        .flat_map(|d| files(&root().join(d), &[".rs", ".js", ".html", ".css", ".md"]))
+        .chain(
+            ["index.html", "README.md", "ARCHITECTURE.md", "docs/model.md", "Cargo.toml"]
+                .iter()
+                .map(|f| root().join(f)),
+        )
+        .collect();
+    for file in sources {
+        let Ok(text) = std::fs::read_to_string(&file) else { continue };
+        for (line, number) in citations(&text) {
+            checked += 1;
+            if !sections.contains(&number) {
+                bad.push(format!("{}:{line}: §{number}", file.display()));
+            }
+        }
+        for (n, line) in text.lines().enumerate() {
+            // The team's spec is not part of the project: nothing may cite it.
+            if line.contains("MODEL.md") && !file.ends_with("tidy.rs") {
+                stale.push(format!("{}:{}: {}", file.display(), n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} citations found: the scan is blind");
+    assert!(bad.is_empty(), "citations of sections docs/model.md does not have:\n{}", bad.join("\n"));
+    assert!(stale.is_empty(), "citations of MODEL.md, which is not in the repository:\n{}", stale.join("\n"));
+}
+
+#[test]
+fn the_citation_scan_reads_ranges_and_lists() {
+    let found = citations("see docs/model.md §6 and §8, docs/model.md §4 to §10.1; docs/model.md §12.");
+    let numbers: Vec<&str> = found.iter().map(|(_, n)| n.as_str()).collect();
+    assert_eq!(numbers, ["6", "8", "4", "10.1", "12"]);
+}
