@@ -162,3 +162,24 @@ fn charts_of_empty_results_are_errors_not_panics() {
     assert!(plot::draw_scene(&root, &r, &view).is_err());
     assert!(plot::draw_compare_beam(&root, &[("sine", &r)], &view).is_err());
 }
+
+#[test]
+fn the_smaller_flexible_part_is_magnified_by_the_round_factor_its_label_states() {
+    let r = simulate(&Params::default()).unwrap();
+    let chart = plot::flex_torque_chart(&r, &View::default(), 2000).unwrap();
+    let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let d1: Vec<f64> = r.tau1.iter().zip(&r.tau1_rigid).map(|(a, b)| a - b).collect();
+    let d2: Vec<f64> = r.tau2.iter().zip(&r.tau2_rigid).map(|(a, b)| a - b).collect();
+    assert!(peak(&d2) > 10.0 * peak(&d1), "at the defaults tau2's part dominates");
+    let label = &chart.lines[0].label;
+    let factor: f64 = label.rsplit("x ").next().unwrap().parse().unwrap_or_else(|_| panic!("{label}"));
+    let digits = factor / 10f64.powf(factor.log10().floor());
+    assert!([1.0, 2.0, 5.0].iter().any(|d| (digits - d).abs() < 1e-9), "{factor} is not round");
+    let shown = peak(&d1) * factor;
+    assert!(shown <= peak(&d2) && shown * 10.0 > peak(&d2), "{shown} against {}", peak(&d2));
+    // 2000 px keep every sample: the drawn points are factor x (tau1 - tau1_rigid).
+    for ((t, y), (ti, di)) in chart.lines[0].points.iter().zip(r.t.iter().zip(&d1)) {
+        assert_eq!((*t, *y), (*ti, di * factor));
+    }
+    assert_eq!(chart.lines[1].label, "tau2 - tau2 rigid");
+}

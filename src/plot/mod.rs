@@ -188,11 +188,24 @@ pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
 }
 
 /// The flexible part of the joint torques, tau_j - tau_j_rigid, on its own scale.
+/// Where one joint's part is ten times smaller than the other's (tau1's is, at the
+/// defaults: the hubs' slope inertias act on tau2 only) it is drawn magnified by a
+/// round factor that its label states, so that both can be read.
 pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
+    let mut parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
+    let peaks = parts.each_ref().map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+    let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
+    let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
+    if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
+        let factor = scene::round_factor(peaks[large] / peaks[small]);
+        parts[small].iter_mut().for_each(|x| *x *= factor);
+        labels[small] = format!("{}, x {factor}", labels[small]);
+    }
+    let [tau1, tau2] = parts;
     let lines = vec![
-        Line::solid("tau1 - tau1 rigid", palette::BLUE, downsample(&r.t, &diff(&r.tau1, &r.tau1_rigid), width)),
-        Line::solid("tau2 - tau2 rigid", palette::VERMILLION, downsample(&r.t, &diff(&r.tau2, &r.tau2_rigid), width)),
+        Line::solid(&labels[0], palette::BLUE, downsample(&r.t, &tau1, width)),
+        Line::solid(&labels[1], palette::VERMILLION, downsample(&r.t, &tau2, width)),
     ];
     Ok(TimeChart {
         title: "Flexible part of the joint torques".to_string(),

@@ -22,6 +22,11 @@ pub fn auto_exaggeration(r: &Results) -> f64 {
     if want <= 1.0 {
         return 1.0;
     }
+    round_factor(want)
+}
+
+/// The largest round factor (1, 2 or 5 times a power of ten) not above `want` (>= 1).
+pub(crate) fn round_factor(want: f64) -> f64 {
     let decade = libm::pow(10.0, libm::floor(libm::log10(want)));
     [5.0, 2.0, 1.0].into_iter().map(|m| m * decade).find(|&f| f <= want).unwrap_or(decade)
 }
