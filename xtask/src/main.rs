@@ -95,7 +95,19 @@ fn ensure_browser() -> Result<(), String> {
     ensure_apt(&[("chromium", "chromium"), ("chromedriver", "chromium-driver")])
 }
 
+/// rustfmt and clippy, when the toolchain lacks them.
+fn ensure_components() -> Result<(), String> {
+    for (component, probe) in [("rustfmt", ["fmt", "--version"]), ("clippy", ["clippy", "--version"])] {
+        let present = Command::new(env!("CARGO")).args(probe).output().is_ok_and(|o| o.status.success());
+        if !present {
+            run("rustup", &["component", "add", component])?;
+        }
+    }
+    Ok(())
+}
+
 fn test() -> Result<(), String> {
+    ensure_components()?;
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
     lint::actionlint(&root())?;
