@@ -162,3 +162,157 @@ fn charts_of_empty_results_are_errors_not_panics() {
     assert!(plot::draw_scene(&root, &r, &view).is_err());
     assert!(plot::draw_compare_beam(&root, &[("sine", &r)], &view).is_err());
 }
+
+/// The points of every polyline of an SVG drawn in `stroke` (e.g. `stroke="#CC79A7" stroke-width="2"`).
+fn polylines(svg: &str, stroke: &str) -> Vec<Vec<(f64, f64)>> {
+    svg.split("<polyline ")
+        .skip(1)
+        .filter(|p| p.contains(stroke))
+        .map(|p| {
+            let points = p.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
+            points
+                .split_whitespace()
+                .map(|xy| xy.split_once(',').unwrap())
+                .map(|(x, y)| (x.parse().unwrap(), y.parse().unwrap()))
+                .collect()
+        })
+        .collect()
+}
+
+/// The slope of the least-squares line through the pairs and the largest residual from it.
+fn affine_fit(pairs: &[(f64, f64)]) -> (f64, f64) {
+    let n = pairs.len() as f64;
+    let (mx, my) = (pairs.iter().map(|p| p.0).sum::<f64>() / n, pairs.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxy: f64 = pairs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pairs.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let b = sxy / sxx;
+    (b, pairs.iter().map(|p| (p.1 - my - b * (p.0 - mx)).abs()).fold(0.0, f64::max))
+}
+
+#[test]
+fn the_replay_chart_draws_the_distance_of_the_replayed_tip_from_the_planned_one() {
+    use flexarm::model::{Formulation, Replay};
+    for (replay, formulation) in [
+        (Replay::Flexible, Formulation::Consistent),
+        (Replay::Rigid, Formulation::Consistent),
+        (Replay::Flexible, Formulation::Paper),
+    ] {
+        let p = Params { replay, formulation, ..Params::default() };
+        let r = simulate(&p).unwrap();
+        let s = r.replay.as_ref().unwrap();
+        // |p_replay - p_plan| in mm, computed here from the two tip paths.
+        let error: Vec<f64> = (0..s.t.len())
+            .map(|i| 1e3 * ((s.tip_x[i] - r.tip_x[i]).powi(2) + (s.tip_y[i] - r.tip_y[i]).powi(2)).sqrt())
+            .collect();
+        let case = format!("{} torques, {} formulation", replay.name(), formulation.name());
+        let peak = error.iter().copied().fold(0.0, f64::max);
+        let d = r.diagnostics.replay.as_ref().unwrap();
+        assert!((peak - 1e3 * d.replay_tip_error).abs() <= 1e-9 * peak, "{case}: {peak} mm against {d:?}");
+        let view = View { time_index: 600, ..View::default() };
+        // Wide enough for every sample: the chart's data is exactly the error, sample by sample.
+        let full = plot::replay_chart(&r, &view, 10 * s.t.len()).unwrap();
+        let line = &full.lines[0];
+        assert_eq!(line.label, format!("{} torques", replay.name()));
+        assert_eq!(line.points.len(), error.len(), "{case}");
+        for (i, (t, y)) in line.points.iter().enumerate() {
+            assert_eq!(*t, s.t[i], "{case}");
+            assert!((y - error[i]).abs() <= 1e-12 * peak.max(1e-9), "{case}: sample {i}: {y} mm, want {}", error[i]);
+        }
+        // Drawn: the purple line's pixels are an affine map of the error against time.
+        let chart = plot::replay_chart(&r, &view, 900).unwrap();
+        let svg = svg_of(|root| {
+            plot::draw_time_chart(root, &chart, &view).unwrap();
+        });
+        assert!(svg.contains("Replay: tip error |p_replay - p_plan|") && svg.contains("tip error (mm)"), "{case}");
+        let drawn = polylines(&svg, "stroke=\"#CC79A7\" stroke-width=\"2\"");
+        let pixels = drawn.iter().max_by_key(|l| l.len()).unwrap();
+        let data = &chart.lines[0].points;
+        assert!(
+            pixels.len() > 50 && pixels.len() <= data.len(),
+            "{case}: {} pixels, {} points",
+            pixels.len(),
+            data.len()
+        );
+        let times: Vec<(f64, f64)> = data.iter().map(|p| p.0).zip(pixels.iter().map(|q| q.0)).collect();
+        let values: Vec<(f64, f64)> = data.iter().map(|p| p.1).zip(pixels.iter().map(|q| q.1)).collect();
+        let ((tx, ex), (ty, ey)) = (affine_fit(&times), affine_fit(&values));
+        assert!(tx > 0.0 && ty < 0.0 && ex < 3.0 && ey < 3.0, "{case}: {tx} {ex} {ty} {ey}");
+        for (t, y) in data {
+            let i = s.t.iter().position(|x| x == t).unwrap();
+            assert!((y - error[i]).abs() <= 1e-12 * peak.max(1e-9), "{case}: at {t} s");
+        }
+        match d.replay_stopped_at {
+            // The paper's torques: the replay ends at the stop, marked and shaded.
+            Some(stop) => {
+                assert_eq!(formulation, Formulation::Paper, "{case} stopped at {stop} s");
+                assert_eq!(s.t.last(), Some(&stop));
+                assert!(peak > 100.0, "{case}: {peak} mm at the stop");
+                assert!(svg.contains(&format!("stopped at {stop:.2} s")) && svg.contains("stop at 100 mm"), "{case}");
+            }
+            None => {
+                assert_ne!(formulation, Formulation::Paper, "{case} did not stop");
+                assert_eq!(s.t.len(), r.t.len());
+                assert!(!svg.contains("stopped at"), "{case}");
+            }
+        }
+    }
+    let r = simulate(&Params::default()).unwrap();
+    assert!(plot::replay_chart(&r, &View::default(), 300).unwrap_err().to_string().contains("no replay"));
+}
+
+#[test]
+fn the_scene_draws_the_planned_and_replayed_paths_with_the_replay() {
+    use flexarm::model::{Formulation, Replay};
+    let view = View { time_index: 1500, ..View::default() };
+    let scene = |p: &Params| {
+        let r = simulate(p).unwrap();
+        svg_of(|root| {
+            plot::draw_scene(root, &r, &view).unwrap();
+        })
+    };
+    let plain = scene(&Params::default());
+    assert!(!plain.contains("planned tip path") && !plain.contains("#CC79A7"), "no replay, no paths");
+    let flexible = scene(&Params { replay: Replay::Flexible, ..Params::default() });
+    assert!(flexible.contains("planned tip path") && flexible.contains("replay of the flexible torques"));
+    // The replayed path (purple) and the replayed arm (dashed purple) over the planned path (orange).
+    assert!(!polylines(&flexible, "stroke=\"#CC79A7\" stroke-width=\"2\"").is_empty());
+    assert!(!polylines(&flexible, "stroke=\"#E69F00\" stroke-width=\"4\"").is_empty());
+    let paper = scene(&Params { replay: Replay::Flexible, formulation: Formulation::Paper, ..Params::default() });
+    assert!(paper.contains("replay of the flexible torques (stopped at 1.2"), "the stop in the legend");
+    // The replayed path stops with the replay; the planned one runs on.
+    let longest = |svg: &str, stroke: &str| polylines(svg, stroke).iter().map(Vec::len).max().unwrap_or(0);
+    let purple = "stroke=\"#CC79A7\" stroke-width=\"2\"";
+    assert!(longest(&paper, purple) < longest(&flexible, purple), "the stopped replay draws a shorter path");
+}
+
+#[test]
+fn the_sweep_and_compare_views_chart_the_replays_tip_error() {
+    use flexarm::model::sweep::{sweep, SweepRequest};
+    use flexarm::model::Replay;
+    use flexarm::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
+    let base = Params { replay: Replay::Rigid, ..Params::default() };
+    let rows = sweep(&base, &SweepRequest { key: "ks".into(), from: 5.0, to: 20.0, n: 4, log: false }).unwrap();
+    let axis = SweepAxis { label: "ks (N/m)".into(), log: false, current: Some(10.0), l2: vec![base.l2; rows.len()] };
+    let charts = sweep_charts(SweepPanel::Replay, &rows, &axis);
+    let points = &charts[0].lines[0].points;
+    for (row, (x, y)) in rows.iter().zip(points) {
+        let p = Params { ks: row.value, ..base.clone() };
+        let single = simulate(&p).unwrap().diagnostics.replay.unwrap().replay_tip_error;
+        assert_eq!((*x, *y), (row.value, 1e3 * single));
+    }
+    let runs: Vec<(&str, flexarm::Results)> = ["consistent", "paper"]
+        .iter()
+        .map(|f| {
+            (
+                *f,
+                simulate(&Params { formulation: flexarm::model::Formulation::from_name(f).unwrap(), ..base.clone() })
+                    .unwrap(),
+            )
+        })
+        .collect();
+    let refs: Vec<(&str, &flexarm::Results)> = runs.iter().map(|(n, r)| (*n, r)).collect();
+    let chart = plot::compare_replay_chart(&refs, "formulation", &View::default(), 400).unwrap();
+    assert_eq!(chart.lines[0].label, "consistent");
+    assert!(chart.lines[1].label.starts_with("paper (stopped at "), "{}", chart.lines[1].label);
+    assert_eq!(chart.lines[2].label, "stop at 100 mm");
+}

@@ -8,12 +8,12 @@
 // Cancel. document.body.dataset.view names the view.
 
 import { buildControls } from './controls.js';
-import { PANELS } from './engine.js';
+import { panelsOf, replayOn } from './engine.js';
 import { hideBanner, installErrorHandlers, pageErrors, showBanner } from './errors.js';
 import { dataUrl, wireExport } from './export.js';
 import { decodeHash, encodeHash } from './hash.js';
 import { cloneParams, getParam, setParam } from './params.js';
-import { paperFigures, flexibleFigures, renderFigures, renderWarnings } from './readouts.js';
+import { paperFigures, flexibleFigures, renderFigures, renderWarnings, replayFigures } from './readouts.js';
 import { startEngine } from './client.js';
 import { VIEWS, defaultState, makeContext } from './state.js';
 import { buildCompare, renderVariants } from './views/compare.js';
@@ -28,12 +28,14 @@ const CHART_NAMES = {
   flex_torque: 'Flexible part of the joint torques against time',
   deflection: 'Deflection at mid-span against time',
   modal: 'Modal part of the mid-span deflection against time',
+  replay: 'Tip error of the replayed torques against time',
 };
 const SWEEP_NAMES = {
   torque: 'Peak joint torques against the swept parameter',
   force: 'Peak normal force against the swept parameter',
   deflection: 'Largest deflection and residual vibration against the swept parameter',
   energy: 'Motor energy against the swept parameter',
+  replay: 'Tip error of the replay against the swept parameter',
 };
 
 const $ = (id) => document.getElementById(id);
@@ -149,8 +151,10 @@ function flushHash() {
 // --- showing the state and the results ----------------------------------------------
 function showState() {
   const { state } = page;
-  if (page.labelledView !== state.view) {
-    page.labelledView = state.view;
+  const replay = replayOn(state);
+  if (page.labelledView !== `${state.view} ${replay}`) {
+    page.labelledView = `${state.view} ${replay}`;
+    $('replay-figure').hidden = !replay;
     document.body.dataset.view = state.view;
     for (const view of VIEWS) {
       const tab = $(`tab-${view}`);
@@ -159,7 +163,7 @@ function showState() {
     }
     $('plots').setAttribute('aria-labelledby', `tab-${state.view}`);
     const names = state.view === 'sweep' ? SWEEP_NAMES : CHART_NAMES;
-    PANELS[state.view].forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
+    panelsOf(state).forEach((panel, i) => page.client.canvases[i].setAttribute('aria-label', names[panel]));
   }
   const hold = String(state.params.dwell > 0);
   if (document.body.dataset.hold !== hold) document.body.dataset.hold = hold;
@@ -216,8 +220,8 @@ function onResult(msg) {
   }
   const figures = $('figures');
   const { view } = page.state;
-  if (view === 'paper' && s) renderFigures(figures, paperFigures(s));
-  else if (view === 'flexible' && s) renderFigures(figures, flexibleFigures(s));
+  if (view === 'paper' && s) renderFigures(figures, [...paperFigures(s), ...replayFigures(s)]);
+  else if (view === 'flexible' && s) renderFigures(figures, [...flexibleFigures(s), ...replayFigures(s)]);
   else renderFigures(figures, []);
   if (s) renderWarnings($('warnings'), s.diagnostics.warnings, page.tables.warningKinds);
   if (view === 'compare' && msg.variants) renderVariants($('compare-table'), msg.variants);
@@ -430,7 +434,7 @@ function wire() {
     changed();
   });
   window.addEventListener('hashchange', loadFromHash);
-  wireExport(page.client, () => PANELS[page.state.view].map((p) => `${page.state.view}-${p}`));
+  wireExport(page.client, () => panelsOf(page.state).map((p) => `${page.state.view}-${p}`));
 }
 
 // --- hooks for automation and the page tests ------------------------------------------------
@@ -442,6 +446,8 @@ function hooks() {
   window.flexarmPrints = () => page.client.call({ type: 'prints' });
   window.flexarmLayout = () => page.client.call({ type: 'layout', state: page.state, ratio: page.ratio });
   window.flexarmPanic = () => page.client.panic();
+  /** Times runs without and with each replay where the engine runs (the benchmark). */
+  window.flexarmTimeReplay = (runs) => page.client.call({ type: 'time-replay', runs });
   /** Every URL the page and its worker fetched. */
   window.flexarmResources = async () => [
     ...performance.getEntriesByType('resource').map((e) => e.name),
@@ -449,7 +455,7 @@ function hooks() {
   ];
   /** The text of an export ('csv', 'json', 'sweep-csv'), or a chart as a PNG data URL. */
   window.flexarmExport = async (kind) => {
-    const index = PANELS[page.state.view].indexOf(kind);
+    const index = panelsOf(page.state).indexOf(kind);
     if (index >= 0) return dataUrl(await page.client.call({ type: 'export', kind: 'png', index }));
     return page.client.call({ type: 'export', kind });
   };

@@ -38,7 +38,7 @@ function freshCanvas(old) {
 }
 
 /**
- * Starts the engine for `canvases` (four canvas elements, replaced in place when a
+ * Starts the engine for `canvases` (the canvas elements, replaced in place when a
  * worker is restarted). `onMessage` gets every message of the engine. Resolves to the
  * client once the tables are known: {mode, tables, send(state message), call(request)
  * -> Promise, cancel(), restart()}.

@@ -3,9 +3,6 @@
 
 import { formatShown, getParam, scaleOf } from './params.js';
 
-/** Parameters without a control yet (the replay switch comes with the replay). */
-const WITHOUT_CONTROL = new Set(['replay']);
-
 /** The element id of a parameter's control. */
 export const controlId = (key) => `ctl-${key.replace(/\./g, '-').replace(/\[(\d+)\]/g, '-$1')}`;
 
@@ -15,7 +12,7 @@ export const controlId = (key) => `ctl-${key.replace(/\./g, '-').replace(/\[(\d+
  * the value the solver takes. Returns {show(params)} to display a params object.
  */
 export function buildControls(ctx, onInput) {
-  const specs = ctx.table.filter((s) => !WITHOUT_CONTROL.has(s.key));
+  const specs = ctx.table;
   for (const spec of specs) {
     const box = document.getElementById(`${spec.group}-controls`);
     const row = document.createElement('div');

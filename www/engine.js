@@ -5,7 +5,7 @@
 // Messages in: {type:'state', id, state, sizes, ratio} (the latest wins: a state that
 // arrives while another is computed replaces it, and a long sweep or comparison stops
 // between runs when its inputs changed), {type:'cancel'}, and requests with a `call`
-// number ({type:'export'|'prints'|'layout'}), answered with the same number.
+// number ({type:'export'|'prints'|'layout'|'time-replay'}), answered with the same number.
 // Messages out: {type:'computing', id, what}, {type:'progress', id, done, total},
 // {type:'result', id, ...} and answers {call, value}.
 
@@ -15,6 +15,23 @@ export const PANELS = {
   flexible: ['flex_torque', 'deflection', 'modal', 'scene'],
   compare: ['torque', 'force', 'beam', 'scene'],
   sweep: ['torque', 'force', 'deflection', 'energy'],
+};
+
+/** The chart of the replay (docs/model.md §11), on the fifth canvas while it runs. */
+export const REPLAY_PANEL = 'replay';
+
+/** Whether a state's params ask for the replay. */
+export const replayOn = (state) => state.params.replay !== undefined && state.params.replay !== 'none';
+
+/** The charts a state draws, one per canvas: its view's, and the replay's when it runs. */
+export function panelsOf(state) {
+  return replayOn(state) ? [...PANELS[state.view], REPLAY_PANEL] : PANELS[state.view];
+}
+
+/** The median of a list of numbers. */
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.floor(sorted.length / 2)];
 };
 
 /** Lets queued messages run (a message to ourselves queues behind them). */
@@ -33,8 +50,8 @@ const message = (e) => (e && e.message ? e.message : String(e));
 const refusal = (e) => ({ message: message(e), param: e && typeof e.param === 'string' ? e.param : null });
 
 /**
- * An engine over the bindings `flexarm` drawing on `contexts` (four 2D contexts);
- * `post` sends a message to the page.
+ * An engine over the bindings `flexarm` drawing on `contexts` (a 2D context per
+ * canvas: the four of every view and the replay's); `post` sends a message to the page.
  */
 export function createEngine(flexarm, contexts, post) {
   let latest = null; // the newest state message not yet handled
@@ -44,6 +61,7 @@ export function createEngine(flexarm, contexts, post) {
   let comparison = null; // {key, value: Comparison, rows}
   let sweep = null; // {key, table, finished}
   const layouts = [];
+  let drawnPanels = 0; // how many canvases the last drawing used
   const scales = new Map(flexarm.paramTable().map((s) => [s.key, s.control ? s.control.scale : 1]));
 
   const drop = (cache) => {
@@ -140,9 +158,12 @@ export function createEngine(flexarm, contexts, post) {
       : state.view === 'sweep' ? sweep && sweep.table
         : sim && sim.value;
     if (!source) return;
-    PANELS[state.view].forEach((panel, i) => {
+    const panels = panelsOf(state);
+    panels.forEach((panel, i) => {
       layouts[i] = source.draw(panel, contexts[i], view);
     });
+    layouts.length = panels.length;
+    drawnPanels = panels.length;
   }
 
   function summaryOf(state) {
@@ -220,8 +241,9 @@ export function createEngine(flexarm, contexts, post) {
     }
   }
 
+  /** A fingerprint of each canvas the last drawing used ("hash:ink"). */
   function prints() {
-    return contexts.map((ctx) => {
+    return contexts.slice(0, drawnPanels || PANELS.paper.length).map((ctx) => {
       const { width, height } = ctx.canvas;
       const d = ctx.getImageData(0, 0, width, height).data;
       let h = 2166136261 >>> 0;
@@ -239,6 +261,25 @@ export function createEngine(flexarm, contexts, post) {
     const canvas = contexts[i].canvas;
     if (canvas.convertToBlob) return canvas.convertToBlob({ type: 'image/png' });
     return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+  }
+
+  /**
+   * The time of `runs` runs of `params` without the replay and with each replay, ms
+   * (medians and every run): the replay's cost is the difference, measured here, in
+   * the engine's own realm (the worker), for the benchmark.
+   */
+  function timeReplay(params, runs) {
+    const out = {};
+    for (const replay of ['none', 'flexible', 'rigid']) {
+      const times = [];
+      for (let k = 0; k < runs; k += 1) {
+        const t0 = performance.now();
+        flexarm.simulate({ ...params, replay }).free();
+        times.push(performance.now() - t0);
+      }
+      out[replay] = { median: median(times), times };
+    }
+    return out;
   }
 
   async function answer(msg) {
@@ -261,6 +302,8 @@ export function createEngine(flexarm, contexts, post) {
       case 'panic':
         flexarm.panicForTesting();
         return null;
+      case 'time-replay':
+        return timeReplay(msg.params || flexarm.defaultParams(), msg.runs || 21);
       default:
         return null;
     }

@@ -3,6 +3,8 @@
 const mm = (m) => `${(1e3 * m).toFixed(2)} mm`;
 const pct = (x) => `${(100 * x).toFixed(2)} %`;
 const nm = (x) => `${x.toFixed(4)} N m`;
+/** Three significant digits, in the shortest form: 0.0085, 10.6, 1.21. */
+const sig = (x) => String(Number(x.toPrecision(3)));
 
 /** The last content of each list, so an unchanged one is not rebuilt (no layout). */
 const shown = new WeakMap();
@@ -56,6 +58,24 @@ export function flexibleFigures(summary) {
     ['Motor energy', `${d.motor_energy.toFixed(4)} J flexible, ${d.motor_energy_rigid.toFixed(4)} J rigid${energy}`],
     ['Largest deflection', `max |w| = ${mm(d.max_abs_w)} = ${pct(d.max_abs_w_over_l2)} of l2`],
   ];
+}
+
+/**
+ * The replay's figures (docs/model.md §11) as sentences, for the paper and flexible
+ * views: whether the torques keep the tip on the plan, and the force error. None
+ * when the run has no replay.
+ */
+export function replayFigures(summary) {
+  const { replay, diagnostics: d } = summary;
+  if (!replay || replay === 'none' || typeof d.replay_tip_error !== 'number') return [];
+  const torques = `the ${replay} torques`;
+  const tip = d.replay_stopped_at === null
+    ? `${torques} keep the tip within ${sig(1e3 * d.replay_tip_error)} mm of the plan`
+    : `the arm leaves the plan at t = ${d.replay_stopped_at.toFixed(2)} s: driven by ${torques}, its tip is more than 100 mm off the plan (the replay stops there)`;
+  const force = d.replay_force_error === null
+    ? 'no normal force to compare'
+    : `the replayed normal force differs from the computed one by at most ${sig(100 * d.replay_force_error)} % of its peak${d.replay_stopped_at === null ? '' : ', up to the stop'}`;
+  return [['Replay', tip], ['Replay force error', force]];
 }
 
 /** The warnings as list items: each by its kind's label and meaning, with its span. */

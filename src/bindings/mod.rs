@@ -25,7 +25,7 @@ pub use tables::{columns, compare_keys, default_params, param_table, presets, wa
 use crate::model::spec::{self, Domain};
 use crate::model::sweep::{sweep_csv, sweep_row, sweep_values, SweepRequest, SweepRow};
 use crate::model::validate::check_budget;
-use crate::model::{FlexError, Params, Results};
+use crate::model::{Choice, FlexError, Params, Results};
 use crate::plot::sweep::{draw_sweep, SweepAxis, SweepPanel};
 use crate::plot::{self, Drawn, PlotError, View};
 
@@ -155,6 +155,8 @@ pub struct Simulation {
 #[derive(Serialize)]
 struct Summary<'a> {
     samples: usize,
+    /// Which torques the run replayed: "none", "flexible" or "rigid" (docs/model.md §11).
+    replay: &'static str,
     omega: &'a [f64],
     row: SweepRow,
     diagnostics: &'a crate::model::Diagnostics,
@@ -220,6 +222,7 @@ impl Simulation {
     pub fn summary(&self) -> Result<JsValue, JsValue> {
         to_js(&Summary {
             samples: self.results.t.len(),
+            replay: self.results.params.replay.name(),
             omega: &self.results.omega,
             row: SweepRow::of(0.0, &self.results),
             diagnostics: &self.results.diagnostics,
@@ -250,7 +253,8 @@ impl Simulation {
     }
 
     /// Draws a chart (`torque`, `force`, `beam`, `scene`, `flex_torque`,
-    /// `deflection`, `modal`) on a 2D context; returns its layout.
+    /// `deflection`, `modal`, and `replay` for a run with a replay) on a 2D context;
+    /// returns its layout.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let r = &self.results;
         on_context(context, view, |area, view, width| match panel {
@@ -259,6 +263,7 @@ impl Simulation {
             "flex_torque" => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
             "deflection" => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
             "modal" => plot::draw_time_chart(area, &plot::modal_chart(r, view, width)?, view),
+            "replay" => plot::draw_time_chart(area, &plot::replay_chart(r, view, width)?, view),
             "beam" => plot::draw_beam(area, r, view),
             "scene" => plot::draw_scene(area, r, view),
             _ => Err(unknown_panel(panel)),
@@ -387,8 +392,8 @@ impl Comparison {
         to_js(&rows)
     }
 
-    /// Draws a chart of every variant that ran (`torque`, `force`, `beam`), or the
-    /// current variant's `scene`.
+    /// Draws a chart of every variant that ran (`torque`, `force`, `beam`, and
+    /// `replay` when the base params ask for a replay), or the current variant's `scene`.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let runs: Vec<plot::Variant> =
             self.runs.iter().filter_map(|(o, r)| r.as_ref().ok().map(|r| (o.as_str(), r))).collect();
@@ -398,6 +403,7 @@ impl Comparison {
             "torque" => plot::draw_time_chart(area, &plot::compare_torque_chart(&runs, what, view, width)?, view),
             "force" => plot::draw_time_chart(area, &plot::compare_force_chart(&runs, what, view, width)?, view),
             "beam" => plot::draw_compare_beam(area, &runs, view),
+            "replay" => plot::draw_time_chart(area, &plot::compare_replay_chart(&runs, what, view, width)?, view),
             "scene" => match current.or(runs.first().map(|(_, r)| *r)) {
                 Some(r) => plot::draw_scene(area, r, view),
                 None => Err(PlotError("no variant ran".to_string())),
@@ -469,8 +475,9 @@ impl SweepTable {
         sweep_csv(&self.rows)
     }
 
-    /// Draws a panel (`torque`, `force`, `deflection`, `energy`) of the rows so far,
-    /// with a marker at `current` (the parameter's value in the base params).
+    /// Draws a panel (`torque`, `force`, `deflection`, `energy`, and `replay` when the
+    /// base params ask for a replay) of the rows so far, with a marker at `current`
+    /// (the parameter's value in the base params).
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let scale = self.spec.control.map_or(1.0, |c| c.scale);
         let unit = self.spec.control.map_or(self.spec.unit, |c| c.unit);
@@ -487,6 +494,7 @@ impl SweepTable {
             "force" => SweepPanel::Force,
             "deflection" => SweepPanel::Deflection,
             "energy" => SweepPanel::Energy,
+            "replay" => SweepPanel::Replay,
             _ => return Err(plot_error(unknown_panel(panel))),
         };
         on_context(context, view, |area, view, _| draw_sweep(area, panel, &shown, &axis, view))

@@ -4,13 +4,15 @@
 //!
 //! The charts: joint torques, contact force, beam shape and the scene of one result
 //! (the paper view); the flexible part of the torques and the mid-span deflection
-//! over time (the flexible view); the variants of one choice overlaid (compare); the
-//! figures of a sweep against the swept value. Each returns what it drew where
-//! ([`Drawn`]).
+//! over time (the flexible view); the replay's tip error over time and its paths in
+//! the scene (docs/model.md §11, when the run has a replay); the variants of one
+//! choice overlaid (compare); the figures of a sweep against the swept value. Each
+//! returns what it drew where ([`Drawn`]).
 
 mod chart;
 pub mod figures;
 mod layout;
+mod replay;
 mod scene;
 pub mod sweep;
 
@@ -22,6 +24,7 @@ use crate::model::{Results, WarningKind};
 
 pub use chart::{downsample, Band, Line, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
+pub use replay::{compare_replay_chart, replay_chart, tip_error_mm};
 pub use scene::{auto_exaggeration, draw_scene};
 
 /// Colours that colour-blind viewers can tell apart (Okabe and Ito) and that stay
@@ -51,6 +54,8 @@ pub mod palette {
     pub const HOLD: RGBColor = RGBColor(0xD6, 0xE4, 0xF0);
     /// Light shade for the spans where the contact point is ambiguous.
     pub const AMBIGUOUS: RGBColor = RGBColor(0xE9, 0xCF, 0xE6);
+    /// Light shade for the time after the replay stopped.
+    pub const STOPPED: RGBColor = RGBColor(0xE2, 0xE2, 0xE2);
     /// One colour per variant of a comparison, in the order of the option list.
     pub const VARIANTS: [RGBColor; 5] = [INK, BLUE, VERMILLION, GREEN, PURPLE];
 }
@@ -133,7 +138,7 @@ pub fn bands(r: &Results) -> Vec<Band> {
 }
 
 /// The end of the time axis: the last sample (the end of the hold).
-fn t_end(r: &Results) -> f64 {
+pub(crate) fn t_end(r: &Results) -> f64 {
     r.t.last().copied().unwrap_or(r.params.duration)
 }
 

@@ -1,12 +1,15 @@
 //! The scene at one instant: base, rigid link 1, the deformed link 2 (chord plus an
 //! exaggerated w), the tip mass, the surface now and at its start, the contact point
-//! and the contact force arrow, drawn to scale (equal axes). The surface angle is the
-//! run's own `alpha` series: nothing here plans or solves.
+//! and the contact force arrow, drawn to scale (equal axes); with a replay
+//! (docs/model.md §11) also the planned tip path, the replayed one up to the time
+//! shown and the replayed arm then. The surface angle is the run's own `alpha`
+//! series: nothing here plans or solves.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::layout::{self, Drawn, LegendEntry};
+use super::replay;
 use super::{at, fail, palette, sample_index, PlotError, View};
 use crate::model::surface::Surface;
 use crate::model::Results;
@@ -50,6 +53,7 @@ pub fn draw_scene<DB: DrawingBackend>(
     let tip = (at(&r.tip_x, i, "tip_x")?, at(&r.tip_y, i, "tip_y")?);
     let contact = (at(&r.contact_x, i, "contact_x")?, at(&r.contact_y, i, "contact_y")?);
     let force = (at(&r.fx, i, "fx")?, at(&r.fy, i, "fy")?);
+    let replayed = replay::overlay(r, i)?;
 
     // The surface around the task segment, now and at its start angle.
     let surface = Surface::new(&p.surface);
@@ -84,16 +88,24 @@ pub fn draw_scene<DB: DrawingBackend>(
         libm::hypot(force.0, force.1)
     );
     top += layout::caption(area, &title, px + 2, top)?;
-    let entries = [
+    let mut entries = vec![
         LegendEntry::line("surface at start", palette::GREY, true, 2),
         LegendEntry::line("surface now", palette::GREEN, false, 3),
         LegendEntry::line("link 2", palette::BLUE, false, 4),
     ];
+    if let Some(o) = &replayed {
+        entries.push(LegendEntry::line("planned tip path", palette::ORANGE, false, 4));
+        entries.push(LegendEntry::line(&o.label, palette::PURPLE, false, 2));
+    }
     top += layout::legend_strip(area, &entries, top, px, &mut drawn)?;
 
     // Equal axes around everything that matters.
     let mut pts: Vec<(f64, f64)> = vec![(0.0, 0.0), joint, tip, contact, arrow_end];
     pts.extend(link2.iter().chain(&near).copied());
+    if let Some(o) = &replayed {
+        // Both whole paths, so the picture is framed alike at every time.
+        pts.extend(o.planned.iter().chain(&o.whole).chain(&o.arm).copied());
+    }
     let (mut x0, mut x1, mut y0, mut y1) = pts.iter().fold((f64::MAX, f64::MIN, f64::MAX, f64::MIN), |b, q| {
         (b.0.min(q.0), b.1.max(q.0), b.2.min(q.1), b.3.max(q.1))
     });
@@ -124,6 +136,15 @@ pub fn draw_scene<DB: DrawingBackend>(
     let grey = palette::GREY.stroke_width(2);
     chart.draw_series(DashedLineSeries::new(start.iter().copied(), 6, 5, grey)).map_err(fail)?;
     chart.draw_series(LineSeries::new(now.iter().copied(), palette::GREEN.stroke_width(3))).map_err(fail)?;
+    if let Some(o) = &replayed {
+        // The planned path under the replayed one, wider, so both show where they meet.
+        let planned: Vec<(f64, f64)> = o.planned.iter().copied().filter(inside).collect();
+        let path: Vec<(f64, f64)> = o.replayed.iter().copied().filter(inside).collect();
+        chart.draw_series(LineSeries::new(planned.iter().copied(), palette::ORANGE.stroke_width(4))).map_err(fail)?;
+        chart.draw_series(LineSeries::new(path.iter().copied(), palette::PURPLE.stroke_width(2))).map_err(fail)?;
+        layout::record_curve(&chart, &planned, &mut drawn);
+        layout::record_curve(&chart, &path, &mut drawn);
+    }
     chart
         .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), joint], palette::INK.stroke_width(6))))
         .map_err(fail)?;
@@ -141,6 +162,12 @@ pub fn draw_scene<DB: DrawingBackend>(
     }
     for curve in [&start, &now, &link2] {
         layout::record_curve(&chart, curve, &mut drawn);
+    }
+    if let Some(o) = &replayed {
+        let arm = palette::PURPLE.stroke_width(2);
+        chart.draw_series(DashedLineSeries::new(o.arm.iter().copied(), 7, 4, arm)).map_err(fail)?;
+        chart.draw_series(std::iter::once(Circle::new(o.tip, 11, arm))).map_err(fail)?;
+        layout::record_curve(&chart, &o.arm, &mut drawn);
     }
     Ok(drawn)
 }

@@ -20,6 +20,8 @@ pub enum SweepPanel {
     Deflection,
     /// Motor energy, flexible and rigid torques alike as computed.
     Energy,
+    /// The replay's tip error (docs/model.md §11), when the base parameters ask for one.
+    Replay,
 }
 
 /// The swept parameter as the charts label it.
@@ -123,6 +125,17 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
             "Motor energy",
             "energy (J)",
             vec![Line::solid("motor energy", palette::PURPLE, series(rows, axis, 1.0, |r| r.motor_energy))],
+            rows,
+            axis,
+        )],
+        SweepPanel::Replay => vec![xy(
+            "Replay tip error",
+            "tip error (mm)",
+            vec![Line::solid(
+                "max |p_replay - p_plan|",
+                palette::PURPLE,
+                series(rows, axis, 1e3, |r| r.replay_tip_error.flatten()),
+            )],
             rows,
             axis,
         )],

@@ -1,5 +1,6 @@
 // The compare view: the choice to compare (options from the parameter table) and a
-// table of each variant's figures (the core's sweep-row figures).
+// table of each variant's figures (the core's sweep-row figures; the replay's tip
+// error too when the base params ask for a replay, which every variant then runs).
 
 const COLUMNS = [
   ['peak_abs_tau1', 'peak |tau1| (N m)'],
@@ -10,6 +11,8 @@ const COLUMNS = [
   ['motor_energy', 'motor energy (J)'],
   ['mode_change', 'mode change'],
 ];
+/** The replay's column (docs/model.md §11), in mm, when the rows have it. */
+const REPLAY_COLUMN = ['replay_tip_error', 'replay tip error (mm)', 1e3];
 
 const number = (v) => (v === null || v === undefined ? '–' : Number(v.toPrecision(4)).toString());
 
@@ -30,8 +33,9 @@ export function buildCompare(ctx, onChoose) {
 
 /** Fills the variants table. */
 export function renderVariants(table, rows) {
+  const columns = rows.some((r) => r.replay_tip_error !== undefined) ? [...COLUMNS, REPLAY_COLUMN] : COLUMNS;
   const head = document.createElement('tr');
-  for (const text of ['variant', ...COLUMNS.map((c) => c[1]), 'warnings']) {
+  for (const text of ['variant', ...columns.map((c) => c[1]), 'warnings']) {
     const th = document.createElement('th');
     th.scope = 'col';
     th.textContent = text;
@@ -47,15 +51,15 @@ export function renderVariants(table, rows) {
     tr.append(th);
     if (row.error) {
       const td = document.createElement('td');
-      td.colSpan = COLUMNS.length + 1;
+      td.colSpan = columns.length + 1;
       td.className = 'refused';
       td.textContent = `refused: ${row.error}`;
       tr.append(td);
       return tr;
     }
-    for (const [key] of COLUMNS) {
+    for (const [key, , scale = 1] of columns) {
       const td = document.createElement('td');
-      td.textContent = number(row[key]);
+      td.textContent = number(row[key] === null || row[key] === undefined ? row[key] : scale * row[key]);
       tr.append(td);
     }
     const td = document.createElement('td');

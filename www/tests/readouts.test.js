@@ -1,0 +1,77 @@
+// The replay's sentences in the readouts, from real runs of the bindings: the figure
+// of docs/model.md §11 in words, the panels each state draws, and the replay's key in
+// the hash.
+import assert from 'node:assert/strict';
+import test from 'node:test';
+
+import { panelsOf, PANELS } from '../engine.js';
+import { decodeHash, encodeHash } from '../hash.js';
+import { cloneParams } from '../params.js';
+import { replayFigures } from '../readouts.js';
+import { defaultState } from '../state.js';
+import { ctx, flexarm } from './context.js';
+
+/** The summary of a run of the defaults with some params changed. */
+function summaryOf(changes) {
+  const sim = flexarm.simulate({ ...cloneParams(ctx.defaults), ...changes });
+  try {
+    return sim.summary();
+  } finally {
+    sim.free();
+  }
+}
+
+/** The number a sentence gives before `unit`, after `before`. */
+function numberIn(text, before, unit) {
+  const m = text.match(new RegExp(`${before} ([0-9.e+-]+) ${unit}`));
+  assert.ok(m, `no "${before} N ${unit}" in: ${text}`);
+  return Number(m[1]);
+}
+
+test('without the replay there is no replay figure and no fifth chart', () => {
+  const summary = summaryOf({});
+  assert.equal(summary.replay, 'none');
+  assert.deepEqual(replayFigures(summary), []);
+  const state = defaultState(ctx);
+  for (const view of Object.keys(PANELS)) assert.deepEqual(panelsOf({ ...state, view }), PANELS[view]);
+});
+
+test('the consistent torques keep the tip within about 0.01 mm, the rigid ones about 10 mm', () => {
+  for (const [replay, lo, hi] of [['flexible', 0.003, 0.03], ['rigid', 3, 30]]) {
+    const rows = replayFigures(summaryOf({ replay }));
+    const [[term, tip], [forceTerm, force]] = rows;
+    assert.equal(term, 'Replay');
+    assert.match(tip, new RegExp(`^the ${replay} torques keep the tip within `));
+    const mm = numberIn(tip, 'within', 'mm');
+    assert.ok(mm >= lo && mm <= hi, `${replay}: ${mm} mm`);
+    assert.equal(forceTerm, 'Replay force error');
+    assert.ok(numberIn(force, 'at most', '%') >= 0, force);
+  }
+});
+
+test("the paper's torques throw the arm off the plan", () => {
+  const summary = summaryOf({ replay: 'flexible', formulation: 'paper' });
+  const [[, tip], [, force]] = replayFigures(summary);
+  const t = numberIn(tip, 'leaves the plan at t =', 's:');
+  assert.ok(t >= 0.5 && t <= 3, tip);
+  assert.equal(t, Number(summary.diagnostics.replay_stopped_at.toFixed(2)));
+  assert.match(force, /up to the stop$/);
+});
+
+test('the replay is in the hash and adds its chart to every view', () => {
+  for (const replay of ['flexible', 'rigid']) {
+    const state = defaultState(ctx);
+    state.params.replay = replay;
+    const hash = encodeHash(state, ctx);
+    assert.equal(hash, `replay=${replay}`);
+    const back = decodeHash(`#${hash}`, ctx);
+    assert.deepEqual(back.problems, []);
+    assert.equal(back.state.params.replay, replay);
+    for (const view of Object.keys(PANELS)) {
+      assert.deepEqual(panelsOf({ ...back.state, view }), [...PANELS[view], 'replay']);
+    }
+  }
+  const bad = decodeHash('#replay=yes', ctx);
+  assert.equal(bad.state.params.replay, 'none');
+  assert.match(bad.problems[0].message, /replay: `yes` is not one of none, flexible, rigid/);
+});
