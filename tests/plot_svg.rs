@@ -278,7 +278,7 @@ fn the_scene_draws_the_planned_and_replayed_paths_with_the_replay() {
     assert!(!polylines(&flexible, "stroke=\"#CC79A7\" stroke-width=\"2\"").is_empty());
     assert!(!polylines(&flexible, "stroke=\"#E69F00\" stroke-width=\"4\"").is_empty());
     let paper = scene(&Params { replay: Replay::Flexible, formulation: Formulation::Paper, ..Params::default() });
-    assert!(paper.contains("replay of the flexible torques (stopped at 1.2"), "the stop in the legend");
+    assert!(paper.contains("replay, stopped at 1.2"), "the stop in the legend");
     // The replayed path stops with the replay; the planned one runs on.
     let longest = |svg: &str, stroke: &str| polylines(svg, stroke).iter().map(Vec::len).max().unwrap_or(0);
     let purple = "stroke=\"#CC79A7\" stroke-width=\"2\"";

@@ -140,8 +140,9 @@ pub(crate) fn overlay(r: &Results, i: usize) -> Result<Option<ReplayOverlay>, Pl
         return Err(PlotError(format!("the replay has {n} samples, the plan {planned_n}")));
     }
     let j = i.min(n - 1);
+    // Short enough for a phone's legend: which torques, the tip-error chart says.
     let label = match stopped_at(r) {
-        Some(stop) => format!("replay of the {} (stopped at {stop:.2} s)", torques_label(r)),
+        Some(stop) => format!("replay, stopped at {stop:.2} s"),
         None => format!("replay of the {}", torques_label(r)),
     };
     let (l1, l2, t1, t2) = (r.params.l1, r.params.l2, s.theta1[j], s.theta2[j]);

@@ -44,7 +44,12 @@ async fn page_benchmark() {
         );
     }
     dist.close().await;
-    for (view, hash) in [("paper", "view=paper"), ("flexible", "view=flexible"), ("compare", "view=compare")] {
+    for (view, hash) in [
+        ("paper", "view=paper"),
+        ("flexible", "view=flexible"),
+        ("compare", "view=compare"),
+        ("paper with the replay", "view=paper&replay=flexible"),
+    ] {
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
         settle(&page, 30).await;
         page.js("window.flexarmInputTimes.length = 0; window.flexarmLongFrames.length = 0; return 0").await;
@@ -67,6 +72,21 @@ async fn page_benchmark() {
             longest(&frames)
         );
     }
+    // The replay at the defaults (docs/model.md §11), timed where the page runs it: in
+    // the worker, as the difference of the runs with and without it (target 30 ms).
+    page.client.goto(&page.url.clone()).await.unwrap();
+    settle(&page, 30).await;
+    let timed = page.js("return window.flexarmTimeReplay(21)").await;
+    let median = |k: &str| timed[k]["median"].as_f64().unwrap_or(f64::NAN);
+    println!(
+        "page: the replay at the defaults in the {}: {:.1} ms flexible, {:.1} ms rigid (run without it {:.1} ms, with it {:.1} ms and {:.1} ms; medians of 21)",
+        page.js("return window.flexarmMode").await,
+        median("flexible") - median("none"),
+        median("rigid") - median("none"),
+        median("none"),
+        median("flexible"),
+        median("rigid")
+    );
     for (what, hash) in [
         ("steps = 200000, modes = 20, from a link", "steps=200000&modes=20"),
         ("a 201-point sweep", "view=sweep&n=201"),

@@ -258,7 +258,7 @@ async fn axe_finds_no_accessibility_issue_in_any_view() {
     for (width, height) in [(1280, 900), (390, 844)] {
         let page = Page::open(width, height).await;
         for view in ["paper", "flexible", "compare", "sweep"] {
-            page.goto(&format!("{}#view={view}&n=5&bogus=1", page.url)).await;
+            page.goto(&format!("{}#view={view}&n=5&bogus=1&replay=flexible", page.url)).await;
             page.js(
                 "document.getElementById('about').open = true; document.getElementById('more').open = true; return 0",
             )

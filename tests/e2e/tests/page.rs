@@ -5,7 +5,7 @@ use flexarm_e2e::{key, Page};
 /// Every control of the page's main groups, by solver key, from the parameter table.
 fn controls() -> Vec<&'static str> {
     use flexarm::model::spec::{Group, PARAMS};
-    PARAMS.iter().filter(|s| s.group != Group::More && s.key != "replay").map(|s| s.key).collect()
+    PARAMS.iter().filter(|s| s.group != Group::More).map(|s| s.key).collect()
 }
 
 fn css_of(key: &str) -> String {

@@ -386,8 +386,19 @@ fn rect(v: &Value) -> Vec<f64> {
 #[tokio::test(flavor = "multi_thread")]
 async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
     let page = Page::open(1280, 900).await;
-    for view in ["paper", "flexible", "compare", "sweep"] {
-        assert_eq!(open(&page, &format!("view={view}&dwell=1&n=21")).await, "ready");
+    // With the replay, so its chart and the scene's paths are measured too; the
+    // paper's torques stop it, whose legend is the longest.
+    for (view, replay) in [
+        ("paper", "replay=none"),
+        ("paper", "replay=flexible"),
+        ("paper", "replay=flexible&formulation=paper"),
+        ("flexible", "replay=rigid"),
+        ("compare", "replay=flexible&compare=formulation"),
+        ("sweep", "replay=flexible"),
+    ] {
+        assert_eq!(open(&page, &format!("view={view}&dwell=1&n=21&{replay}")).await, "ready");
+        let charts = if replay == "replay=none" { 4 } else { 5 };
+        assert_eq!(page.js("return window.flexarmLayout().then(l => l.length)").await, charts, "{view} {replay}");
         for width in [360u32, 390, 480, 768, 1024, 1280, 1600, 1920] {
             page.client.set_window_size(width, 900).await.unwrap();
             tokio::time::sleep(std::time::Duration::from_millis(200)).await;
@@ -401,14 +412,17 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
                     .iter()
                     .map(|t| (rect(&t["rect"]), t["text"].as_str().unwrap().to_string()))
                     .collect();
-                assert!(texts.len() > 2, "{view} {width}px canvas {i}: {} texts", texts.len());
+                assert!(texts.len() > 2, "{view} {replay} {width}px canvas {i}: {} texts", texts.len());
                 for (k, (a, ta)) in texts.iter().enumerate() {
                     assert!(
                         a[0] >= -1.0 && a[1] >= -1.0 && a[2] <= w + 1.0 && a[3] <= h + 1.0,
-                        "{view} {width}px canvas {i}: `{ta}` {a:?} leaves the {w}x{h} canvas"
+                        "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} leaves the {w}x{h} canvas"
                     );
                     for (b, tb) in &texts[k + 1..] {
-                        assert!(!overlap(a, b), "{view} {width}px canvas {i}: `{ta}` {a:?} overlaps `{tb}` {b:?}");
+                        assert!(
+                            !overlap(a, b),
+                            "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} overlaps `{tb}` {b:?}"
+                        );
                     }
                 }
                 for legend in l["legends"].as_array().unwrap() {
@@ -418,7 +432,7 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
                             let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
                             assert!(
                                 !(x > g[0] && x < g[2] && y > g[1] && y < g[3]),
-                                "{view} {width}px canvas {i}: the legend {g:?} covers ({x}, {y})"
+                                "{view} {replay} {width}px canvas {i}: the legend {g:?} covers ({x}, {y})"
                             );
                         }
                     }
