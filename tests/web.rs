@@ -119,3 +119,25 @@ fn charts_drawn_on_a_canvas_and_an_offscreen_canvas_are_not_blank() {
     }
     assert!(sim.draw("nothing", canvas(10, 10).get_context("2d").unwrap().unwrap().unchecked_into(), view).is_err());
 }
+
+#[wasm_bindgen_test]
+fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() {
+    let params = default_params().unwrap();
+    let plain = run(&params);
+    set(&params, "replay", "flexible".into());
+    let sim = run(&params);
+    let summary = sim.summary().unwrap();
+    assert_eq!(Reflect::get(&summary, &"replay".into()).unwrap(), "flexible");
+    let view: JsValue = Object::new().into();
+    set(&view, "timeIndex", 1000.into());
+    let c = canvas(480, 360);
+    let ctx: JsValue = c.get_context("2d").unwrap().unwrap().into();
+    sim.draw("replay", ctx.unchecked_into(), view.clone()).unwrap();
+    assert!(ink(&c) > 3000, "the tip-error chart is drawn");
+    let off = OffscreenCanvas::new(480, 360).unwrap();
+    let octx: JsValue = off.get_context("2d").unwrap().unwrap().into();
+    sim.draw("replay", octx.unchecked_into(), view.clone()).unwrap();
+    let refused = plain.draw("replay", canvas(10, 10).get_context("2d").unwrap().unwrap().unchecked_into(), view);
+    let message: Error = refused.unwrap_err().dyn_into().unwrap();
+    assert!(String::from(message.message()).contains("no replay"), "a run without a replay has no replay chart");
+}
