@@ -1,24 +1,15 @@
 //! The `flexarm` command line: defaults, simulate in JSON and CSV, --set, --params,
 //! and the exit code 2 with nothing on stdout for invalid input.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
+
+use std::process::Output;
 
 use flexarm::{simulate, Params};
 use serde_json::Value;
 
 fn flexarm(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut input = child.stdin.take().unwrap();
-    input.write_all(stdin.unwrap_or("").as_bytes()).unwrap();
-    drop(input);
-    child.wait_with_output().unwrap()
+    common::flexarm(args, stdin.unwrap_or("").as_bytes())
 }
 
 /// The keys of docs/model.md §8, plus `params`.

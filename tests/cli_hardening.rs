@@ -2,27 +2,12 @@
 //! test): every failure is a short message and exit code 2 (input) or 1 (output),
 //! never a panic, an abort, unbounded memory or an echo of the whole input.
 
-use std::io::{Read, Write};
+mod common;
+
+use std::io::Read;
 use std::process::{Command, Output, Stdio};
 
-fn flexarm(args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut input = child.stdin.take().unwrap();
-    let bytes = stdin.to_vec();
-    // A writer thread: the child may refuse the input before reading all of it.
-    let writer = std::thread::spawn(move || {
-        let _ = input.write_all(&bytes);
-    });
-    let out = child.wait_with_output().unwrap();
-    writer.join().unwrap();
-    out
-}
+use common::flexarm;
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()

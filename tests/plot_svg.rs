@@ -36,17 +36,8 @@ fn the_dashboard_draws_every_panel_with_its_titles() {
     let data = &chart.lines[0].points;
     assert_eq!(chart.lines[0].label, "tau1");
     assert!(line.len() > 100 && line.len() <= data.len(), "{} pixels for {} points", line.len(), data.len());
-    let fit = |pairs: Vec<(f64, f64)>| {
-        // Least squares v -> pixel, and the largest residual in pixels.
-        let n = pairs.len() as f64;
-        let (mx, my) = (pairs.iter().map(|p| p.0).sum::<f64>() / n, pairs.iter().map(|p| p.1).sum::<f64>() / n);
-        let sxy: f64 = pairs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-        let sxx: f64 = pairs.iter().map(|p| (p.0 - mx).powi(2)).sum();
-        let b = sxy / sxx;
-        (b, pairs.iter().map(|p| (p.1 - my - b * (p.0 - mx)).abs()).fold(0.0, f64::max))
-    };
-    let (tx, ex) = fit(data.iter().map(|p| p.0).zip(line.iter().map(|q| q.0)).collect());
-    let (ty, ey) = fit(data.iter().map(|p| p.1).zip(line.iter().map(|q| q.1)).collect());
+    let (tx, ex) = affine_fit(&data.iter().map(|p| p.0).zip(line.iter().map(|q| q.0)).collect::<Vec<_>>());
+    let (ty, ey) = affine_fit(&data.iter().map(|p| p.1).zip(line.iter().map(|q| q.1)).collect::<Vec<_>>());
     assert!(tx > 0.0 && ty < 0.0, "time runs to the right and torque upwards: {tx} {ty} {ex} {ey}");
     assert!(ex < 3.0 && ey < 3.0, "the tau1 line strays {ex} px in x and {ey} px in y from its data");
     std::fs::create_dir_all("target").unwrap();

@@ -569,13 +569,13 @@ fn unilateral_contact_never_pulls() {
     };
     let pressed = Case::new(unilateral(Formulation::Consistent), Torques::Flexible).replay();
     let bilateral = Case::new(Params::default(), Torques::Flexible).replay();
-    assert!(pressed.fn_.iter().all(|f| *f > 0.0));
+    assert!(pressed.f_normal.iter().all(|f| *f > 0.0));
     assert!(tip_distance(&pressed, &bilateral) < 1e-12);
 
     let thrown = Case::new(unilateral(Formulation::Paper), Torques::Flexible).replay();
     assert!(thrown.stopped_at.is_some());
-    assert!(thrown.fn_.iter().all(|f| *f >= 0.0), "a unilateral spring pulled");
-    let lost = thrown.fn_.iter().filter(|f| **f == 0.0).count();
+    assert!(thrown.f_normal.iter().all(|f| *f >= 0.0), "a unilateral spring pulled");
+    let lost = thrown.f_normal.iter().filter(|f| **f == 0.0).count();
     eprintln!(
         "paper, unilateral: stopped at {:?} s, contact lost at {lost} of {} samples",
         thrown.stopped_at,
@@ -664,7 +664,7 @@ proptest! {
             let result = replay(&case.input());
             match result {
                 Ok(out) => {
-                    let series = [&out.theta1, &out.theta2, &out.tip_x, &out.tip_y, &out.fn_, &out.rate1, &out.rate2];
+                    let series = [&out.theta1, &out.theta2, &out.tip_x, &out.tip_y, &out.f_normal, &out.rate1, &out.rate2];
                     prop_assert!(series.iter().all(|s| s.len() == out.t.len() && s.iter().all(|v| v.is_finite())));
                     prop_assert!(out.eta.iter().flatten().all(|v| v.is_finite()));
                     prop_assert!(out.tip_error.is_finite() && out.force_error.is_none_or(f64::is_finite));

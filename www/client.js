@@ -4,6 +4,7 @@
 // to the engine on the main thread where no worker can start. The latest state
 // always wins: a run of more than LONG_RUN_MS whose params are no longer wanted is
 // stopped by ending the worker and starting a fresh one.
+import { compileWasm } from './wasm.js';
 
 /** A single run longer than this is ended when newer params arrive, ms. */
 export const LONG_RUN_MS = 250;
@@ -17,17 +18,6 @@ function wasmSource() {
   const embedded = offline();
   if (embedded) return { base64: embedded.wasm };
   return { url: new URL('./pkg/flexarm_bg.wasm', import.meta.url).href };
-}
-
-/** Compiles the wasm of a source (the worker does the same, off the main thread). */
-export async function compileWasm(source) {
-  if (source.base64) {
-    const text = atob(source.base64);
-    const bytes = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);
-    return WebAssembly.compile(bytes);
-  }
-  return WebAssembly.compileStreaming(fetch(source.url));
 }
 
 /** A fresh canvas in place of one whose control went to a worker. */

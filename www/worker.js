@@ -4,6 +4,7 @@
 
 import * as flexarm from './pkg/flexarm.js';
 import { createEngine, tablesOf } from './engine.js';
+import { compileWasm } from './wasm.js';
 
 let engine = null;
 const waiting = [];
@@ -18,14 +19,7 @@ console.error = (...args) => {
 
 /** The compiled wasm: given (a restart), embedded as base64 (offline) or fetched. */
 async function compile({ module, source }) {
-  if (module) return module;
-  if (source.base64) {
-    const text = atob(source.base64);
-    const bytes = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i += 1) bytes[i] = text.charCodeAt(i);
-    return WebAssembly.compile(bytes);
-  }
-  return WebAssembly.compileStreaming(fetch(source.url));
+  return module || compileWasm(source);
 }
 
 async function init(msg) {

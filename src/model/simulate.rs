@@ -16,7 +16,7 @@ use crate::model::kinematics::Frames;
 use crate::model::params::{Params, Replay};
 use crate::model::planning::{plan, Trajectory};
 use crate::model::replay::{replay, ReplayInput};
-use crate::model::results::{ReplayDiagnostics, ReplaySeries, Results, Sample, Series, Table};
+use crate::model::results::{ReplayDiagnostics, Results, Sample, Series, Table};
 use crate::model::rigid::{Payload, RigidArm};
 use crate::model::surface::{contact_force, Surface};
 use crate::model::validate::validate;
@@ -204,14 +204,7 @@ fn attach_replay(results: &mut Results, beam0: [f64; 4]) -> Result<(), FlexError
         replay_force_error: out.force_error,
         replay_stopped_at: out.stopped_at,
     });
-    results.replay = Some(ReplaySeries {
-        t: out.t,
-        theta1: out.theta1,
-        theta2: out.theta2,
-        tip_x: out.tip_x,
-        tip_y: out.tip_y,
-        f_normal: out.fn_,
-    });
+    results.replay = Some(out.series);
     Ok(())
 }
 

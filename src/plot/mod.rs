@@ -346,12 +346,23 @@ pub fn draw_beam<DB: DrawingBackend>(
     let mut current = Line::solid(&format!("now {:.2} s", at(&r.t, now, "t")?), palette::INK, shape_mm(r, now)?);
     current.width = 3;
     lines.push(current);
+    draw_beam_chart(area, "Beam shape w(x)".to_string(), lines, r.params.l2, view)
+}
+
+/// Draws beam shapes (x in m along link 2 from 0 to `l2`, w in mm) on a fresh area.
+fn draw_beam_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: String,
+    lines: Vec<Line>,
+    l2: f64,
+    view: &View,
+) -> Result<Drawn, PlotError> {
     let chart = XyChart {
-        title: "Beam shape w(x)".to_string(),
+        title,
         x_label: "x along link 2 (m)".to_string(),
         y_label: "w (mm)".to_string(),
         lines,
-        x_range: (0.0, r.params.l2),
+        x_range: (0.0, if l2 > 0.0 { l2 } else { 1.0 }),
         log_x: false,
         marker: None,
         dots: false,
@@ -377,20 +388,7 @@ pub fn draw_compare_beam<DB: DrawingBackend>(
         l2 = l2.max(r.params.l2);
         lines.push(Line::solid(name, palette::VARIANTS[k % palette::VARIANTS.len()], shape_mm(r, i)?));
     }
-    let chart = XyChart {
-        title: format!("Beam shape at t = {time:.2} s"),
-        x_label: "x along link 2 (m)".to_string(),
-        y_label: "w (mm)".to_string(),
-        lines,
-        x_range: (0.0, if l2 > 0.0 { l2 } else { 1.0 }),
-        log_x: false,
-        marker: None,
-        dots: false,
-    };
-    let mut drawn = Drawn::default();
-    area.fill(&WHITE).map_err(fail)?;
-    chart::draw_xy(area, &chart, view.font_px, &mut drawn)?;
-    Ok(drawn)
+    draw_beam_chart(area, format!("Beam shape at t = {time:.2} s"), lines, l2, view)
 }
 
 /// Draws the four panels of one result into a 2 x 2 grid: torques, force, beam, scene.

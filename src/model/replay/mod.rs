@@ -21,6 +21,7 @@ use serde::Serialize;
 
 use crate::model::error::FlexError;
 use crate::model::params::Params;
+use crate::model::results::ReplaySeries;
 use crate::model::validate::validate;
 
 use arm::ForwardArm;
@@ -92,19 +93,10 @@ impl Default for Settings {
 /// tip_y, fn); the scalar diagnostics and the full state are for the caller to place.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ReplayOutput {
-    /// Sample times up to and including the stop, s.
-    pub t: Vec<f64>,
-    /// Replayed theta1, rad.
-    pub theta1: Vec<f64>,
-    /// Replayed theta2, rad.
-    pub theta2: Vec<f64>,
-    /// Replayed tip x, m.
-    pub tip_x: Vec<f64>,
-    /// Replayed tip y, m.
-    pub tip_y: Vec<f64>,
-    /// Replayed normal contact force F_n, N.
-    #[serde(rename = "fn")]
-    pub fn_: Vec<f64>,
+    /// The replayed motion: t, theta1, theta2, tip_x, tip_y, fn up to and including
+    /// the stop (read through `Deref`, as `out.tip_x`).
+    #[serde(flatten)]
+    pub series: ReplaySeries,
     /// |p_replay - p_plan| at each sample, m.
     #[serde(skip)]
     pub tip_deviation: Vec<f64>,
@@ -133,6 +125,21 @@ pub struct ReplayOutput {
     /// The integrator's counters.
     #[serde(skip)]
     pub stats: Stats,
+}
+
+impl std::ops::Deref for ReplayOutput {
+    type Target = ReplaySeries;
+
+    /// The replayed series, so that `out.tip_x` reads one.
+    fn deref(&self) -> &ReplaySeries {
+        &self.series
+    }
+}
+
+impl std::ops::DerefMut for ReplayOutput {
+    fn deref_mut(&mut self) -> &mut ReplaySeries {
+        &mut self.series
+    }
 }
 
 /// Replays the torques with the default [`Settings`].
@@ -306,12 +313,7 @@ impl Recorder {
         let v = || Vec::with_capacity(n);
         Recorder {
             out: ReplayOutput {
-                t: v(),
-                theta1: v(),
-                theta2: v(),
-                tip_x: v(),
-                tip_y: v(),
-                fn_: v(),
+                series: ReplaySeries { t: v(), theta1: v(), theta2: v(), tip_x: v(), tip_y: v(), f_normal: v() },
                 tip_deviation: v(),
                 rate1: v(),
                 rate2: v(),
@@ -336,7 +338,7 @@ impl Recorder {
         o.theta2.push(x[1]);
         o.tip_x.push(tip.x);
         o.tip_y.push(tip.y);
-        o.fn_.push(contact.normal_force());
+        o.f_normal.push(contact.normal_force());
         o.tip_deviation.push(deviation);
         o.rate1.push(v[0]);
         o.rate2.push(v[1]);
@@ -351,11 +353,11 @@ impl Recorder {
         let count = o.t.len();
         o.tip_error = o.tip_deviation.iter().fold(0.0f64, |m, v| m.max(*v));
         let peak = fn_plan[..count].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let miss = o.fn_.iter().zip(fn_plan).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let miss = o.f_normal.iter().zip(fn_plan).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         o.force_error = (peak > 0.0).then(|| miss / peak);
         o.stopped_at = stopped_at;
         o.stats = stats;
-        let series = [&o.theta1, &o.theta2, &o.tip_x, &o.tip_y, &o.fn_, &o.rate1, &o.rate2];
+        let series = [&o.theta1, &o.theta2, &o.tip_x, &o.tip_y, &o.f_normal, &o.rate1, &o.rate2];
         let rows = o.eta.iter().chain(&o.eta_rate);
         let bad = series
             .iter()
@@ -364,7 +366,7 @@ impl Recorder {
             .any(|s| s.iter().any(|v| !v.is_finite()));
         if bad || !o.tip_error.is_finite() || o.force_error.is_some_and(|e| !e.is_finite()) {
             let i = (0..count)
-                .find(|&i| !(o.theta1[i].is_finite() && o.theta2[i].is_finite() && o.fn_[i].is_finite()))
+                .find(|&i| !(o.theta1[i].is_finite() && o.theta2[i].is_finite() && o.f_normal[i].is_finite()))
                 .unwrap_or(count - 1);
             return Err(FlexError::NonFinite { what: "replay".to_string(), t: o.t[i], param: "replay".to_string() });
         }
