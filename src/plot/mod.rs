@@ -157,16 +157,7 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
         lines.push(Line::dashed("tau1 rigid", palette::BLUE, downsample(&r.t, &r.tau1_rigid, width)));
         lines.push(Line::dashed("tau2 rigid", palette::VERMILLION, downsample(&r.t, &r.tau2_rigid, width)));
     }
-    Ok(TimeChart {
-        title: title.to_string(),
-        y_label: "torque (N m)".to_string(),
-        lines,
-        bands: bands(r),
-        cursor: Some(cursor_time(r, view)?),
-        t_end: t_end(r),
-        extra_legend: Vec::new(),
-        legend_per_line: true,
-    })
+    one_run_chart(r, view, title, "torque (N m)", lines)
 }
 
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
@@ -180,9 +171,21 @@ pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
         let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect();
         lines.push(Line::dashed("|wrist|", palette::GREEN, downsample(&r.t, &wrist, width)));
     }
+    one_run_chart(r, view, "Contact force", "force (N)", lines)
+}
+
+/// A time chart of one run: its bands (hold, lost contact, warnings' spans), the
+/// cursor at the view's time, the time axis through the hold, one legend row a line.
+fn one_run_chart(
+    r: &Results,
+    view: &View,
+    title: impl Into<String>,
+    y_label: &str,
+    lines: Vec<Line>,
+) -> Result<TimeChart, PlotError> {
     Ok(TimeChart {
-        title: "Contact force".to_string(),
-        y_label: "force (N)".to_string(),
+        title: title.into(),
+        y_label: y_label.to_string(),
         lines,
         bands: bands(r),
         cursor: Some(cursor_time(r, view)?),
@@ -212,16 +215,7 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
         Line::solid(&labels[0], palette::BLUE, downsample(&r.t, &tau1, width)),
         Line::solid(&labels[1], palette::VERMILLION, downsample(&r.t, &tau2, width)),
     ];
-    Ok(TimeChart {
-        title: "Flexible part of the joint torques".to_string(),
-        y_label: "torque (N m)".to_string(),
-        lines,
-        bands: bands(r),
-        cursor: Some(cursor_time(r, view)?),
-        t_end: t_end(r),
-        extra_legend: Vec::new(),
-        legend_per_line: true,
-    })
+    one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)
 }
 
 /// The modal part of the deflection at mid-span, sum_k v_k(l2/2) zeta_k(t), m, per sample.
@@ -234,32 +228,26 @@ pub fn modal_mid_span(r: &Results) -> Vec<f64> {
 /// The deflection at mid-span over time, in mm.
 pub fn deflection_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let mm: Vec<f64> = r.w_mid.iter().map(|x| 1e3 * x).collect();
-    Ok(TimeChart {
-        title: "Deflection at mid-span".to_string(),
-        y_label: "w (mm)".to_string(),
-        lines: vec![Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm, width))],
-        bands: bands(r),
-        cursor: Some(cursor_time(r, view)?),
-        t_end: t_end(r),
-        extra_legend: Vec::new(),
-        legend_per_line: true,
-    })
+    one_run_chart(
+        r,
+        view,
+        "Deflection at mid-span",
+        "w (mm)",
+        vec![Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm, width))],
+    )
 }
 
 /// The modal part of the mid-span deflection, sum_k v_k(l2/2) zeta_k, on its own
 /// scale (beside the whole deflection, which the quasi-static shapes h f + q p dominate), in mm.
 pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let mm: Vec<f64> = modal_mid_span(r).iter().map(|x| 1e3 * x).collect();
-    Ok(TimeChart {
-        title: "Modal part at mid-span, sum v_k zeta_k".to_string(),
-        y_label: "mm".to_string(),
-        lines: vec![Line::solid("modal part", palette::VERMILLION, downsample(&r.t, &mm, width))],
-        bands: bands(r),
-        cursor: Some(cursor_time(r, view)?),
-        t_end: t_end(r),
-        extra_legend: Vec::new(),
-        legend_per_line: true,
-    })
+    one_run_chart(
+        r,
+        view,
+        "Modal part at mid-span, sum v_k zeta_k",
+        "mm",
+        vec![Line::solid("modal part", palette::VERMILLION, downsample(&r.t, &mm, width))],
+    )
 }
 
 /// One variant of a comparison: its option name and its results.
