@@ -231,7 +231,7 @@ impl std::ops::Deref for Results {
 }
 
 /// Writes a number as JSON does (shortest text that reads back to the same bits).
-pub(crate) fn write_number(out: &mut Vec<u8>, buffer: &mut ryu::Buffer, value: f64) {
+pub(crate) fn write_number(out: &mut Vec<u8>, buffer: &mut zmij::Buffer, value: f64) {
     if value.is_finite() {
         out.extend_from_slice(buffer.format_finite(value).as_bytes());
     } else {
@@ -284,7 +284,7 @@ impl Results {
         writeln!(w, "{}", header.join(","))?;
         let columns = self.columns();
         let flag = COLUMNS.iter().position(|c| c.name == "in_contact");
-        let mut buffer = ryu::Buffer::new();
+        let mut buffer = zmij::Buffer::new();
         let mut line = Vec::with_capacity(64 * 1024);
         for i in 0..self.t.len() {
             for (k, (_, values)) in columns.iter().enumerate() {
@@ -318,7 +318,26 @@ impl Results {
 
 #[cfg(test)]
 mod tests {
-    use super::Table;
+    use super::{write_number, Table};
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The CSV's numbers are JSON's (serde_json's own text for the same value) and
+        /// read back to the same bits, over every finite f64 bit pattern.
+        #[test]
+        fn csv_numbers_are_json_numbers(bits in any::<u64>()) {
+            let value = f64::from_bits(bits);
+            let mut out = Vec::new();
+            write_number(&mut out, &mut zmij::Buffer::new(), value);
+            let text = String::from_utf8(out).unwrap();
+            if value.is_finite() {
+                prop_assert_eq!(&text, &serde_json::to_string(&value).unwrap());
+                prop_assert_eq!(text.parse::<f64>().unwrap().to_bits(), bits);
+            } else {
+                prop_assert_eq!(text, "null");
+            }
+        }
+    }
 
     #[test]
     fn a_table_serialises_as_rows_and_reads_back() {

@@ -267,7 +267,7 @@ pub fn sweep_csv(rows: &[SweepRow]) -> String {
     let columns = if replay { &SWEEP_COLUMNS[..] } else { &SWEEP_COLUMNS[..SWEEP_COLUMNS.len() - 1] };
     let mut out = columns.join(",");
     out.push('\n');
-    let mut buffer = ryu::Buffer::new();
+    let mut buffer = zmij::Buffer::new();
     let mut number = |v: Option<f64>| v.map_or(String::new(), |x| buffer.format(x).to_string());
     for r in rows {
         let mut fields = vec![
