@@ -77,34 +77,39 @@ window.flexarmLongFrames = [];
 }
 
 // --- sending the state ------------------------------------------------------------
-/** The canvases' sizes in device pixels, from what a ResizeObserver reports (reading
- * them from the layout would force one on every input). */
-function sizesFrom(entries) {
-  page.ratio = window.devicePixelRatio || 1;
-  const sizes = page.sizes || page.client.canvases.map(() => [600, 450]);
-  for (const e of entries) {
-    const i = page.client.canvases.indexOf(e.target);
-    if (i < 0) continue;
-    // The CSS size times the pixel ratio: the same wherever the canvas sits (the
-    // device-pixel box would change by a pixel as the page above it moves).
-    const w = e.contentRect.width * page.ratio;
-    const h = e.contentRect.height * page.ratio;
-    sizes[i] = [Math.max(200, Math.round(w)), Math.max(150, Math.round(h))];
-  }
-  page.sizes = sizes;
+/** A canvas's size in device pixels from its CSS box: the CSS size times the pixel
+ * ratio, the same wherever the canvas sits (the device-pixel box would change by a
+ * pixel as the page above it moves). */
+function deviceSize(width, height) {
+  return [Math.max(200, Math.round(width * page.ratio)), Math.max(150, Math.round(height * page.ratio))];
 }
 
-/** Watches the canvases' sizes; the first report starts the computation. */
+/** The canvases' sizes from what a ResizeObserver reports (reading them from the
+ * layout would force one on every input); whether any changed. */
+function sizesFrom(entries) {
+  page.ratio = window.devicePixelRatio || 1;
+  const sizes = page.sizes ? page.sizes.slice() : page.client.canvases.map(() => [600, 450]);
+  for (const e of entries) {
+    const i = page.client.canvases.indexOf(e.target);
+    if (i >= 0) sizes[i] = deviceSize(e.contentRect.width, e.contentRect.height);
+  }
+  const changed = !page.sizes || sizes.some((s, i) => s[0] !== page.sizes[i][0] || s[1] !== page.sizes[i][1]);
+  page.sizes = sizes;
+  return changed;
+}
+
+/** Measures the canvases now and starts the computation (one layout, which the first
+ * frame would do anyway, instead of waiting a frame for the first ResizeObserver
+ * report); then watches their sizes and sends the state again when one changes. */
 function watchSizes(start) {
-  let started = false;
+  page.ratio = window.devicePixelRatio || 1;
+  page.sizes = page.client.canvases.map((c) => {
+    const box = c.getBoundingClientRect();
+    return deviceSize(box.width, box.height);
+  });
+  start();
   const observer = new ResizeObserver((entries) => {
-    sizesFrom(entries);
-    if (!started) {
-      started = true;
-      start();
-    } else if (page.state) {
-      send();
-    }
+    if (sizesFrom(entries) && page.state) send();
   });
   const watch = () => {
     observer.disconnect();

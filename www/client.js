@@ -20,6 +20,12 @@ function wasmSource() {
   return { url: new URL('./pkg/flexarm_bg.wasm', import.meta.url).href };
 }
 
+/** The wasm served beside the page, compiling from the moment this module is
+ * evaluated (its download began with the page's preload link), so that the compile
+ * overlaps the worker's own start; null offline (the worker decodes the embedded
+ * copy) or when the page cannot compile it (the worker then tries itself). */
+const early = offline() ? Promise.resolve(null) : compileWasm(wasmSource()).catch(() => null);
+
 /** A fresh canvas in place of one whose control went to a worker. */
 function freshCanvas(old) {
   const fresh = old.cloneNode(false);
@@ -109,13 +115,16 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
         reject(e);
         return;
       }
-      w.postMessage({ type: 'init', module, source: module ? null : wasmSource(), canvases: offscreen }, offscreen);
+      early.then((compiled) => {
+        module = module || compiled;
+        w.postMessage({ type: 'init', module, source: module ? null : wasmSource(), canvases: offscreen }, offscreen);
+      });
     });
   }
 
   async function startFallback() {
     const [flexarm, { createEngine, tablesOf }] = await Promise.all([import('./pkg/flexarm.js'), import('./engine.js')]);
-    await flexarm.default({ module_or_path: module || (await compileWasm(wasmSource())) });
+    await flexarm.default({ module_or_path: module || (await early) || (await compileWasm(wasmSource())) });
     fallback = flexarm;
     const contexts = canvases.map((c) => c.getContext('2d'));
     engine = createEngine(flexarm, contexts, (msg) => deliver(msg));

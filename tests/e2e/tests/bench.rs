@@ -96,6 +96,13 @@ async fn page_benchmark() {
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
         settle(&page, 300).await;
         let frames = page.long_frames().await;
+        if !frames.is_empty() {
+            println!(
+                "page: {what}, the long frames (first plots at {} ms): {}",
+                page.js("return window.flexarmFirstReady").await,
+                page.long_frame_details().await
+            );
+        }
         println!(
             "page: {what}: done in {:.1} s, long animation frames {} (longest {:.0} ms)",
             start.elapsed().as_secs_f64(),
