@@ -28,7 +28,7 @@ async fn page_benchmark() {
     let wasm =
         std::fs::metadata(flexarm_e2e::repo_root().join("www/pkg/flexarm_bg.wasm")).map(|m| m.len()).unwrap_or(0);
     println!(
-        "page: first plots {first:.0} ms after navigation start (startup steps {}); wasm {wasm} bytes; engine in a {}",
+        "page: the sources (unbundled modules, as the page tests serve them), first plots {first:.0} ms after navigation start in a fresh browser (startup steps {}); wasm {wasm} bytes; engine in a {}",
         page.js("return window.flexarmStartup").await,
         page.js("return window.flexarmMode").await
     );
@@ -39,7 +39,7 @@ async fn page_benchmark() {
         settle(&dist, 30).await;
         let first = dist.js("return window.flexarmFirstReady").await.as_f64().unwrap_or(f64::NAN);
         println!(
-            "page: dist/, first plots {first:.0} ms after navigation start (startup steps {})",
+            "page: dist/ (what cargo xtask serve serves), first plots {first:.0} ms after navigation start (startup steps {})",
             dist.js("return window.flexarmStartup").await
         );
     }
