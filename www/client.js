@@ -20,10 +20,12 @@ function wasmSource() {
   return { url: new URL('./pkg/flexarm_bg.wasm', import.meta.url).href };
 }
 
-/** The wasm served beside the page, compiling from the moment this module is
- * evaluated (its download began with the page's preload link), so that the compile
- * overlaps the worker's own start; null offline (the worker decodes the embedded
- * copy) or when the page cannot compile it (the worker then tries itself). */
+/** The wasm served beside the page, downloading and compiling from the moment this
+ * module is evaluated, so that both overlap the worker's own start; null offline (the
+ * worker decodes the embedded copy) or when the page cannot compile it (the worker
+ * then tries itself). Not preloaded from the head: the download would then compete
+ * with the style and scripts the first paint waits for (Lighthouse's largest
+ * contentful paint on slow 4G went from about 2 s to 4.6 s). */
 const early = offline() ? Promise.resolve(null) : compileWasm(wasmSource()).catch(() => null);
 
 /** A fresh canvas in place of one whose control went to a worker. */

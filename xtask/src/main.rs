@@ -347,10 +347,6 @@ fn csp_hash(text: &str) -> String {
     format!("'sha256-{}'", base64::engine::general_purpose::STANDARD.encode(sha2::Sha256::digest(text.as_bytes())))
 }
 
-/// index.html's head tag that starts the wasm's download with the page's.
-const WASM_PRELOAD: &str =
-    "<link rel=\"preload\" href=\"www/pkg/flexarm_bg.wasm\" as=\"fetch\" type=\"application/wasm\" crossorigin>";
-
 /// Builds the single-file page: one inline script (the wasm as base64, the worker's
 /// bundle as a string started from a blob URL, the page's bundle; esbuild, see
 /// page.rs), the CSS inline, and a Content-Security-Policy that allows exactly that
@@ -376,11 +372,10 @@ fn offline_page() -> Result<String, String> {
         format!("{}<meta http-equiv=\"Content-Security-Policy\" content=\"{csp}\">{}", &html[..start], &html[stop..])
             .replace("<link rel=\"stylesheet\" href=\"www/style.css\">", &format!("<style>{css}</style>"))
             .replace("<link rel=\"icon\" href=\"www/favicon.svg\" type=\"image/svg+xml\">", "")
-            .replace(WASM_PRELOAD, "") // the wasm is embedded: nothing to fetch ahead
             // A classic script runs where it stands (a module script is deferred): after the body.
             .replace("<script type=\"module\" src=\"www/app.js\"></script>", "")
             .replace("</body>", &format!("<script>{script}</script>\n</body>"));
-    if page.contains("www/app.js") || page.contains("www/style.css") || !html.contains(WASM_PRELOAD) {
+    if page.contains("www/app.js") || page.contains("www/style.css") {
         return Err("index.html's script or style tag changed: update offline_page".to_string());
     }
     Ok(page)
