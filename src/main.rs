@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
+use clap::error::ErrorKind;
 use clap::{Parser, Subcommand, ValueEnum};
 use flexarm::input::{params_of, params_value, MAX_PARAMS_BYTES};
 use flexarm::model::sweep::{sweep_csv, sweep_values, sweep_with_progress, SweepRequest};
@@ -65,7 +66,7 @@ struct SimulateArgs {
     /// Output format: JSON with every series, or CSV with one row per time sample.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     format: Format,
-    /// Write the output to FILE instead of standard output.
+    /// Write the output to FILE instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
 }
@@ -76,10 +77,10 @@ struct SweepArgs {
     #[arg(long, value_name = "KEY")]
     param: String,
     /// First value.
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     from: f64,
     /// Last value.
-    #[arg(long, value_name = "B", allow_negative_numbers = true)]
+    #[arg(long, value_name = "B", allow_hyphen_values = true)]
     to: f64,
     /// Number of values, both ends included (2 to 1001).
     #[arg(long, value_name = "N")]
@@ -92,7 +93,7 @@ struct SweepArgs {
     /// Output format: CSV (a header and one line per value) or JSON (an array of rows).
     #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
     format: SweepFormat,
-    /// Write the output to FILE instead of standard output.
+    /// Write the output to FILE instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
 }
@@ -116,7 +117,23 @@ enum Failure {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // --help and --version go to standard output, whose errors are errors here too.
+        Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
+            return match write_output(None, |w| w.write_all(e.render().to_string().as_bytes())) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(Failure::Output(message) | Failure::Input(message)) => {
+                    report(&format!("flexarm: cannot write the output: {message}"));
+                    ExitCode::from(1)
+                }
+            };
+        }
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(2);
+        }
+    };
     let outcome = match cli.command {
         Command::Defaults => write_output(None, |w| {
             serde_json::to_writer_pretty(&mut *w, &Params::default())?;
@@ -139,9 +156,18 @@ fn main() -> ExitCode {
     }
 }
 
-/// A line on standard error; if even that cannot be written, the exit code still tells.
+/// A line on standard error, with control characters shown as escapes (a value quoted
+/// from the input must not drive the terminal); if even that cannot be written, the
+/// exit code still tells.
 fn report(line: &str) {
-    let _ = writeln!(std::io::stderr().lock(), "{line}");
+    let _ = writeln!(std::io::stderr().lock(), "{}", printable(line));
+}
+
+/// `text` with every control character but the line break and tab as `\u{..}`.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| if c.is_control() && c != '\n' && c != '\t' { c.escape_unicode().to_string() } else { c.to_string() })
+        .collect()
 }
 
 /// The params of `--params` and `--set`.
@@ -236,6 +262,8 @@ impl Progress {
 
 /// Runs `write` on a buffered standard output or file; any failure is an output error.
 fn write_output(out: Option<&Path>, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Failure> {
+    // `--out -` is standard output, as `--params -` is standard input.
+    let out = out.filter(|path| path.as_os_str() != "-");
     let named = |e: std::io::Error| match out {
         Some(path) => Failure::Output(format!("{}: {e}", path.display())),
         None => Failure::Output(format!("standard output: {e}")),
@@ -245,7 +273,13 @@ fn write_output(out: Option<&Path>, write: impl FnOnce(&mut dyn Write) -> std::i
             let file = std::fs::File::create(path).map_err(named)?;
             let mut w = BufWriter::with_capacity(1 << 16, file);
             write(&mut w).and_then(|()| w.flush()).map_err(named)?;
-            w.into_inner().map_err(|e| named(e.into_error()))?.sync_all().map_err(named)
+            let file = w.into_inner().map_err(|e| named(e.into_error()))?;
+            // A regular file is synced so that a failure to store it is reported; a
+            // device, pipe or FIFO (/dev/null, /dev/stdout) cannot be and need not be.
+            if file.metadata().map_err(named)?.is_file() {
+                file.sync_all().map_err(named)?;
+            }
+            Ok(())
         }
         None => {
             let mut w = BufWriter::with_capacity(1 << 16, raw_stdout().map_err(named)?);

@@ -149,3 +149,67 @@ fn a_bad_sweep_request_is_refused_before_anything_runs() {
         assert!(start.elapsed().as_secs() < 20, "{all:?} ran before refusing");
     }
 }
+
+// The second probe of the command line (3,261 runs), each finding a test.
+
+#[test]
+fn out_to_a_device_or_a_dash_writes_there_and_succeeds() {
+    // /dev/null cannot be synced (EINVAL); it is not a failure to store a file.
+    let out = flexarm(&["simulate", "--set", "steps=20", "--out", "/dev/null"], b"");
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // `--out -` is standard output, as `--params -` is standard input.
+    let dash = flexarm(&["simulate", "--set", "steps=20", "--format", "csv", "--out", "-"], b"");
+    let plain = flexarm(&["simulate", "--set", "steps=20", "--format", "csv"], b"");
+    assert_eq!(dash.status.code(), Some(0), "{}", stderr(&dash));
+    assert_eq!(dash.stdout, plain.stdout);
+    assert!(!std::path::Path::new("-").exists());
+}
+
+#[test]
+fn help_and_version_to_a_full_disk_are_a_message_and_exit_1() {
+    for arg in ["--help", "--version"] {
+        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_flexarm")).arg(arg).stdout(full).output().unwrap();
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(1), "{arg}: {err}");
+        assert!(err.contains("cannot write the output"), "{arg}: {err}");
+    }
+    let out = flexarm(&["--version"], b"");
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).starts_with("flexarm "));
+}
+
+#[test]
+fn negative_sweep_ends_with_exponents_are_numbers() {
+    for from in ["-1.5e-3", "-1e+3", "-.5"] {
+        let out = flexarm(
+            &["sweep", "--param", "surface.b", "--from", from, "--to", "1", "--n", "2", "--set", "steps=20"],
+            b"",
+        );
+        assert_eq!(out.status.code(), Some(0), "{from}: {}", stderr(&out));
+    }
+    refused(
+        &flexarm(&["sweep", "--param", "ks", "--from", "-inf", "--to", "1", "--n", "2"], b""),
+        "--from: -inf is not a finite number",
+        200,
+    );
+}
+
+#[test]
+fn control_characters_and_extreme_numbers_are_shown_safely_in_messages() {
+    let out = flexarm(&["simulate", "--set", "joint_profile=\u{1b}[2J"], b"");
+    refused(&out, "\\u{1b}", 400);
+    assert!(!stderr(&out).contains('\u{1b}'));
+    refused(&flexarm(&["simulate", "--set", "l2=5e-324"], b""), "l2 = 5e-324 is out of range", 120);
+    refused(&flexarm(&["simulate", "--set", "ks=1e308"], b""), "ks = 1e308 is out of range", 120);
+    refused(&flexarm(&["simulate", "--set", "ks=-2"], b""), "ks = -2 is out of range", 120);
+}
+
+#[test]
+fn the_budget_message_counts_the_replays_series() {
+    let args =
+        ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
+    refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
+    let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
+    assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+}

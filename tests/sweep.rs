@@ -69,6 +69,44 @@ fn values_are_spaced_linearly_or_logarithmically_and_counts_are_rounded() {
     assert_eq!((rows[0].mode_change, rows[1].mode_change.is_some()), (None, true));
 }
 
+/// Issue 7's probe: ends whose difference or ratio leaves the finite normal numbers
+/// gave `inf` values (and an underflowed ratio ran ks = 0). Each value is checked
+/// against the closed form in logarithms (or halves), computed here independently.
+#[test]
+fn extreme_ends_give_finite_values_where_the_formula_would_overflow_or_underflow() {
+    let cases: [(&str, f64, f64, usize, bool); 6] = [
+        ("gyration_radius", 1e-320, 1.0, 3, true),
+        ("ks", 5e-324, 1.0, 3, true),
+        ("ks", 1e-320, 1e-10, 3, true),
+        ("ks", 1e-300, 1e300, 4, true),
+        ("ks", 1e6, 5e-324, 3, true),
+        ("ks", -f64::MAX, f64::MAX, 5, false),
+    ];
+    for (key, from, to, n, log) in cases {
+        let (_, v) = sweep_values(&request(key, from, to, n, log)).unwrap();
+        assert_eq!((v[0], v[n - 1]), (from, to), "{key} {from} {to}: {v:?}");
+        for (i, &got) in v.iter().enumerate() {
+            let s = i as f64 / (n - 1) as f64;
+            let want = if log {
+                (from.ln() * (1.0 - s) + to.ln() * s).exp()
+            } else {
+                from / 2.0 * (1.0 - s) * 2.0 + to / 2.0 * s * 2.0
+            };
+            assert!(got.is_finite() && got != 0.0 || want == 0.0, "{key} {from} {to}: {v:?}");
+            assert!(
+                (got - want).abs() <= 1e-9 * want.abs().max(f64::MIN_POSITIVE),
+                "{key} {from} {to}: {got} against {want}"
+            );
+        }
+    }
+    // The middle of 1e6 .. 5e-324 is their geometric mean, about 2.2e-159, not 0.
+    let (_, v) = sweep_values(&request("ks", 1e6, 5e-324, 3, true)).unwrap();
+    assert!((v[1] / (1e6f64.sqrt() * 5e-324f64.sqrt()) - 1.0).abs() < 1e-9, "{v:?}");
+    let csv =
+        sweep_csv(&sweep(&Params { steps: 20, ..Params::default() }, &request("ks", 1e-300, 1e300, 4, true)).unwrap());
+    assert!(!csv.contains("inf") && !csv.contains("NaN"), "{csv}");
+}
+
 #[test]
 fn a_refused_value_keeps_its_row_and_the_sweep_goes_on() {
     let rows = sweep(&Params { steps: 100, ..Params::default() }, &request("path.u_end", 0.3, 1.5, 3, false)).unwrap();

@@ -8,6 +8,8 @@ use crate::model::params::{Params, Replay};
 use crate::model::results::{Results, WarningKind};
 use crate::model::simulate::simulate;
 use crate::model::spec::{self, Domain, ParamSpec};
+#[cfg(feature = "parallel")]
+use crate::model::validate::{output_numbers, OUTPUT_BUDGET};
 
 /// Fewest values of a sweep.
 pub const MIN_SWEEP_POINTS: usize = 2;
@@ -139,15 +141,36 @@ pub fn sweep_values(req: &SweepRequest) -> Result<(&'static ParamSpec, Vec<f64>)
                 req.from
             } else if i == req.n - 1 {
                 req.to
-            } else if req.log {
-                req.from * libm::pow(req.to / req.from, i as f64 / last)
             } else {
-                req.from + (req.to - req.from) * (i as f64 / last)
+                spaced(req.from, req.to, i as f64 / last, req.log)
             };
             spec.set_number(&mut probe, v).unwrap_or(v)
         })
         .collect();
     Ok((spec, values))
+}
+
+/// The value a fraction `s` of the way from `a` to `b` (docs/model.md §10.6):
+/// a + (b - a) s, or a (b / a)^s for log spacing. Where b - a or b / a leaves the
+/// finite normal numbers (ends near the largest number, or ratios beyond it or below
+/// the smallest normal one), the same value by a form that cannot overflow or
+/// underflow: a (1 - s) + b s, or exp(ln a + s (ln b - ln a)).
+fn spaced(a: f64, b: f64, s: f64, log: bool) -> f64 {
+    if log {
+        let ratio = b / a;
+        if ratio.is_normal() {
+            a * libm::pow(ratio, s)
+        } else {
+            libm::exp(libm::log(a) + s * (libm::log(b) - libm::log(a)))
+        }
+    } else {
+        let span = b - a;
+        if span.is_finite() {
+            a + span * s
+        } else {
+            a * (1.0 - s) + b * s
+        }
+    }
 }
 
 /// The largest |v|.
@@ -222,7 +245,9 @@ pub fn sweep_row(base: &Params, spec: &ParamSpec, value: f64) -> SweepRow {
 
 /// Runs a whole sweep (docs/model.md §10.6): the request is checked first; a refused
 /// value gives its row with the error and the sweep goes on. With the `parallel`
-/// feature the runs use every core; the rows are the same whatever the thread count.
+/// feature the runs use every core, but the runs held at once stay within one run's
+/// output budget together (in batches, one after another); the rows are the same whatever the
+/// thread count.
 pub fn sweep(base: &Params, req: &SweepRequest) -> Result<Vec<SweepRow>, FlexError> {
     sweep_with_progress(base, req, || {})
 }
@@ -242,12 +267,39 @@ pub fn sweep_with_progress(
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        Ok(values.par_iter().map(run).collect())
+        let mut rows = Vec::with_capacity(values.len());
+        for batch in batches(base, spec, &values) {
+            rows.par_extend(batch.par_iter().map(run));
+        }
+        Ok(rows)
     }
     #[cfg(not(feature = "parallel"))]
     {
         Ok(values.iter().map(run).collect())
     }
+}
+
+/// The values split, in order, into batches whose runs' outputs together stay within
+/// [`OUTPUT_BUDGET`] numbers (a batch has at least one value): the runs of a batch
+/// run in parallel, the batches one after another, so that a sweep of large runs
+/// holds one at a time (memory bounded as for a single run) and a sweep of small ones
+/// runs on every core.
+#[cfg(feature = "parallel")]
+fn batches<'a>(base: &Params, spec: &ParamSpec, values: &'a [f64]) -> Vec<&'a [f64]> {
+    let mut out = Vec::new();
+    let (mut start, mut held) = (0, 0usize);
+    for (i, &v) in values.iter().enumerate() {
+        let mut p = base.clone();
+        let _ = spec.set_number(&mut p, v);
+        let numbers = output_numbers(&p).min(OUTPUT_BUDGET);
+        if i > start && held + numbers > OUTPUT_BUDGET {
+            out.push(&values[start..i]);
+            (start, held) = (i, 0);
+        }
+        held += numbers;
+    }
+    out.push(&values[start..]);
+    out
 }
 
 /// A CSV field: quoted (with doubled quotes) when it holds a comma, quote or line break.
@@ -296,4 +348,35 @@ pub fn sweep_csv(rows: &[SweepRow]) -> String {
         out.push('\n');
     }
     out
+}
+
+#[cfg(all(test, feature = "parallel"))]
+mod tests {
+    use super::{batches, output_numbers, spec, Params, OUTPUT_BUDGET};
+
+    /// Issue 7's probe: eight parallel runs of the largest size each held about 0.94 GB
+    /// and the process aborted. The runs held at once now stay within one run's budget.
+    #[test]
+    fn the_runs_held_at_once_stay_within_the_output_budget() {
+        let large = Params { steps: 200_000, modes: 20, dwell: 5.0, ..Params::default() };
+        let ks = spec::find("ks").unwrap();
+        let values: Vec<f64> = (1..=8).map(f64::from).collect();
+        let split = batches(&large, ks, &values);
+        assert!(output_numbers(&large) > OUTPUT_BUDGET / 2);
+        assert_eq!(split.iter().map(|b| b.len()).collect::<Vec<_>>(), [1; 8]);
+        // Small runs: all at once; runs whose size the swept value sets: by size, in order.
+        let small: Vec<f64> = (0..101).map(f64::from).collect();
+        assert_eq!(batches(&Params::default(), ks, &small), [&small[..]]);
+        let steps = spec::find("steps").unwrap();
+        let counts: Vec<f64> = [100_000.0, 100_000.0, 200_000.0, 10.0, 10.0].to_vec();
+        let base = Params { modes: 20, beam_points: 200, ..Params::default() };
+        let split = batches(&base, steps, &counts);
+        assert_eq!(split.concat(), counts);
+        for batch in &split {
+            let held: usize =
+                batch.iter().map(|&v| output_numbers(&Params { steps: v as usize, ..base.clone() })).sum();
+            assert!(batch.len() == 1 || held <= OUTPUT_BUDGET, "{batch:?}: {held}");
+        }
+        assert_eq!(split.len(), 2, "{split:?}");
+    }
 }

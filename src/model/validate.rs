@@ -31,7 +31,7 @@ pub fn validate(p: &Params) -> Result<(), FlexError> {
                 let value = get(p);
                 if !(value.is_finite() && value >= min && value <= max) {
                     let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
-                    return Err(FlexError::out_of_range(spec.key, value, &format!("{min} to {max}{unit}")));
+                    return Err(FlexError::out_of_range(spec.key, shown(value), &format!("{min} to {max}{unit}")));
                 }
             }
             (Domain::Count { min, max }, Access::Count(get, _)) => {
@@ -58,6 +58,16 @@ pub fn validate(p: &Params) -> Result<(), FlexError> {
     check_budget(&[p])
 }
 
+/// A number for a message: as written in the input for everyday sizes, with an
+/// exponent for the very large and very small (whose digits would fill lines).
+pub(crate) fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-5..1e16).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
 /// N_d = round(dwell steps / T), halves away from zero: the samples of the hold
 /// (docs/model.md §10.1). Saturates for values `validate` refuses.
 pub fn hold_steps(p: &Params) -> usize {
@@ -73,9 +83,14 @@ pub fn hold_steps(p: &Params) -> usize {
 /// scalar series), plus the replay's series when it runs.
 pub fn output_numbers(p: &Params) -> usize {
     let samples = p.steps.saturating_add(hold_steps(p)).saturating_add(1);
-    let replay = if p.replay == crate::model::params::Replay::None { 0 } else { REPLAY_SERIES };
-    let per_sample = p.beam_points.saturating_add(p.modes).saturating_add(SCALAR_SERIES + replay);
+    let per_sample = p.beam_points.saturating_add(p.modes).saturating_add(series_of(p));
     samples.saturating_mul(per_sample)
+}
+
+/// The scalar series of a run's outputs: the columns of docs/model.md §8, and the
+/// replay's when it runs.
+fn series_of(p: &Params) -> usize {
+    SCALAR_SERIES + if p.replay == crate::model::params::Replay::None { 0 } else { REPLAY_SERIES }
 }
 
 /// Refuses a request (one run, or the runs of a comparison together) whose outputs
@@ -86,11 +101,12 @@ pub fn check_budget(runs: &[&Params]) -> Result<(), FlexError> {
         return Ok(());
     }
     let first = runs[0];
-    let param = if first.beam_points > first.modes + SCALAR_SERIES { "beam_points" } else { "steps" };
+    let series = series_of(first);
+    let param = if first.beam_points > first.modes + series { "beam_points" } else { "steps" };
     let what = if runs.len() > 1 {
-        format!("{} runs of samples x (beam_points + modes + {SCALAR_SERIES} series)", runs.len())
+        format!("{} runs of samples x (beam_points + modes + {series} series)", runs.len())
     } else {
-        format!("samples x (beam_points + modes + {SCALAR_SERIES} series)")
+        format!("samples x (beam_points + modes + {series} series)")
     };
     Err(FlexError::TooLarge {
         param: param.to_string(),
