@@ -316,3 +316,26 @@ fn the_sweep_and_compare_views_chart_the_replays_tip_error() {
     assert!(chart.lines[1].label.starts_with("paper (stopped at "), "{}", chart.lines[1].label);
     assert_eq!(chart.lines[2].label, "stop at 100 mm");
 }
+
+/// The second page probe: a sweep from -1e308 to 1e308 hung the worker in plotters'
+/// tick search (an infinite span); its log twin spans 600 decades. Both draw, with the
+/// one value the core can run (ks = 0 in the middle) on the chart.
+#[test]
+fn sweeps_over_the_whole_range_of_doubles_draw() {
+    use flexarm::model::sweep::{sweep, SweepRequest};
+    use flexarm::plot::sweep::{draw_sweep, SweepAxis, SweepPanel};
+    use plotters::prelude::*;
+    let base = Params { steps: 20, ..Params::default() };
+    for (from, to, log) in [(-f64::MAX, f64::MAX, false), (1e308, -1e308, false), (1e-300, 1e300, true)] {
+        let rows = sweep(&base, &SweepRequest { key: "ks".into(), from, to, n: 5, log }).unwrap();
+        assert!(rows.iter().all(|r| r.value.is_finite()), "{from} {to}");
+        let axis = SweepAxis { label: "ks (N/m)".into(), log, current: Some(10.0), l2: vec![base.l2; rows.len()] };
+        let mut svg = String::new();
+        {
+            let area = SVGBackend::with_string(&mut svg, (600, 450)).into_drawing_area();
+            draw_sweep(&area, SweepPanel::Torque, &rows, &axis, &View::default()).unwrap();
+        }
+        assert!(svg.contains("<polyline") || svg.contains("<circle") || svg.contains("<path"), "{from} {to}");
+        assert!(!svg.contains("NaN") && !svg.contains("inf"), "{from} {to}");
+    }
+}

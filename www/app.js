@@ -40,6 +40,10 @@ const SWEEP_NAMES = {
 
 const $ = (id) => document.getElementById(id);
 
+/** Restarts of the engine in a row, for failures of the same state, before the page
+ * stops trying until the state changes. */
+const MAX_RESTARTS = 3;
+
 const page = {
   ctx: null,
   tables: null,
@@ -98,18 +102,19 @@ function sizesFrom(entries) {
   return changed;
 }
 
-/** Measures the canvases now and starts the computation (one layout, which the first
- * frame would do anyway, instead of waiting a frame for the first ResizeObserver
- * report); then watches their sizes and sends the state again when one changes. */
+/** Watches the canvases' sizes; the first report starts the computation, a later one
+ * sends the state again when a size changed. (Measuring them at once instead would
+ * run the page's first layout inside a script task: a 60 ms task on a fresh page.) */
 function watchSizes(start) {
-  page.ratio = window.devicePixelRatio || 1;
-  page.sizes = page.client.canvases.map((c) => {
-    const box = c.getBoundingClientRect();
-    return deviceSize(box.width, box.height);
-  });
-  start();
+  let started = false;
   const observer = new ResizeObserver((entries) => {
-    if (sizesFrom(entries) && page.state) send();
+    const changed = sizesFrom(entries);
+    if (!started) {
+      started = true;
+      start();
+    } else if (changed && page.state) {
+      send();
+    }
   });
   const watch = () => {
     observer.disconnect();
@@ -126,6 +131,11 @@ function send() {
   page.sentId += 1;
   document.body.dataset.state = 'busy';
   page.client.send({ type: 'state', id: page.sentId, state: page.state, sizes: page.sizes, ratio: page.ratio });
+  if (page.crashes > MAX_RESTARTS) {
+    // Stopped after repeated failures: a new state gets a fresh engine.
+    page.crashes = 0;
+    page.client.recover().catch(() => {});
+  }
 }
 
 /** The state changed: compute it, show it, keep it in the URL. */
@@ -136,12 +146,14 @@ function changed() {
   writeHash();
 }
 
-/** Keeps the state in the URL: at most once per 100 ms while a control moves (the
- * browser throttles history updates), and at the latest when the result is shown. */
+/** Keeps the state in the URL: at most once per 100 ms while a control moves, and at
+ * the latest when the result is shown; once a second while the animation plays and
+ * when it pauses (the browser throttles history updates, and then drops hash changes,
+ * past about 200 in 10 s). */
 let hashTimer = null;
 function writeHash() {
   if (page.applyingHash || hashTimer !== null) return;
-  hashTimer = setTimeout(flushHash, 100);
+  hashTimer = setTimeout(flushHash, page.playing ? 1000 : 100);
 }
 
 function flushHash() {
@@ -205,7 +217,8 @@ function showRefusal(error) {
 
 function onResult(msg) {
   if (msg.id !== page.sentId) return; // a newer state is on its way: this one is stale
-  flushHash();
+  page.crashes = 0;
+  if (!page.playing) flushHash();
   $('progress').hidden = true;
   page.result = msg;
   if (msg.error) {
@@ -261,6 +274,13 @@ function onMessage(msg) {
     pageErrors.push(msg.text);
   } else if (msg.type === 'crash') {
     pageErrors.push(msg.message);
+    page.crashes = (page.crashes || 0) + 1;
+    if (page.crashes > MAX_RESTARTS) {
+      // The same state keeps failing: restarting again would only loop.
+      document.body.dataset.state = 'error';
+      showBanner(`Something went wrong inside flexarm: ${msg.message}. It failed ${page.crashes} times in a row, so it stopped; change a setting, press Reset or reload the page.`);
+      return;
+    }
     showBanner(`Something went wrong inside flexarm: ${msg.message}. The page starts its computation again; reload it if this stays.`);
     page.client.recover().catch(() => {});
   }
@@ -319,9 +339,13 @@ function syncPreset() {
     cases: page.tables.presets.map((p) => [p.id, JSON.stringify(p.params)]),
   };
   const now = JSON.stringify(page.state.params);
+  const select = $('preset');
+  // Several entries may hold the same params (Fig. 5a is the defaults): the one chosen
+  // stays shown while it matches, so the keyboard can step past it.
+  const matches = (id) => (id === 'defaults' ? presetTexts.defaults === now : presetTexts.cases.some(([k, text]) => k === id && text === now));
+  if (select.value && matches(select.value)) return;
   const match = now === presetTexts.defaults ? ['defaults'] : presetTexts.cases.find(([, text]) => text === now);
   const value = match ? match[0] : '';
-  const select = $('preset');
   if (select.value !== value) select.value = value;
 }
 
@@ -366,6 +390,7 @@ function setPlaying(on) {
   play.setAttribute('aria-pressed', String(on));
   lastFrame = null;
   if (on) requestAnimationFrame(frame);
+  else flushHash();
 }
 
 // --- wiring ---------------------------------------------------------------------------------

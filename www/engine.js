@@ -64,6 +64,10 @@ export function createEngine(flexarm, contexts, post) {
   let drawnPanels = 0; // how many canvases the last drawing used
   const scales = new Map(flexarm.paramTable().map((s) => [s.key, s.control ? s.control.scale : 1]));
 
+  /** The id to report progress under: a newer state that wants the same work (a
+   * toggle or a resize during a sweep) shows the progress, not the state it replaced. */
+  const progressId = (id, stillWanted) => (latest && stillWanted() ? latest.id : id);
+
   const drop = (cache) => {
     if (cache && cache.value) cache.value.free();
     if (cache && cache.table) cache.table.free();
@@ -90,7 +94,7 @@ export function createEngine(flexarm, contexts, post) {
     const current = state.compare.split('.').reduce((o, k) => o[k], state.params);
     const value = new flexarm.Comparison(state.compare, current);
     for (let i = 0; i < variants.length; i += 1) {
-      post({ type: 'progress', id, done: i, total: variants.length, what: 'compare' });
+      post({ type: 'progress', id: progressId(id, stillWanted), done: i, total: variants.length, what: 'compare' });
       try {
         value.push(variants[i].option, flexarm.simulate(variants[i].params));
       } catch (e) {
@@ -112,6 +116,7 @@ export function createEngine(flexarm, contexts, post) {
     if (sweep && sweep.key === key && (sweep.finished || sweep.stopped)) return true;
     if (!sweep || sweep.key !== key) {
       drop(sweep);
+      sweep = null; // freed: a refused request below must not free it again
       const s = state.sweep;
       const scale = scales.get(s.key) || 1;
       const table = new flexarm.SweepTable(state.params, s.key, s.from * scale, s.to * scale, s.n, s.log);
@@ -122,7 +127,7 @@ export function createEngine(flexarm, contexts, post) {
       const now = Date.now();
       if (now - last > 100) {
         last = now;
-        post({ type: 'progress', id, done: sweep.table.done, total: sweep.table.total, what: 'sweep' });
+        post({ type: 'progress', id: progressId(id, stillWanted), done: sweep.table.done, total: sweep.table.total, what: 'sweep' });
         draw();
       }
       await yieldToMessages();
@@ -192,7 +197,10 @@ export function createEngine(flexarm, contexts, post) {
     const { id, state, ratio } = msg;
     setSizes(msg.sizes);
     const paramsKey = JSON.stringify(state.params);
-    const stillWanted = (key, of) => () => !latest || of(latest.state) === key;
+    // A sweep or comparison goes on while newer states want the same one (in the
+    // same view), and stops for anything else, a view change included (a sweep then
+    // resumes where it stopped when its view comes back).
+    const stillWanted = (key, of) => () => !latest || (latest.state.view === state.view && of(latest.state) === key);
     const result = { type: 'result', id };
     const t0 = performance.now();
     try {
@@ -339,6 +347,7 @@ export function tablesOf(flexarm) {
     presets: flexarm.presets(),
     warningKinds: flexarm.warningKinds(),
     compareKeys: flexarm.compareKeys(),
+    maxTimeIndex: flexarm.maxTimeIndex(),
     columns: flexarm.columns(),
   };
 }

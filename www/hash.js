@@ -167,7 +167,9 @@ export function decodeHash(hash, ctx) {
       case 't': {
         const n = parseNumber(value);
         if (n.error) return fail(n.error);
-        if (!Number.isInteger(n.value) || n.value < 0) return fail(`${cut(value)} is not a sample number`);
+        if (!Number.isInteger(n.value) || n.value < 0 || n.value > ctx.maxTimeIndex) {
+          return fail(`${cut(value)} is not a sample number (whole numbers 0 to ${ctx.maxTimeIndex})`);
+        }
         state.t = n.value;
         break;
       }

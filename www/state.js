@@ -15,11 +15,12 @@ export const DEFAULT_SWEEP_KEY = 'ks';
 
 /**
  * The context every pure module reads: the tables of the bindings.
- * `table`: paramTable(), `defaults`: defaultParams(), `compareKeys`: compareKeys().
+ * `table`: paramTable(), `defaults`: defaultParams(), `compareKeys`: compareKeys(),
+ * `maxTimeIndex`: maxTimeIndex().
  */
-export function makeContext({ table, defaults, compareKeys }) {
+export function makeContext({ table, defaults, compareKeys, maxTimeIndex }) {
   const byKey = new Map(table.map((s) => [s.key, s]));
-  return { table, defaults, compareKeys, byKey, numeric: numericSpecs(table) };
+  return { table, defaults, compareKeys, maxTimeIndex, byKey, numeric: numericSpecs(table) };
 }
 
 /** The sweep range of a parameter unless chosen: its control's range, in shown units. */

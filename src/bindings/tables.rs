@@ -105,3 +105,10 @@ pub fn columns() -> Result<JsValue, JsValue> {
 pub fn compare_keys() -> Vec<String> {
     COMPARE_KEYS.iter().map(|k| k.to_string()).collect()
 }
+
+/// The largest sample index a run can have (docs/model.md §2: the motion and the hold
+/// together have at most this many time steps), which bounds the hash's `t`.
+#[wasm_bindgen(js_name = maxTimeIndex)]
+pub fn max_time_index() -> u32 {
+    crate::model::spec::MAX_SAMPLES_INTERVALS as u32
+}

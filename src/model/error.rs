@@ -28,7 +28,7 @@ pub enum FlexError {
     },
     /// A planned tip point lies outside the annulus the arm can reach.
     #[error(
-        "the {which} ({x:.3}, {y:.3}) m is out of reach: the arm reaches {min:.3} m to {max:.3} m from the base (change {param})"
+        "the {which} ({x:.3}, {y:.3}) m is out of reach: the arm reaches {min:.3} m to {max:.3} m from the base (change {param}, or what places the point and the reach: l1, l2, the surface and path.preload_depth)"
     )]
     Unreachable {
         /// The parameter that placed the point there.

@@ -239,6 +239,22 @@ fn x_tick_text(v: f64, frame: &Frame, decimals: usize) -> String {
     }
 }
 
+/// A range the axes can be built on: finite ends within f64::MAX / 8 of zero (so the
+/// span and the tick arithmetic stay finite; plotters' tick search never ends on an
+/// infinite span, as a sweep from -1e308 to 1e308 showed) and a non-empty span. Data
+/// beyond it is clipped.
+fn drawable((lo, hi): (f64, f64)) -> (f64, f64) {
+    const LIMIT: f64 = f64::MAX / 8.0;
+    let bound = |v: f64, fallback: f64| if v.is_nan() { fallback } else { v.clamp(-LIMIT, LIMIT) };
+    let (lo, hi) = (bound(lo, 0.0), bound(hi, 1.0));
+    if hi > lo {
+        (lo, hi)
+    } else {
+        let pad = 0.5 * lo.abs().max(1.0);
+        (lo - pad, lo + pad)
+    }
+}
+
 /// Builds the frame on `area` (caption, legend strip, axes and grid) and returns the
 /// chart to draw the data on. Nothing here fills the area.
 pub(crate) fn chart<'a, DB: DrawingBackend>(
@@ -247,6 +263,7 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     entries: &[LegendEntry],
     drawn: &mut Drawn,
 ) -> Result<Chart<'a, DB>, PlotError> {
+    let frame = &Frame { x: drawable(frame.x), y: drawable(frame.y), ..*frame };
     let px = frame.font_px.max(6);
     let pxi = px as i32;
     let (area_w, area_h) = area.dim_in_pixel();

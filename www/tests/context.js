@@ -3,16 +3,13 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 import * as flexarm from '../pkg/flexarm.js';
+import { tablesOf } from '../engine.js';
 import { makeContext } from '../state.js';
 
 const wasm = readFileSync(fileURLToPath(new URL('../pkg/flexarm_bg.wasm', import.meta.url)));
 flexarm.initSync({ module: wasm });
 
 /** The context of the page, from the bindings. */
-export const ctx = makeContext({
-  table: flexarm.paramTable(),
-  defaults: flexarm.defaultParams(),
-  compareKeys: flexarm.compareKeys(),
-});
+export const ctx = makeContext(tablesOf(flexarm));
 
 export { flexarm };

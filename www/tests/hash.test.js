@@ -45,7 +45,7 @@ function randomState(r) {
   state.view = pick(r, VIEWS);
   state.motor = r() < 0.5;
   state.wrist = r() < 0.5;
-  state.t = r() < 0.5 ? 0 : Math.floor(r() * 1e6);
+  state.t = r() < 0.5 ? 0 : Math.floor(r() * (ctx.maxTimeIndex + 1));
   state.compare = pick(r, ctx.compareKeys);
   const key = pick(r, ctx.numeric).key;
   state.sweep = sweepOf(ctx, key, r() < 0.5 ? DEFAULT_SWEEP_POINTS : 2 + Math.floor(r() * (MAX_SWEEP_POINTS - 1)), r() < 0.3);
@@ -80,6 +80,18 @@ test('numbers follow the JSON grammar only', () => {
   assert.match(parseNumber('1e-400').error, /underflows/);
   assert.match(parseNumber('1e400').error, /overflows/);
   assert.equal(parseNumber('0e-400').value, 0);
+});
+
+// The second page probe: t = 1e20 passed the hash and failed the engine on every
+// restart (a loop of crashes); a sample number is at most the largest time index.
+test('t is a whole number from 0 to the largest sample index', () => {
+  for (const t of ['1e20', '9007199254740993', '18446744073709551616', String(ctx.maxTimeIndex + 1)]) {
+    const { state, problems } = decodeHash(`#t=${t}`, ctx);
+    assert.equal(problems.length, 1, t);
+    assert.match(problems[0].message, /is not a sample number \(whole numbers 0 to 400000\)/, t);
+    assert.equal(state.t, 0, t);
+  }
+  assert.equal(decodeHash(`#t=${ctx.maxTimeIndex}`, ctx).state.t, 400000);
 });
 
 // Issue 7's page reproductions, as written there.
