@@ -69,9 +69,10 @@ fn values_are_spaced_linearly_or_logarithmically_and_counts_are_rounded() {
     assert_eq!((rows[0].mode_change, rows[1].mode_change.is_some()), (None, true));
 }
 
-/// Issue 7's probe: ends whose difference or ratio leaves the finite normal numbers
-/// gave `inf` values (and an underflowed ratio ran ks = 0). Each value is checked
-/// against the closed form in logarithms (or halves), computed here independently.
+/// The second probe of the command line: ends whose difference or ratio leaves the
+/// finite normal numbers gave `inf` values (and an underflowed ratio ran ks = 0). Each
+/// value is checked against the closed form in logarithms (or halves), computed here
+/// independently.
 #[test]
 fn extreme_ends_give_finite_values_where_the_formula_would_overflow_or_underflow() {
     let cases: [(&str, f64, f64, usize, bool); 6] = [

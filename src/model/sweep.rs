@@ -246,8 +246,8 @@ pub fn sweep_row(base: &Params, spec: &ParamSpec, value: f64) -> SweepRow {
 /// Runs a whole sweep (docs/model.md §10.6): the request is checked first; a refused
 /// value gives its row with the error and the sweep goes on. With the `parallel`
 /// feature the runs use every core, but the runs held at once stay within one run's
-/// output budget together (in batches, one after another); the rows are the same whatever the
-/// thread count.
+/// output budget together (in batches, one after another); the rows are the same
+/// whatever the thread count.
 pub fn sweep(base: &Params, req: &SweepRequest) -> Result<Vec<SweepRow>, FlexError> {
     sweep_with_progress(base, req, || {})
 }
@@ -354,8 +354,9 @@ pub fn sweep_csv(rows: &[SweepRow]) -> String {
 mod tests {
     use super::{batches, output_numbers, spec, Params, OUTPUT_BUDGET};
 
-    /// Issue 7's probe: eight parallel runs of the largest size each held about 0.94 GB
-    /// and the process aborted. The runs held at once now stay within one run's budget.
+    /// The second probe of the command line: eight parallel runs of the largest size
+    /// each held about 0.94 GB and the process aborted. The runs held at once now stay
+    /// within one run's budget together.
     #[test]
     fn the_runs_held_at_once_stay_within_the_output_budget() {
         let large = Params { steps: 200_000, modes: 20, dwell: 5.0, ..Params::default() };
