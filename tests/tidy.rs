@@ -191,6 +191,9 @@ fn citations(text: &str) -> Vec<(usize, String)> {
     out
 }
 
+/// The team's own spec, outside the repository.
+const TEAM_SPEC: &str = concat!("MODEL", ".md");
+
 #[test]
 fn every_citation_of_docs_model_md_names_a_section_it_has() {
     let sections = model_sections();
@@ -202,7 +205,7 @@ fn every_citation_of_docs_model_md_names_a_section_it_has() {
     let mut stale = Vec::new();
     let sources: Vec<PathBuf> = ["src", "tests", "benches", "examples", "www", "xtask", "server"]
         .iter()
-        .flat_map(|d| files(&root().join(d), &[".rs", ".js", ".html", ".css", ".md"]))
+        .flat_map(|d| files(&root().join(d), &[".rs", ".js", ".html", ".css", ".md", ".json"]))
         .chain(
             ["index.html", "README.md", "ARCHITECTURE.md", "docs/model.md", "Cargo.toml"]
                 .iter()
@@ -218,15 +221,16 @@ fn every_citation_of_docs_model_md_names_a_section_it_has() {
             }
         }
         for (n, line) in text.lines().enumerate() {
-            // The team's spec is not part of the project: nothing may cite it.
-            if line.contains("MODEL.md") && !file.ends_with("tidy.rs") {
+            // The team's spec is not part of the project: nothing may cite it (its name is
+            // spelled in two parts so that this file does not cite it either).
+            if line.contains(TEAM_SPEC) {
                 stale.push(format!("{}:{}: {}", file.display(), n + 1, line.trim()));
             }
         }
     }
     assert!(checked > 50, "only {checked} citations found: the scan is blind");
     assert!(bad.is_empty(), "citations of sections docs/model.md does not have:\n{}", bad.join("\n"));
-    assert!(stale.is_empty(), "citations of MODEL.md, which is not in the repository:\n{}", stale.join("\n"));
+    assert!(stale.is_empty(), "citations of {TEAM_SPEC}, which is not in the repository:\n{}", stale.join("\n"));
 }
 
 #[test]
