@@ -27,6 +27,7 @@ use crate::model::spec::{self, Domain};
 use crate::model::sweep::SweepRow;
 use crate::model::validate::check_budget;
 use crate::model::{Choice, FlexError, Params, Results};
+use crate::plot::views::Panel;
 use crate::plot::{self, Drawn, PlotError, View};
 
 /// Installs the panic hook, so a Rust panic reaches the console with its message.
@@ -81,7 +82,8 @@ struct ViewOptions {
     wrist: bool,
     time_index: usize,
     exaggeration: Option<f64>,
-    font_px: Option<u32>,
+    /// Device pixels per CSS pixel: the text is drawn DEFAULT_FONT_PX CSS pixels high.
+    ratio: Option<f64>,
     /// Record every drawn text box and curve, for the layout tests.
     record: bool,
 }
@@ -97,9 +99,15 @@ fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
         wrist: o.wrist,
         time_index: o.time_index,
         exaggeration: o.exaggeration.filter(|g| g.is_finite() && *g > 0.0),
-        font_px: o.font_px.unwrap_or(View::default().font_px).clamp(8, 64),
+        font_px: font_px(o.ratio),
     };
     Ok((view, o.record))
+}
+
+/// The font size in device pixels for a pixel ratio (8 to 64 px, whatever the ratio).
+fn font_px(ratio: Option<f64>) -> u32 {
+    let ratio = ratio.filter(|r| r.is_finite() && *r > 0.0).unwrap_or(1.0);
+    libm::round(f64::from(plot::DEFAULT_FONT_PX) * ratio).clamp(8.0, 64.0) as u32
 }
 
 /// What a drawing reports to the page: the plotting areas and legends, and with
@@ -257,16 +265,16 @@ impl Simulation {
     /// returns its layout.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let r = &self.results;
-        on_context(context, view, |area, view, width| match panel {
-            "torque" => plot::draw_time_chart(area, &plot::torque_chart(r, view, width)?, view),
-            "force" => plot::draw_time_chart(area, &plot::force_chart(r, view, width)?, view),
-            "flex_torque" => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
-            "deflection" => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
-            "modal" => plot::draw_time_chart(area, &plot::modal_chart(r, view, width)?, view),
-            "replay" => plot::draw_time_chart(area, &plot::replay_chart(r, view, width)?, view),
-            "beam" => plot::draw_beam(area, r, view),
-            "scene" => plot::draw_scene(area, r, view),
-            _ => Err(unknown_panel(panel)),
+        on_context(context, view, |area, view, width| match Panel::from_id(panel) {
+            Some(Panel::Torque) => plot::draw_time_chart(area, &plot::torque_chart(r, view, width)?, view),
+            Some(Panel::Force) => plot::draw_time_chart(area, &plot::force_chart(r, view, width)?, view),
+            Some(Panel::FlexTorque) => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
+            Some(Panel::Deflection) => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
+            Some(Panel::Modal) => plot::draw_time_chart(area, &plot::modal_chart(r, view, width)?, view),
+            Some(Panel::Replay) => plot::draw_time_chart(area, &plot::replay_chart(r, view, width)?, view),
+            Some(Panel::Beam) => plot::draw_beam(area, r, view),
+            Some(Panel::Scene) => plot::draw_scene(area, r, view),
+            Some(Panel::Energy) | None => Err(unknown_panel(panel)),
         })
     }
 }
@@ -399,12 +407,18 @@ impl Comparison {
             self.runs.iter().filter_map(|(o, r)| r.as_ref().ok().map(|r| (o.as_str(), r))).collect();
         let what = self.label.as_str();
         let current = self.runs.iter().find(|(o, _)| *o == self.current).and_then(|(_, r)| r.as_ref().ok());
-        on_context(context, view, |area, view, width| match panel {
-            "torque" => plot::draw_time_chart(area, &plot::compare_torque_chart(&runs, what, view, width)?, view),
-            "force" => plot::draw_time_chart(area, &plot::compare_force_chart(&runs, what, view, width)?, view),
-            "beam" => plot::draw_compare_beam(area, &runs, view),
-            "replay" => plot::draw_time_chart(area, &plot::compare_replay_chart(&runs, what, view, width)?, view),
-            "scene" => match current.or(runs.first().map(|(_, r)| *r)) {
+        on_context(context, view, |area, view, width| match Panel::from_id(panel) {
+            Some(Panel::Torque) => {
+                plot::draw_time_chart(area, &plot::compare_torque_chart(&runs, what, view, width)?, view)
+            }
+            Some(Panel::Force) => {
+                plot::draw_time_chart(area, &plot::compare_force_chart(&runs, what, view, width)?, view)
+            }
+            Some(Panel::Beam) => plot::draw_compare_beam(area, &runs, view),
+            Some(Panel::Replay) => {
+                plot::draw_time_chart(area, &plot::compare_replay_chart(&runs, what, view, width)?, view)
+            }
+            Some(Panel::Scene) => match current.or(runs.first().map(|(_, r)| *r)) {
                 Some(r) => plot::draw_scene(area, r, view),
                 None => Err(PlotError("no variant ran".to_string())),
             },

@@ -8,6 +8,7 @@ use crate::model::spec;
 use crate::model::sweep::{sweep_csv, sweep_row, sweep_values, SweepRequest, SweepRow};
 use crate::model::Params;
 use crate::plot::sweep::{draw_sweep, SweepAxis, SweepPanel};
+use crate::plot::views::Panel;
 
 /// A sweep in progress (docs/model.md §10.6): the request checked once, then one
 /// run per call, so the page's worker can report progress and stop between runs.
@@ -85,12 +86,12 @@ impl SweepTable {
             current: self.spec.number(&self.base).map(|v| v / scale),
             l2,
         };
-        let panel = match panel {
-            "torque" => SweepPanel::Torque,
-            "force" => SweepPanel::Force,
-            "deflection" => SweepPanel::Deflection,
-            "energy" => SweepPanel::Energy,
-            "replay" => SweepPanel::Replay,
+        let panel = match Panel::from_id(panel) {
+            Some(Panel::Torque) => SweepPanel::Torque,
+            Some(Panel::Force) => SweepPanel::Force,
+            Some(Panel::Deflection) => SweepPanel::Deflection,
+            Some(Panel::Energy) => SweepPanel::Energy,
+            Some(Panel::Replay) => SweepPanel::Replay,
             _ => return Err(plot_error(unknown_panel(panel))),
         };
         on_context(context, view, |area, view, _| draw_sweep(area, panel, &shown, &axis, view))

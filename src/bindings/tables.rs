@@ -8,9 +8,12 @@ use wasm_bindgen::prelude::*;
 use super::to_js;
 use crate::model::choice::Choice;
 use crate::model::columns::COLUMNS;
+use crate::model::diagnostics::MIN_HOLD_STEPS;
 use crate::model::presets::PRESETS;
-use crate::model::spec::PARAMS;
+use crate::model::replay::STOP_DISTANCE_M;
+use crate::model::spec::{ParamSpec, PARAMS};
 use crate::model::{Params, WarningKind};
+use crate::plot::views::{MAX_CANVASES, VIEWS};
 
 /// The choices the compare view overlays, in the order of its menu.
 pub const COMPARE_KEYS: [&str; 5] = ["surface.profile", "joint_profile", "formulation", "contact", "planning"];
@@ -37,11 +40,40 @@ pub fn warning_meaning(kind: WarningKind) -> (&'static str, &'static str) {
     }
 }
 
-/// Every parameter (key, label, unit, group, domain, control, primary), in the
-/// order of `flexarm defaults`.
+/// Every parameter (key, label, unit, group, domain, control, primary, and the id of
+/// its control on the page), in the order of `flexarm defaults`.
 #[wasm_bindgen(js_name = paramTable)]
 pub fn param_table() -> Result<JsValue, JsValue> {
-    to_js(&PARAMS)
+    #[derive(Serialize)]
+    struct Row {
+        #[serde(flatten)]
+        spec: &'static ParamSpec,
+        id: String,
+    }
+    let rows: Vec<Row> = PARAMS.iter().map(|spec| Row { spec, id: spec.control_id() }).collect();
+    to_js(&rows)
+}
+
+/// The page's views, their tabs and their charts, in order (`src/plot/views.rs`).
+#[wasm_bindgen]
+pub fn views() -> Result<JsValue, JsValue> {
+    to_js(&VIEWS)
+}
+
+/// Figures the page's text quotes, as the core defines them.
+#[wasm_bindgen(js_name = pageFacts)]
+pub fn page_facts() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Facts {
+        /// How far off the plan the replay stops, m (docs/model.md §11).
+        replay_stop_m: f64,
+        /// The shortest hold with a residual vibration, time steps (docs/model.md §10.2).
+        min_hold_steps: usize,
+        /// The most canvases a view draws on.
+        max_canvases: usize,
+    }
+    to_js(&Facts { replay_stop_m: STOP_DISTANCE_M, min_hold_steps: MIN_HOLD_STEPS, max_canvases: MAX_CANVASES })
 }
 
 /// The default params (docs/model.md §2) as a JS object.

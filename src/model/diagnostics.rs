@@ -11,6 +11,10 @@ pub const SMALL_DEFLECTION_LIMIT: f64 = 0.05;
 /// Above this `mode_change` the modes have not converged (docs/model.md §10.4).
 pub const MODE_CHANGE_LIMIT: f64 = 0.01;
 
+/// The shortest hold, in time steps, with a residual vibration (docs/model.md §10.2:
+/// the last sample's one-sided stencil must lie in the hold too).
+pub const MIN_HOLD_STEPS: usize = 4;
+
 /// What the pass measured, for the diagnostics.
 pub(crate) struct Measured<'a> {
     /// The per-sample series.

@@ -7,7 +7,7 @@ use nalgebra::DVector;
 
 use crate::model::beam::Beam;
 use crate::model::beam_grid::{dense_grid, linspace, Grid, Peak};
-use crate::model::diagnostics::{diagnose, Measured};
+use crate::model::diagnostics::{diagnose, Measured, MIN_HOLD_STEPS};
 use crate::model::duhamel::Oscillator;
 use crate::model::error::FlexError;
 use crate::model::finite_diff::{first_derivative, second_derivative};
@@ -105,7 +105,7 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     // The hold's free vibration, from sample stop + 2 on (docs/model.md §10.2).
     let stop = traj.stop;
     let hold = samples - 1 - stop;
-    let mut residual = (hold >= 4).then(|| Peak::new(dim));
+    let mut residual = (hold >= MIN_HOLD_STEPS).then(|| Peak::new(dim));
     let mut modal = DVector::zeros(dim);
     // mode_change: the torques with the highest mode dropped, over the motion before the stop.
     let mut fewer = if n >= 2 { Some([Vec::with_capacity(stop), Vec::with_capacity(stop)]) } else { None };

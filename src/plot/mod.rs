@@ -15,6 +15,7 @@ mod layout;
 mod replay;
 mod scene;
 pub mod sweep;
+pub mod views;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -75,9 +76,12 @@ pub struct View {
     pub font_px: u32,
 }
 
+/// The charts' font size at one device pixel per CSS pixel, px.
+pub const DEFAULT_FONT_PX: u32 = 15;
+
 impl Default for View {
     fn default() -> Self {
-        View { motor: false, wrist: false, time_index: 0, exaggeration: None, font_px: 15 }
+        View { motor: false, wrist: false, time_index: 0, exaggeration: None, font_px: DEFAULT_FONT_PX }
     }
 }
 

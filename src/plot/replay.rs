@@ -6,11 +6,12 @@
 use super::chart::{downsample, Band, Line, TimeChart};
 use super::{bands, cursor_time, palette, t_end, PlotError, Variant, View};
 use crate::model::choice::Choice;
+use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::results::ReplaySeries;
 use crate::model::Results;
 
 /// How far off the plan the replay stops, mm (docs/model.md §11).
-const STOP_MM: f64 = 100.0;
+const STOP_MM: f64 = 1e3 * STOP_DISTANCE_M;
 
 /// The largest number of points a path in the scene is drawn with.
 const PATH_POINTS: usize = 1500;
@@ -47,7 +48,7 @@ pub(crate) fn torques_label(r: &Results) -> String {
 
 /// The stop's distance as a dashed line over the time axis.
 fn stop_line(t_end: f64) -> Line {
-    Line::dashed("stop at 100 mm", palette::GREY, vec![(0.0, STOP_MM), (t_end, STOP_MM)])
+    Line::dashed(&format!("stop at {STOP_MM} mm"), palette::GREY, vec![(0.0, STOP_MM), (t_end, STOP_MM)])
 }
 
 /// The tip error of the replay against time, mm, with the time after a stop shaded.
