@@ -1,17 +1,14 @@
 // The page's side of the engine: starts the Web Worker (a module worker from
 // www/worker.js, or, in the offline single file, a classic worker from a blob URL),
 // hands it the canvases as OffscreenCanvases and the compiled wasm, and falls back
-// to the engine on the main thread where no worker can start. The latest state
-// always wins: a run of more than LONG_RUN_MS whose params are no longer wanted is
-// stopped by ending the worker and starting a fresh one.
+// to the engine on the main thread where no worker can start. It speaks protocol.js:
+// requests out, events in, and it ends a long run that newer params no longer want.
+
+import { createEngine, tablesOf } from './engine.js';
+import { endsLongRun, request } from './protocol.js';
 import { compileWasm } from './wasm.js';
 
-/** A single run longer than this is ended when newer params arrive, ms. */
-export const LONG_RUN_MS = 250;
-
-function offline() {
-  return globalThis.FLEXARM_OFFLINE || null;
-}
+const offline = () => globalThis.FLEXARM_OFFLINE || null;
 
 /** Where the wasm comes from: the embedded base64 offline, else pkg/ beside this module. */
 function wasmSource() {
@@ -24,8 +21,7 @@ function wasmSource() {
  * module is evaluated, so that both overlap the worker's own start; null offline (the
  * worker decodes the embedded copy) or when the page cannot compile it (the worker
  * then tries itself). Not preloaded from the head: the download would then compete
- * with the style and scripts the first paint waits for (Lighthouse's largest
- * contentful paint on slow 4G went from about 2 s to 4.6 s). */
+ * with the style and scripts the first paint waits for. */
 const early = offline() ? Promise.resolve(null) : compileWasm(wasmSource()).catch(() => null);
 
 /** A fresh canvas in place of one whose control went to a worker. */
@@ -37,39 +33,31 @@ function freshCanvas(old) {
 
 /**
  * Starts the engine for `canvases` (the canvas elements, replaced in place when a
- * worker is restarted). `onMessage` gets every message of the engine. Resolves to the
- * client once the tables are known: {mode, tables, send(state message), call(request)
- * -> Promise, cancel(), restart()}.
+ * worker is restarted; `onCanvases` is called then). `onEvent` gets every event of
+ * the engine but answers. Resolves, once the tables are known, to the client:
+ * {mode, tables, canvases, send(stateMessage), call(type, fields) -> Promise,
+ * cancel() -> 'ended' | 'asked', recover(), panic()}.
  */
-export async function startEngine({ canvases, onMessage, useWorker = true }) {
-  // The worker compiles the wasm and hands the module back, for its restarts.
-  let module = null;
+export async function startEngine({ canvases, onEvent, onCanvases = () => {}, useWorker = true }) {
+  let module = null; // the compiled wasm, kept for restarts
   let worker = null;
   let engine = null; // the main-thread fallback
-  let fallback = null; // its bindings
-  let client = null;
   let callId = 0;
   const calls = new Map();
-  let lastState = null;
-  let running = null; // {id, params, since}: a single run the engine reported
-  let ready = null;
+  let lastState = null; // {msg, paramsText}
+  let running = null; // {params, since}: a single run the engine reported computing
 
   function deliver(msg) {
-    if (msg.call !== undefined) {
+    if (msg.type === 'answer') {
       const pending = calls.get(msg.call);
       calls.delete(msg.call);
-      if (pending) {
-        if (msg.error) pending.reject(new Error(msg.error));
-        else pending.resolve(msg.value);
-      }
+      if (pending && msg.error) pending.reject(new Error(msg.error));
+      else if (pending) pending.resolve(msg.value);
       return;
     }
-    if (msg.type === 'computing') {
-      running = { id: msg.id, since: performance.now(), params: lastState && lastState.paramsText };
-    } else if (msg.type === 'result') {
-      running = null;
-    }
-    onMessage(msg);
+    if (msg.type === 'computing') running = { since: performance.now(), params: lastState && lastState.paramsText };
+    else if (msg.type === 'result') running = null;
+    onEvent(msg);
   }
 
   function spawnWorker() {
@@ -87,18 +75,16 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
       let started = false;
       w.onmessage = (event) => {
         const msg = event.data;
-        if (!started) {
-          if (msg.type === 'ready') {
-            started = true;
-            module = msg.module;
-            resolve({ worker: w, tables: msg.tables });
-          } else if (msg.type === 'failed') {
-            w.terminate();
-            reject(new Error(msg.message));
-          }
-          return;
+        if (started) {
+          deliver(msg);
+        } else if (msg.type === 'ready') {
+          started = true;
+          module = msg.module;
+          resolve({ worker: w, tables: msg.tables });
+        } else if (msg.type === 'failed') {
+          w.terminate();
+          reject(new Error(msg.message));
         }
-        deliver(msg);
       };
       w.onerror = (event) => {
         if (!started) {
@@ -107,7 +93,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
           return;
         }
         event.preventDefault();
-        onMessage({ type: 'crash', message: event.message || 'the worker stopped' });
+        onEvent({ type: 'crash', message: event.message || 'the worker stopped' });
       };
       let offscreen;
       try {
@@ -125,18 +111,16 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
   }
 
   async function startFallback() {
-    const [flexarm, { createEngine, tablesOf }] = await Promise.all([import('./pkg/flexarm.js'), import('./engine.js')]);
+    const flexarm = await import('./pkg/flexarm.js');
     await flexarm.default({ module_or_path: module || (await early) || (await compileWasm(wasmSource())) });
-    fallback = flexarm;
-    const contexts = canvases.map((c) => c.getContext('2d'));
-    engine = createEngine(flexarm, contexts, (msg) => deliver(msg));
+    engine = createEngine(flexarm, canvases.map((c) => c.getContext('2d')), deliver);
     return tablesOf(flexarm);
   }
 
   /** Replaces the canvases (their control went to a worker that is gone). */
   function renewCanvases() {
     for (let i = 0; i < canvases.length; i += 1) canvases[i] = freshCanvas(canvases[i]);
-    if (client && client.onCanvases) client.onCanvases();
+    onCanvases();
   }
 
   async function start() {
@@ -158,7 +142,7 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
     else if (engine) setTimeout(() => engine.handle(msg), 0);
   }
 
-  /** Ends the worker and starts a fresh one (a long run is not wanted any more). */
+  /** Ends the worker and starts a fresh one, which computes the latest state if `resend`. */
   async function restart(resend) {
     if (!worker) return;
     worker.terminate();
@@ -167,55 +151,53 @@ export async function startEngine({ canvases, onMessage, useWorker = true }) {
     for (const pending of calls.values()) pending.reject(new Error('the engine was restarted'));
     calls.clear();
     renewCanvases();
-    ready = spawnWorker().then((s) => {
-      worker = s.worker;
-      if (resend && lastState) worker.postMessage(lastState.msg);
-    });
-    await ready;
+    const started = await spawnWorker();
+    worker = started.worker;
+    if (resend && lastState) worker.postMessage(lastState.msg);
   }
 
   const first = await start();
-  client = {
+  return {
     mode: first.mode,
     tables: first.tables,
     canvases,
-    /** Sends a state message: {type:'state', id, state, sizes, ratio}. */
-    send(msg) {
+    /** Sends a state message ({id, state, sizes, ratio}); the latest wins. */
+    send(fields) {
+      const msg = request('state', fields);
       const paramsText = JSON.stringify(msg.state.params);
       lastState = { msg, paramsText };
-      const stale = running && running.params !== paramsText && performance.now() - running.since > LONG_RUN_MS;
-      if (stale && worker) {
-        restart(true);
-        return;
-      }
-      post(msg);
+      if (worker && endsLongRun(running, paramsText, performance.now())) restart(true);
+      else post(msg);
     },
     /** A request answered by the engine. */
-    call(msg) {
+    call(type, fields = {}) {
       callId += 1;
-      const call = callId;
+      const msg = request(type, { ...fields, call: callId });
       return new Promise((resolve, reject) => {
-        calls.set(call, { resolve, reject });
-        post({ ...msg, call });
+        calls.set(msg.call, { resolve, reject });
+        post(msg);
       });
     },
-    /** Stops what runs: a sweep between two runs, a long single run by a restart. */
-    cancel() {
-      if (running && worker) return restart(false);
-      post({ type: 'cancel' });
-      return Promise.resolve();
+    /**
+     * Stops what runs: a long single run by ending its worker ('ended': no result
+     * comes), a sweep or comparison between two runs ('asked': its result comes,
+     * marked stopped).
+     */
+    async cancel() {
+      if (running && worker) {
+        await restart(false);
+        return 'ended';
+      }
+      post(request('cancel'));
+      return 'asked';
     },
     /** Starts a fresh worker after a crash and sends the latest state again. */
     recover() {
       return restart(true);
     },
-    /** Asks the engine to panic, for the page tests. */
+    /** Asks the engine to panic (builds for the page tests). */
     panic() {
-      if (worker) worker.postMessage({ type: 'panic' });
-      else setTimeout(() => fallback.panicForTesting(), 0);
+      post(request('panic'));
     },
-    /** Called after the canvases were replaced. */
-    onCanvases: null,
   };
-  return client;
 }

@@ -3,9 +3,6 @@
 
 import { formatShown, getParam, scaleOf } from './params.js';
 
-/** The element id of a parameter's control. */
-export const controlId = (key) => `ctl-${key.replace(/\./g, '-').replace(/\[(\d+)\]/g, '-$1')}`;
-
 /**
  * Builds every control into its group's fieldset (`#motion-controls`, `#arm-controls`,
  * `#surface-controls`, `#more-controls`); `onInput(key, value)` gets each change as
@@ -17,13 +14,16 @@ export function buildControls(ctx, onInput) {
     const box = document.getElementById(`${spec.group}-controls`);
     const row = document.createElement('div');
     row.className = 'control';
-    const id = controlId(spec.key);
+    const { id } = spec;
+    // The label names the control; the value beside it is an output of its own (an
+    // output inside a label would be labelling the wrong control).
+    const head = document.createElement('div');
+    head.className = 'control-head';
     const label = document.createElement('label');
     label.htmlFor = id;
-    const name = document.createElement('span');
     const unit = spec.control ? spec.control.unit : '';
-    name.textContent = spec.label + (unit ? ` (${unit})` : '');
-    label.append(name);
+    label.textContent = spec.label + (unit ? ` (${unit})` : '');
+    head.append(label);
     let input;
     if (spec.domain.type === 'choice') {
       input = document.createElement('select');
@@ -36,7 +36,7 @@ export function buildControls(ctx, onInput) {
       const out = document.createElement('output');
       out.htmlFor = id;
       out.id = `${id}-value`;
-      label.append(out);
+      head.append(out);
     }
     input.id = id;
     input.dataset.key = spec.key;
@@ -45,7 +45,7 @@ export function buildControls(ctx, onInput) {
     error.id = `${id}-error`;
     error.setAttribute('role', 'alert');
     input.setAttribute('aria-describedby', error.id);
-    row.append(label, input, error);
+    row.append(head, input, error);
     box.append(row);
     input.addEventListener('input', () => {
       let value = input.value;
@@ -54,11 +54,10 @@ export function buildControls(ctx, onInput) {
       onInput(spec.key, value);
     });
   }
-  const inputs = new Map(specs.map((spec) => [spec.key, document.getElementById(controlId(spec.key))]));
-  const outputs = new Map(specs.map((spec) => [spec.key, document.getElementById(`${controlId(spec.key)}-value`)]));
+  const inputs = new Map(specs.map((spec) => [spec.key, document.getElementById(spec.id)]));
+  const outputs = new Map(specs.map((spec) => [spec.key, document.getElementById(`${spec.id}-value`)]));
   const shown = new Map();
   return {
-    specs,
     /** Shows a params object; only the controls whose value changed are touched. */
     show(params) {
       for (const spec of specs) {
@@ -70,7 +69,9 @@ export function buildControls(ctx, onInput) {
           input.value = raw;
         } else {
           input.value = String(raw / scaleOf(spec));
-          outputs.get(spec.key).textContent = formatShown(spec, raw);
+          const text = formatShown(spec, raw);
+          outputs.get(spec.key).textContent = text;
+          input.setAttribute('aria-valuetext', text);
         }
       }
     },

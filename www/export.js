@@ -26,7 +26,7 @@ export function dataUrl(blob) {
 /** Wires the download buttons to the engine `client`; `panels()` names the charts. */
 export function wireExport(client, panels) {
   const text = async (kind, name, type) => {
-    const value = await client.call({ type: 'export', kind });
+    const value = await client.call('export', { kind });
     if (value !== null) download(name, new Blob([value], { type }));
   };
   document.getElementById('export-csv').addEventListener('click', () => text('csv', 'flexarm.csv', 'text/csv'));
@@ -35,8 +35,8 @@ export function wireExport(client, panels) {
   document.getElementById('export-png').addEventListener('click', async () => {
     const names = panels();
     for (let i = 0; i < names.length; i += 1) {
-      // eslint-disable-next-line no-await-in-loop
-      const blob = await client.call({ type: 'export', kind: 'png', index: i });
+      // eslint-disable-next-line no-await-in-loop -- one download after the other
+      const blob = await client.call('export', { kind: 'png', index: i });
       if (blob) download(`flexarm-${names[i]}.png`, blob);
     }
   });

@@ -8,14 +8,14 @@
 //   grammar only (`12`, `-0.5`, `1e-3`; no `0x10`, `0b11`, ` 5 `), whole numbers for
 //   counts, option names for choices. A number outside the allowed range is set to
 //   its nearest end (and listed). The old `surface.pivot=0.9,0.2` is read too.
-// - `view=paper|flexible|compare|sweep`; `motor`, `wrist`, `log` are booleans,
+// - `view=` one of the views (paper, flexible, compare, sweep); `motor`, `wrist`, `log` are booleans,
 //   written 1 or 0 (true and false are read too); `t` is a sample number;
 //   `compare` names the compared choice (the old `compare=1` opens the compare view);
 //   `sweep`, `from`, `to` (shown units), `n` set the sweep.
 // - A key given twice: the last entry wins, the earlier one is listed as dropped.
 
 import { getParam, setParam, scaleOf, shownText, shownUnit } from './params.js';
-import { MAX_SWEEP_POINTS, VIEWS, defaultState, sweepRange } from './state.js';
+import { MAX_SWEEP_POINTS, defaultState, sweepRange } from './state.js';
 
 /** Longest quoted input a notice repeats. */
 export const QUOTE_LIMIT = 80;
@@ -142,7 +142,7 @@ export function decodeHash(hash, ctx) {
     }
     switch (key) {
       case 'view':
-        if (!VIEWS.includes(value)) return fail(`\`${cut(value)}\` is not one of ${VIEWS.join(', ')}`);
+        if (!ctx.viewIds.includes(value)) return fail(`\`${cut(value)}\` is not one of ${ctx.viewIds.join(', ')}`);
         state.view = value;
         explicitView = true;
         break;
@@ -210,7 +210,7 @@ export function decodeHash(hash, ctx) {
 export function encodeHash(state, ctx) {
   const parts = [];
   const put = (key, value) => parts.push(`${key}=${encodeURIComponent(value)}`);
-  if (state.view !== 'paper') put('view', state.view);
+  if (state.view !== ctx.viewIds[0]) put('view', state.view);
   for (const spec of ctx.table) {
     const now = getParam(state.params, spec.key);
     if (Object.is(now, getParam(ctx.defaults, spec.key))) continue;

@@ -1,10 +1,7 @@
-// The page's one state object: the solver's params plus the view choices. Pure:
-// what the defaults are comes from the tables Rust exports (the context).
+// The page's state: the solver's params plus the view choices. Pure: the views, the
+// defaults and the limits come from the tables Rust exports (the context).
 
 import { cloneParams, numericSpecs } from './params.js';
-
-/** The views, in the order of their tabs. */
-export const VIEWS = ['paper', 'flexible', 'compare', 'sweep'];
 
 /** Most points of a sweep on the page (the core allows more). */
 export const MAX_SWEEP_POINTS = 201;
@@ -14,13 +11,25 @@ export const DEFAULT_SWEEP_POINTS = 41;
 export const DEFAULT_SWEEP_KEY = 'ks';
 
 /**
- * The context every pure module reads: the tables of the bindings.
- * `table`: paramTable(), `defaults`: defaultParams(), `compareKeys`: compareKeys(),
- * `maxTimeIndex`: maxTimeIndex().
+ * The context every pure module reads, from the tables of the bindings (engine.js
+ * `tablesOf`): `table` (parameters), `defaults`, `compareKeys`, `maxTimeIndex`,
+ * `views` (each view's tab and charts), `facts` (figures the page's text quotes),
+ * `presets`, `warningKinds`.
  */
-export function makeContext({ table, defaults, compareKeys, maxTimeIndex }) {
+export function makeContext(tables) {
+  const { table, views } = tables;
   const byKey = new Map(table.map((s) => [s.key, s]));
-  return { table, defaults, compareKeys, maxTimeIndex, byKey, numeric: numericSpecs(table) };
+  const viewIds = views.map((v) => v.id);
+  return { ...tables, byKey, numeric: numericSpecs(table), viewIds, viewOf: new Map(views.map((v) => [v.id, v])) };
+}
+
+/** Whether a state's params ask for the replay (docs/model.md §11). */
+export const replayOn = (state) => state.params.replay !== undefined && state.params.replay !== 'none';
+
+/** The charts a state draws, one per canvas: its view's, and the replay's when it runs. */
+export function panelsOf(ctx, state) {
+  const view = ctx.viewOf.get(state.view);
+  return replayOn(state) ? [...view.panels, view.replay] : view.panels;
 }
 
 /** The sweep range of a parameter unless chosen: its control's range, in shown units. */
@@ -39,16 +48,11 @@ export function sweepOf(ctx, key, n = DEFAULT_SWEEP_POINTS, log = false) {
 export function defaultState(ctx) {
   return {
     params: cloneParams(ctx.defaults),
-    view: 'paper',
+    view: ctx.viewIds[0],
     motor: false,
     wrist: false,
     t: 0,
     compare: ctx.compareKeys[0],
     sweep: sweepOf(ctx, DEFAULT_SWEEP_KEY),
   };
-}
-
-/** A deep copy of a state. */
-export function cloneState(state) {
-  return JSON.parse(JSON.stringify(state));
 }

@@ -9,7 +9,10 @@ import { makeContext } from '../state.js';
 const wasm = readFileSync(fileURLToPath(new URL('../pkg/flexarm_bg.wasm', import.meta.url)));
 flexarm.initSync({ module: wasm });
 
+/** The tables of the page, from the bindings. */
+export const tables = tablesOf(flexarm);
+
 /** The context of the page, from the bindings. */
-export const ctx = makeContext(tablesOf(flexarm));
+export const ctx = makeContext(tables);
 
 export { flexarm };

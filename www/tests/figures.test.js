@@ -4,11 +4,10 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { panelsOf, PANELS } from '../engine.js';
 import { decodeHash, encodeHash } from '../hash.js';
 import { cloneParams } from '../params.js';
-import { replayFigures } from '../readouts.js';
-import { defaultState } from '../state.js';
+import { replayFigures } from '../figures.js';
+import { defaultState, panelsOf } from '../state.js';
 import { ctx, flexarm } from './context.js';
 
 /** The summary of a run of the defaults with some params changed. */
@@ -31,14 +30,14 @@ function numberIn(text, before, unit) {
 test('without the replay there is no replay figure and no fifth chart', () => {
   const summary = summaryOf({});
   assert.equal(summary.replay, 'none');
-  assert.deepEqual(replayFigures(summary), []);
+  assert.deepEqual(replayFigures(summary, ctx.facts), []);
   const state = defaultState(ctx);
-  for (const view of Object.keys(PANELS)) assert.deepEqual(panelsOf({ ...state, view }), PANELS[view]);
+  for (const { id, panels } of ctx.views) assert.deepEqual(panelsOf(ctx, { ...state, view: id }), panels);
 });
 
 test('the consistent torques keep the tip within about 0.01 mm, the rigid ones about 10 mm', () => {
   for (const [replay, lo, hi] of [['flexible', 0.003, 0.03], ['rigid', 3, 30]]) {
-    const rows = replayFigures(summaryOf({ replay }));
+    const rows = replayFigures(summaryOf({ replay }), ctx.facts);
     const [[term, tip], [forceTerm, force]] = rows;
     assert.equal(term, 'Replay');
     assert.match(tip, new RegExp(`^the ${replay} torques keep the tip within `));
@@ -51,7 +50,7 @@ test('the consistent torques keep the tip within about 0.01 mm, the rigid ones a
 
 test("the paper's torques throw the arm off the plan", () => {
   const summary = summaryOf({ replay: 'flexible', formulation: 'paper' });
-  const [[, tip], [, force]] = replayFigures(summary);
+  const [[, tip], [, force]] = replayFigures(summary, ctx.facts);
   const t = numberIn(tip, 'leaves the plan at t =', 's:');
   assert.ok(t >= 0.5 && t <= 3, tip);
   assert.equal(t, Number(summary.diagnostics.replay_stopped_at.toFixed(2)));
@@ -67,8 +66,8 @@ test('the replay is in the hash and adds its chart to every view', () => {
     const back = decodeHash(`#${hash}`, ctx);
     assert.deepEqual(back.problems, []);
     assert.equal(back.state.params.replay, replay);
-    for (const view of Object.keys(PANELS)) {
-      assert.deepEqual(panelsOf({ ...back.state, view }), [...PANELS[view], 'replay']);
+    for (const { id, panels, replay } of ctx.views) {
+      assert.deepEqual(panelsOf(ctx, { ...back.state, view: id }), [...panels, replay]);
     }
   }
   const bad = decodeHash('#replay=yes', ctx);

@@ -5,7 +5,7 @@ import test from 'node:test';
 
 import { decodeHash, encodeHash, parseNumber } from '../hash.js';
 import { getParam, scaleOf, setParam } from '../params.js';
-import { DEFAULT_SWEEP_POINTS, MAX_SWEEP_POINTS, VIEWS, defaultState, sweepOf } from '../state.js';
+import { DEFAULT_SWEEP_POINTS, MAX_SWEEP_POINTS, defaultState, sweepOf } from '../state.js';
 import { ctx } from './context.js';
 
 /** A small seeded generator, so a failure can be repeated. */
@@ -42,7 +42,7 @@ function randomState(r) {
       setParam(state.params, spec.key, Math.min(max, Math.max(min, shown * scale)));
     }
   }
-  state.view = pick(r, VIEWS);
+  state.view = pick(r, ctx.viewIds);
   state.motor = r() < 0.5;
   state.wrist = r() < 0.5;
   state.t = r() < 0.5 ? 0 : Math.floor(r() * (ctx.maxTimeIndex + 1));

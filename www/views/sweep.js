@@ -50,8 +50,16 @@ export function buildSweep(ctx, onChange) {
   };
 }
 
+/** Shows a sweep's result: how far it got and the values it refused. */
+export function showSweepResult(ctx, state, sweep, stopped) {
+  renderRefused(document.getElementById('sweep-refused'), ctx, state.sweep, sweep.rows);
+  document.getElementById('sweep-status').textContent = stopped
+    ? `stopped after ${sweep.done} of ${sweep.total} values`
+    : `${sweep.total} values, ${sweep.rows.filter((r) => r.error).length} refused`;
+}
+
 /** Lists the refused values of a sweep with their reasons. */
-export function renderRefused(ul, ctx, sweep, rows) {
+function renderRefused(ul, ctx, sweep, rows) {
   const spec = ctx.byKey.get(sweep.key);
   const refused = rows.filter((r) => r.error);
   ul.replaceChildren(...refused.map((r) => {

@@ -144,14 +144,14 @@ impl Page {
 
     /// The errors the page collected (console.error, uncaught errors, CSP violations).
     pub async fn errors(&self) -> Vec<String> {
-        let v = self.js("return window.flexarmErrors || ['the page script never ran']").await;
+        let v = self.js("return (window.flexarm && window.flexarm.errors) || ['the page script never ran']").await;
         v.as_array().map(|a| a.iter().map(|e| e.as_str().unwrap_or_default().to_string()).collect()).unwrap_or_default()
     }
 
     /// A fingerprint of each of the four canvases' pixels ("hash:ink"), read where
     /// the canvases are drawn (the worker, or the page in the fallback).
     pub async fn canvas_prints(&self) -> Vec<String> {
-        let v = self.js("return window.flexarmPrints()").await;
+        let v = self.js("return window.flexarm.prints()").await;
         v.as_array().expect("four prints").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
     }
 
@@ -202,19 +202,19 @@ impl Page {
     /// The main-thread time of each input event so far (from the page's capturing
     /// `input` listener on document to its bubbling one), ms.
     pub async fn input_times(&self) -> Vec<f64> {
-        let v = self.js("return window.flexarmInputTimes").await;
+        let v = self.js("return window.flexarm.inputTimes").await;
         v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
     }
 
     /// The durations of the long animation frames seen so far, ms.
     pub async fn long_frames(&self) -> Vec<f64> {
-        let v = self.js("return window.flexarmLongFrames.map(f => f.duration)").await;
+        let v = self.js("return window.flexarm.longFrames.map(f => f.duration)").await;
         v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
     }
 
     /// The long animation frames seen so far with their scripts, for messages.
     pub async fn long_frame_details(&self) -> Value {
-        self.js("return window.flexarmLongFrames").await
+        self.js("return window.flexarm.longFrames").await
     }
 
     /// Waits (up to `secs`) until the page state is `want`.

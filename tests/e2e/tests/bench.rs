@@ -24,23 +24,23 @@ async fn page_benchmark() {
     let page = Page::open(1280, 720).await;
     page.client.goto(&page.url.clone()).await.unwrap();
     settle(&page, 30).await;
-    let first = page.js("return window.flexarmFirstReady").await.as_f64().unwrap_or(f64::NAN);
+    let first = page.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
     let wasm =
         std::fs::metadata(flexarm_e2e::repo_root().join("www/pkg/flexarm_bg.wasm")).map(|m| m.len()).unwrap_or(0);
     println!(
         "page: the sources (unbundled modules, as the page tests serve them), first plots {first:.0} ms after navigation start in a fresh browser (startup steps {}); wasm {wasm} bytes; engine in a {}",
-        page.js("return window.flexarmStartup").await,
-        page.js("return window.flexarmMode").await
+        page.js("return window.flexarm.startup").await,
+        page.js("return window.flexarm.mode").await
     );
     let dist = Page::open_serving(&flexarm_e2e::repo_root().join("dist"), "/", 1280, 720).await;
     for _ in 0..2 {
         dist.client.goto("about:blank").await.unwrap();
         dist.client.goto(&dist.url.clone()).await.unwrap();
         settle(&dist, 30).await;
-        let first = dist.js("return window.flexarmFirstReady").await.as_f64().unwrap_or(f64::NAN);
+        let first = dist.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
         println!(
             "page: dist/ (what cargo xtask serve serves), first plots {first:.0} ms after navigation start (startup steps {})",
-            dist.js("return window.flexarmStartup").await
+            dist.js("return window.flexarm.startup").await
         );
     }
     dist.close().await;
@@ -52,7 +52,7 @@ async fn page_benchmark() {
     ] {
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
         settle(&page, 30).await;
-        page.js("window.flexarmInputTimes.length = 0; window.flexarmLongFrames.length = 0; return 0").await;
+        page.js("window.flexarm.inputTimes.length = 0; window.flexarm.longFrames.length = 0; return 0").await;
         for _ in 0..2 {
             page.drag("#ctl-ks", 60, 16).await;
             settle(&page, 30).await;
@@ -76,11 +76,11 @@ async fn page_benchmark() {
     // the worker, as the difference of the runs with and without it (target 30 ms).
     page.client.goto(&page.url.clone()).await.unwrap();
     settle(&page, 30).await;
-    let timed = page.js("return window.flexarmTimeReplay(21)").await;
+    let timed = page.js("return window.flexarm.timeReplay(21)").await;
     let median = |k: &str| timed[k]["median"].as_f64().unwrap_or(f64::NAN);
     println!(
         "page: the replay at the defaults in the {}: {:.1} ms flexible, {:.1} ms rigid (run without it {:.1} ms, with it {:.1} ms and {:.1} ms; medians of 21)",
-        page.js("return window.flexarmMode").await,
+        page.js("return window.flexarm.mode").await,
         median("flexible") - median("none"),
         median("rigid") - median("none"),
         median("none"),
@@ -99,7 +99,7 @@ async fn page_benchmark() {
         if !frames.is_empty() {
             println!(
                 "page: {what}, the long frames (first plots at {} ms): {}",
-                page.js("return window.flexarmFirstReady").await,
+                page.js("return window.flexarm.firstReady").await,
                 page.long_frame_details().await
             );
         }

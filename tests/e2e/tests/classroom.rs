@@ -69,7 +69,7 @@ async fn a_link_with_bad_entries_still_opens_and_lists_them() {
     // form of the pivot is read and written as its one changed element).
     assert!(href.contains("l1=0.55") && href.contains("surface.pivot[1]=0.25"), "{href}");
     let json: Value =
-        serde_json::from_str(page.js("return window.flexarmExport('json')").await.as_str().unwrap()).unwrap();
+        serde_json::from_str(page.js("return window.flexarm.export('json')").await.as_str().unwrap()).unwrap();
     assert_eq!(json["params"]["l1"], 0.55);
     assert_eq!(json["params"]["surface"]["pivot"], serde_json::json!([0.9, 0.25]));
     assert_eq!(page.errors().await, Vec::<String>::new());
@@ -113,18 +113,18 @@ async fn presets_set_the_papers_cases_and_the_url() {
 async fn exports_give_the_command_lines_numbers_and_each_plot_as_png() {
     let page = Page::open(1280, 1000).await;
     page.goto(&format!("{}#ks=25&surface.profile=parabolic&planning=task&modes=5", page.url)).await;
-    let json = page.js("return window.flexarmExport('json')").await;
+    let json = page.js("return window.flexarm.export('json')").await;
     let exported: Value = serde_json::from_str(json.as_str().unwrap()).unwrap();
     let params = flexarm::Params::from_value(exported["params"].clone()).unwrap();
     assert_eq!((params.ks, params.modes), (25.0, 5));
     let native = flexarm::simulate(&params).unwrap();
     // The page's solver is the same code compiled to wasm, with the same libm: the same bits.
     assert_eq!(json.as_str().unwrap(), serde_json::to_string(&native).unwrap());
-    let csv = page.js("return window.flexarmExport('csv')").await;
+    let csv = page.js("return window.flexarm.export('csv')").await;
     assert_eq!(csv.as_str().unwrap(), native.to_csv());
     assert!(csv.as_str().unwrap().contains("# peak_penetration = "));
     for plot in ["torque", "force", "beam", "scene"] {
-        let url = page.js(&format!("return window.flexarmExport('{plot}')")).await;
+        let url = page.js(&format!("return window.flexarm.export('{plot}')")).await;
         let data = url.as_str().unwrap().strip_prefix("data:image/png;base64,").expect("a PNG data URL");
         let png = base64::engine::general_purpose::STANDARD.decode(data).unwrap();
         assert_eq!(&png[1..4], b"PNG", "{plot}");
@@ -166,14 +166,14 @@ async fn the_dist_site_works_under_a_sub_path() {
     let page = Page::open_serving(&dist, "/flexarm/", 1280, 1000).await;
     assert!(page.url.ends_with("/flexarm/"));
     page.goto(&page.url.clone()).await;
-    let resources = page.js("return window.flexarmResources().then(r => r.map(e => new URL(e).pathname))").await;
+    let resources = page.js("return window.flexarm.resources().then(r => r.map(e => new URL(e).pathname))").await;
     let paths: Vec<&str> = resources.as_array().unwrap().iter().map(|r| r.as_str().unwrap()).collect();
     assert!(paths.contains(&"/flexarm/www/pkg/flexarm_bg.wasm"), "{paths:?}");
     assert!(paths.iter().all(|p| p.starts_with("/flexarm/")), "{paths:?}");
     for print in page.canvas_prints().await {
         assert!(print.split(':').nth(1).unwrap().parse::<usize>().unwrap() > 2000, "{print}");
     }
-    assert_eq!(page.js("return window.flexarmMode").await, "worker");
+    assert_eq!(page.js("return window.flexarm.mode").await, "worker");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -190,7 +190,7 @@ async fn the_offline_file_draws_its_plots_from_disk() {
     for print in page.canvas_prints().await {
         assert!(print.split(':').nth(1).unwrap().parse::<usize>().unwrap() > 2000, "{print}");
     }
-    assert_eq!(page.js("return window.flexarmMode").await, "worker", "the offline file runs its worker from a blob");
+    assert_eq!(page.js("return window.flexarm.mode").await, "worker", "the offline file runs its worker from a blob");
     page.keys("#ctl-ks", key::END).await;
     page.wait_state("ready").await;
     assert!(page.text("#figures").await.contains("Peak normal force"));

@@ -21,8 +21,8 @@ async fn settle(page: &Page) -> String {
 /// parses and lays out a fresh page are reported by the benchmark, not counted here).
 async fn long_work(page: &Page) -> Vec<String> {
     let v = page
-        .js("const first = window.flexarmFirstReady || 0;
-             return window.flexarmLongFrames.flatMap(f => {
+        .js("const first = window.flexarm.firstReady || 0;
+             return window.flexarm.longFrames.flatMap(f => {
                const slow = f.scripts.filter(s => Number(s.split(' ').slice(-2)[0]) > 50);
                return f.start > first || slow.length ? [JSON.stringify(f)] : [];
              })")
@@ -41,7 +41,7 @@ async fn heavy_cases_have_no_long_animation_frame() {
     page.keys("#ctl-ks", key::END).await;
     tokio::time::sleep(std::time::Duration::from_millis(300)).await;
     assert_eq!(settle(&page).await, "ready");
-    assert_eq!(page.js("return window.flexarmState().params.steps").await, 200000);
+    assert_eq!(page.js("return window.flexarm.state().params.steps").await, 200000);
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames with a heavy link: {long:?}");
     // The heavy run itself, to its end, while the page answers input.

@@ -9,7 +9,7 @@ fn controls() -> Vec<&'static str> {
 }
 
 fn css_of(key: &str) -> String {
-    format!("#ctl-{}", key.replace(['.', '['], "-").replace(']', ""))
+    format!("#{}", flexarm::model::spec::find(key).expect("a parameter").control_id())
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -29,7 +29,7 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     assert_eq!(page.text("#ctl-ks-value").await, "10.0 N/m");
     assert_eq!(page.text("#ctl-surface-alpha_start-value").await, "120 °");
     let no_external = page
-        .js("return window.flexarmResources().then(r => r.length > 3 && r.every(e => e.startsWith(location.origin)))")
+        .js("return window.flexarm.resources().then(r => r.length > 3 && r.every(e => e.startsWith(location.origin)))")
         .await;
     assert_eq!(no_external, true, "a request left the page's origin");
     let csp = page.js("return document.querySelector('meta[http-equiv=\"Content-Security-Policy\"]').content").await;
@@ -154,7 +154,7 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
 async fn a_panic_in_the_solver_shows_the_error_banner() {
     let page = Page::load(1280, 1000).await;
     assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
-    page.js("window.flexarmPanic(); return 0").await;
+    page.js("window.flexarm.panic(); return 0").await;
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
     while page.js("return document.getElementById('banner').hidden").await == true {
         assert!(std::time::Instant::now() < deadline, "no banner after a panic");

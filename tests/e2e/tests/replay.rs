@@ -128,7 +128,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
 async fn every_compare_variant_runs_the_replay_of_the_base_params() {
     let page = Page::open(1280, 1000).await;
     open(&page, "view=compare&compare=formulation&replay=flexible").await;
-    let rows = page.js("return window.flexarmResult().variants").await;
+    let rows = page.js("return window.flexarm.result().variants").await;
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), Formulation::NAMES.len());
     for (row, (formulation, name)) in rows.iter().zip(Formulation::ALL) {
@@ -162,7 +162,7 @@ async fn the_sweep_charts_the_replays_tip_error_and_its_csv_is_the_cores() {
     let req = SweepRequest { key: "ks".into(), from: 5.0, to: 20.0, n: 4, log: false };
     let native = sweep_csv(&sweep(&base, &req).unwrap());
     assert!(native.lines().next().unwrap().ends_with(",replay_tip_error"));
-    let csv = page.js("return window.flexarmExport('sweep-csv')").await;
+    let csv = page.js("return window.flexarm.export('sweep-csv')").await;
     assert_eq!(csv.as_str().unwrap(), native);
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;

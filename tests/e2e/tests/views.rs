@@ -80,7 +80,7 @@ async fn compare_variants_equal_single_runs() {
     let page = Page::open(1280, 1000).await;
     // Figs 4, 6 and 8 in one view: the joint profiles on the stationary surface.
     assert_eq!(open(&page, "view=compare&compare=joint_profile&surface.profile=stationary&ks=15").await, "ready");
-    let rows = page.js("return window.flexarmResult().variants").await;
+    let rows = page.js("return window.flexarm.result().variants").await;
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for (row, (joint, name)) in rows.iter().zip([
@@ -121,7 +121,7 @@ async fn the_sweep_csv_equals_the_cores() {
         ),
     ] {
         assert_eq!(open(&page, hash).await, "ready", "{hash}");
-        let csv = page.js("return window.flexarmExport('sweep-csv')").await;
+        let csv = page.js("return window.flexarm.export('sweep-csv')").await;
         let native = sweep_csv(&sweep(&Params::default(), &req).unwrap());
         assert_eq!(csv.as_str().unwrap(), native, "{hash}");
         // And the command line with the same arguments, byte for byte.
@@ -153,7 +153,7 @@ async fn clicking_a_sweep_point_sets_the_parameter() {
     // The middle of the first chart's plotting area: ks = 50.
     let at = page
         .js("const c = document.getElementById('plot-0'); const r = c.getBoundingClientRect();
-             return window.flexarmLayout().then(l => { const p = l[0].plots[0];
+             return window.flexarm.layout().then(l => { const p = l[0].plots[0];
                return [r.left + (p.left + p.right) / 2 / l[0].width * r.width, r.top + (p.top + p.bottom) / 2 / l[0].height * r.height]; })")
         .await;
     let (x, y) = (at[0].as_f64().unwrap(), at[1].as_f64().unwrap());
@@ -162,7 +162,7 @@ async fn clicking_a_sweep_point_sets_the_parameter() {
     ))
     .await;
     page.wait_state_for("ready", 60).await;
-    assert_eq!(page.js("return window.flexarmState().params.ks").await, 50.0);
+    assert_eq!(page.js("return window.flexarm.state().params.ks").await, 50.0);
     assert!(page.href().await.contains("ks=50"));
     assert_eq!(page.js("return document.body.dataset.view").await, "sweep");
     page.close().await;
@@ -173,12 +173,12 @@ async fn the_worker_and_the_main_thread_fallback_draw_the_same() {
     let page = Page::open(1280, 1000).await;
     let hash = "ks=25&view=flexible&dwell=1";
     assert_eq!(open(&page, hash).await, "ready");
-    assert_eq!(page.js("return window.flexarmMode").await, "worker");
+    assert_eq!(page.js("return window.flexarm.mode").await, "worker");
     let worker = page.canvas_prints().await;
     page.client.goto("about:blank").await.unwrap();
     page.client.goto(&format!("{}?worker=0#{hash}", page.url)).await.unwrap();
     assert_eq!(settle(&page).await, "ready");
-    assert_eq!(page.js("return window.flexarmMode").await, "main");
+    assert_eq!(page.js("return window.flexarm.mode").await, "main");
     assert_eq!(page.canvas_prints().await, worker, "the fallback draws the same pixels");
     page.keys("#ctl-ks", key::END).await;
     page.wait_state("ready").await;
@@ -398,12 +398,12 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
     ] {
         assert_eq!(open(&page, &format!("view={view}&dwell=1&n=21&{replay}")).await, "ready");
         let charts = if replay == "replay=none" { 4 } else { 5 };
-        assert_eq!(page.js("return window.flexarmLayout().then(l => l.length)").await, charts, "{view} {replay}");
+        assert_eq!(page.js("return window.flexarm.layout().then(l => l.length)").await, charts, "{view} {replay}");
         for width in [360u32, 390, 480, 768, 1024, 1280, 1600, 1920] {
             page.client.set_window_size(width, 900).await.unwrap();
             tokio::time::sleep(std::time::Duration::from_millis(200)).await;
             settle(&page).await;
-            let layouts = page.js("return window.flexarmLayout()").await;
+            let layouts = page.js("return window.flexarm.layout()").await;
             for (i, l) in layouts.as_array().unwrap().iter().enumerate() {
                 let (w, h) = (number(&l["width"]).unwrap(), number(&l["height"]).unwrap());
                 let texts: Vec<(Vec<f64>, String)> = l["texts"]

@@ -1,0 +1,152 @@
+// The controller: every event of the page (controls, tabs, time, buttons, the link)
+// changes the store, then the state goes to the engine and into the URL and the views
+// show it; every event of the engine (protocol.js EVENTS) is shown by the views.
+
+import { hideBanner, showBanner } from './errors.js';
+import { decodeHash } from './hash.js';
+import { afterCrash, isCurrent, restartsOnNewState } from './protocol.js';
+import { createUrlSync } from './url.js';
+import { defaultState } from './state.js';
+import { showNotice } from './views/notice.js';
+import { status } from './views/status.js';
+import { timeControls } from './views/time.js';
+import { renderVariants } from './views/compare.js';
+import { showSweepResult } from './views/sweep.js';
+
+const byId = (id) => document.getElementById(id);
+
+/**
+ * The controller of `store` and the engine `client`; `views` holds the views built
+ * from the tables ({tabs, readouts, controls, compare, sweep, presets}); `hooks` is
+ * window.flexarm.
+ */
+export function createController({ store, client, views, hooks }) {
+  const url = createUrlSync(store);
+
+  /** Posts the state to the engine; the engine answers with a result for this id. */
+  function send() {
+    if (store.sentId === 0) hooks.startup['first state'] = Math.round(performance.now());
+    const id = store.nextId();
+    status.set('busy');
+    client.send({ id, state: store.state, sizes: store.sizes, ratio: store.ratio });
+    if (restartsOnNewState(store.crashes)) {
+      // Stopped after repeated failures: a new state gets a fresh engine.
+      store.forgetCrashes();
+      client.recover().catch(() => {});
+    }
+  }
+
+  /** Shows the state in the controls and views. */
+  function showState() {
+    const { state } = store;
+    views.tabs.show(state);
+    views.controls.show(state.params);
+    views.compare.show(state);
+    views.sweep.show(state);
+    views.presets.show(state.params);
+    byId('view-motor').checked = state.motor;
+    byId('view-wrist').checked = state.wrist;
+    timeControls.show(state.t, store.samples);
+  }
+
+  /** The state changed: compute it, show it, keep it in the URL. */
+  function commit() {
+    if (!store.sizes) return; // still starting: the first state goes out with the sizes
+    send();
+    showState();
+    url.schedule();
+  }
+
+  function onResult(msg) {
+    if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
+    if (!store.playing) url.flush();
+    store.setResult(msg);
+    if (msg.error) {
+      status.refused(msg.error);
+      return;
+    }
+    hideBanner();
+    const { state } = store;
+    timeControls.show(state.t, store.samples);
+    if (msg.time !== undefined) timeControls.showTime(msg.time);
+    views.readouts.show(state.view, msg);
+    if (msg.variants) renderVariants(byId('compare-table'), msg.variants);
+    if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
+    status.shown(msg, { mode: client.mode, playing: store.playing });
+    if (hooks.firstReady === undefined) hooks.firstReady = performance.now();
+  }
+
+  function onCrash(msg) {
+    hooks.errors.push(msg.message);
+    const crashes = store.crashed();
+    if (afterCrash(crashes) === 'stop') {
+      // The same state keeps failing: restarting again would only loop.
+      status.set('error');
+      showBanner(`Something went wrong inside flexarm: ${msg.message}. It failed ${crashes} times in a row, so it stopped; change a setting, press Reset or reload the page.`);
+      return;
+    }
+    showBanner(`Something went wrong inside flexarm: ${msg.message}. The page starts its computation again; reload it if this stays.`);
+    client.recover().catch(() => {});
+  }
+
+  /** One handler per event of the protocol but `answer` (the client resolves those). */
+  const events = {
+    ready() {},
+    failed() {},
+    computing: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
+    progress: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
+    result: onResult,
+    console: (msg) => { hooks.errors.push(msg.text); },
+    crash: onCrash,
+  };
+
+  /** Opens the state of the URL's hash, listing what could not be used. */
+  function loadFromHash() {
+    const { state, problems } = decodeHash(location.hash, store.ctx);
+    store.replaceState(state);
+    showNotice(problems);
+    showState();
+    url.flush();
+    if (store.sizes) send();
+  }
+
+  /** The time cursor moved (the slider or the animation). */
+  function moveTime(t) {
+    store.setTime(t);
+    url.schedule();
+    send();
+  }
+
+  return {
+    events,
+    commit,
+    send,
+    loadFromHash,
+    moveTime,
+    flushUrl: url.flush,
+    /** A parameter changed on its control. */
+    setParam(key, value) {
+      store.setParam(key, value);
+      commit();
+    },
+    /** A view choice changed (view, motor, wrist, compare, sweep). */
+    choose(what, value) {
+      store.choose(what, value);
+      commit();
+    },
+    /** Every parameter at once (a paper case, Reset). */
+    setParams(params) {
+      store.setParams(params);
+      commit();
+    },
+    reset() {
+      store.replaceState(defaultState(store.ctx));
+      commit();
+    },
+    /** Cancel: a long run is ended here; a sweep or comparison answers as stopped. */
+    async cancel() {
+      const how = await client.cancel();
+      if (how === 'ended' && status.get() === 'busy') status.stopped();
+    },
+  };
+}

@@ -1,0 +1,65 @@
+// window.flexarm: the one object through which the page tests and the benchmark
+// measure and drive the page. Its measurements start with the page's script:
+// - errors: every console.error, uncaught error and CSP violation (errors.js);
+// - inputTimes: the main-thread time of each input event, from a capturing listener
+//   on document to a bubbling one, ms;
+// - longFrames: the long animation frames (PerformanceObserver), with their scripts;
+// - startup: when startup steps happened, ms after navigation; firstReady: when the
+//   first plots were shown.
+// The page adds its methods once the engine runs (`attach`).
+
+/** Creates window.flexarm with its measurements running. */
+export function installHooks() {
+  const hooks = { errors: [], inputTimes: [], longFrames: [], startup: {}, firstReady: undefined };
+  window.flexarm = hooks;
+  let start = 0;
+  document.addEventListener('input', () => { start = performance.now(); }, true);
+  document.addEventListener('input', () => { hooks.inputTimes.push(performance.now() - start); });
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) {
+        const scripts = (e.scripts || []).map((x) => `${x.invoker} ${x.sourceURL}:${x.sourceCharPosition} ${x.duration.toFixed(0)} ms`);
+        hooks.longFrames.push({ start: e.startTime, duration: e.duration, blocking: e.blockingDuration, render: e.renderStart - e.startTime, layout: e.styleAndLayoutStart - e.startTime, scripts });
+      }
+    }).observe({ type: 'long-animation-frame', buffered: true });
+  } catch {
+    // Browsers without long-animation-frame entries: nothing to record.
+  }
+  return hooks;
+}
+
+/** Marks a startup step. */
+export const mark = (hooks, what) => { hooks.startup[what] = Math.round(performance.now()); };
+
+/**
+ * Adds the page's methods: state(), result(), mode, prints(), layout(), panic(),
+ * timeReplay(runs), resources(), export(kind).
+ */
+export function attach(hooks, { store, client, panels, dataUrl }) {
+  Object.assign(hooks, {
+    mode: client.mode,
+    /** A copy of the state shown. */
+    state: () => JSON.parse(JSON.stringify(store.state)),
+    /** The last result shown (figures, variants, sweep rows), as the engine sent it. */
+    result: () => store.result,
+    /** A fingerprint of each canvas the last drawing used, read where they are drawn. */
+    prints: () => client.call('prints'),
+    /** Draws again recording every text box and curve. */
+    layout: () => client.call('layout', { state: store.state, ratio: store.ratio }),
+    /** A Rust panic inside the engine (builds for the page tests). */
+    panic: () => client.panic(),
+    /** Times runs without and with each replay where the engine runs. */
+    timeReplay: (runs) => client.call('time-replay', { runs }),
+    /** Every URL the page and its worker fetched. */
+    resources: async () => [
+      ...performance.getEntriesByType('resource').map((e) => e.name),
+      ...(client.mode === 'worker' ? await client.call('resources') : []),
+    ],
+    /** The text of an export ('csv', 'json', 'sweep-csv'), or a chart as a PNG data URL. */
+    export: async (kind) => {
+      const index = panels().indexOf(kind);
+      if (index >= 0) return dataUrl(await client.call('export', { kind: 'png', index }));
+      return client.call('export', { kind });
+    },
+  });
+}

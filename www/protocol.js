@@ -1,0 +1,102 @@
+// How the page and its engine talk: the one list of messages, and the rules that
+// make the latest state win. The engine runs in a Web Worker (postMessage) or, where
+// no worker can start, on the page's own thread (the same messages, passed on).
+//
+// The latest state wins:
+// - the page numbers every state it sends and shows only the result of the newest
+//   (`isCurrent`);
+// - the engine keeps only the newest state not yet started (`createMailbox`); a sweep
+//   or a comparison goes on while newer states want the same one in the same view,
+//   and stops between runs for anything else (`stillWanted`), its progress shown
+//   under the newest state's id (`progressId`);
+// - a single run that has taken more than LONG_RUN_MS when other params arrive is
+//   ended with its worker, and a fresh worker computes the newest state
+//   (`endsLongRun`);
+// - a crash of the engine restarts it with the newest state, at most MAX_RESTARTS
+//   times in a row; then the page stops until the state changes (`afterCrash`).
+
+/** What the page sends the engine, with what each carries. */
+export const REQUESTS = Object.freeze({
+  state: '{id, state, sizes, ratio}: compute and draw; a newer state replaces one not yet started',
+  cancel: '{}: stop the sweep or comparison in progress; it answers with its result, marked stopped',
+  export: '{call, kind, index?}: the CSV, JSON or sweep CSV text, or a canvas as a PNG blob',
+  prints: '{call}: a fingerprint of each canvas the last drawing used',
+  layout: '{call, state, ratio}: draw again recording every text box and curve',
+  resources: '{call}: every URL the engine fetched',
+  'time-replay': '{call, runs, params?}: time runs without and with each replay',
+  panic: '{}: a Rust panic inside the engine, in builds made for the page tests',
+});
+
+/** What the engine sends the page, with what each carries. */
+export const EVENTS = Object.freeze({
+  ready: '{tables, module}: the worker started (its first message)',
+  failed: '{message}: the worker could not start (its first message)',
+  computing: '{id, what}: a single run of state id started',
+  progress: '{id, done, total, what}: a sweep or comparison is under way',
+  result: '{id, stopped?, error?, ...}: the figures of state id, drawn',
+  answer: '{call, value?, error?}: the answer to a request with a call number',
+  console: '{text}: the engine wrote to console.error',
+  crash: '{message}: the engine failed with an error that is not a refusal',
+});
+
+/** A single run longer than this is ended when other params arrive, ms. */
+export const LONG_RUN_MS = 250;
+
+/** Restarts in a row after crashes before the page stops trying. */
+export const MAX_RESTARTS = 3;
+
+/** A request message of a listed type (a typo is a programming error). */
+export function request(type, fields = {}) {
+  if (!Object.hasOwn(REQUESTS, type)) throw new Error(`not a request of the protocol: ${type}`);
+  return { type, ...fields };
+}
+
+/** Whether a result, progress or computing message is for the newest state sent. */
+export const isCurrent = (msg, sentId) => msg.id === sentId;
+
+/**
+ * Whether a state message with `paramsText` (its params as JSON) ends the single run
+ * the engine reported (`running`: {params, since}) at time `now`, ms.
+ */
+export const endsLongRun = (running, paramsText, now) => Boolean(running)
+  && running.params !== paramsText && now - running.since > LONG_RUN_MS;
+
+/** After the crash number `crashes` in a row: restart the engine, or stop. */
+export const afterCrash = (crashes) => (crashes > MAX_RESTARTS ? 'stop' : 'restart');
+
+/** Whether a new state should get a fresh engine (the page had stopped after crashes). */
+export const restartsOnNewState = (crashes) => crashes > MAX_RESTARTS;
+
+/**
+ * The engine's mailbox: the newest state message not yet started. `put` replaces an
+ * older one; `take` empties it.
+ */
+export function createMailbox() {
+  let newest = null;
+  return {
+    put(msg) {
+      newest = msg;
+    },
+    take() {
+      const msg = newest;
+      newest = null;
+      return msg;
+    },
+    get newest() {
+      return newest;
+    },
+    /**
+     * A test for a sweep or comparison of `state` whose work is `key(state)`: it is
+     * still wanted while no newer state waits, or the newer one wants the same work in
+     * the same view.
+     */
+    stillWanted(state, key) {
+      const work = key(state);
+      return () => newest === null || (newest.state.view === state.view && key(newest.state) === work);
+    },
+    /** The id to report progress under: the newest state's when it wants the same work. */
+    progressId(id, stillWanted) {
+      return newest !== null && stillWanted() ? newest.id : id;
+    },
+  };
+}

@@ -1,0 +1,109 @@
+// The page's store: the one mutable object of the page. It holds what is shown (the
+// state: params and view choices, kept in the URL), what the engine last answered,
+// and the bookkeeping of sending (the id of the newest state, the canvases' sizes,
+// the crashes in a row). Views read it; only the controller changes it, through
+// these methods.
+
+import { getParam, setParam } from './params.js';
+import { defaultState, makeContext } from './state.js';
+
+/** A store over the tables Rust exports (see engine.js `tablesOf`). */
+export function createStore(tables) {
+  const ctx = makeContext(tables);
+  const data = {
+    state: defaultState(ctx),
+    /** The last result shown (figures, variants, sweep rows), as the engine sent it. */
+    result: null,
+    /** Samples of the run shown (the time slider's range). */
+    samples: 1,
+    /** Each canvas's size in device pixels, once the first layout reported them. */
+    sizes: null,
+    ratio: 1,
+    sentId: 0,
+    crashes: 0,
+    playing: false,
+  };
+  return {
+    ctx,
+    get state() {
+      return data.state;
+    },
+    get result() {
+      return data.result;
+    },
+    get samples() {
+      return data.samples;
+    },
+    get sizes() {
+      return data.sizes;
+    },
+    get ratio() {
+      return data.ratio;
+    },
+    get sentId() {
+      return data.sentId;
+    },
+    get crashes() {
+      return data.crashes;
+    },
+    get playing() {
+      return data.playing;
+    },
+
+    /** A whole new state (a link, Reset). */
+    replaceState(state) {
+      data.state = state;
+    },
+    /** One parameter, as the solver takes it. */
+    setParam(key, value) {
+      setParam(data.state.params, key, value);
+    },
+    /** Every parameter at once (a paper case). */
+    setParams(params) {
+      data.state.params = params;
+    },
+    /** A view choice: `view`, `motor`, `wrist`, `compare` or `sweep`. */
+    choose(what, value) {
+      if (!['view', 'motor', 'wrist', 'compare', 'sweep'].includes(what)) throw new Error(`not a view choice: ${what}`);
+      data.state[what] = value;
+    },
+    /** The time cursor, a sample index. */
+    setTime(t) {
+      data.state.t = t;
+    },
+    /** The parameter's value in the state. */
+    param(key) {
+      return getParam(data.state.params, key);
+    },
+    /** The next state's id, counted. */
+    nextId() {
+      data.sentId += 1;
+      return data.sentId;
+    },
+    /** A result of the newest state: shown, and the crash count starts again. */
+    setResult(result) {
+      data.result = result;
+      data.crashes = 0;
+      const samples = result.samples ?? (result.summary && result.summary.samples);
+      if (samples) data.samples = samples;
+    },
+    /** The engine crashed once more in a row; returns the count. */
+    crashed() {
+      data.crashes += 1;
+      return data.crashes;
+    },
+    forgetCrashes() {
+      data.crashes = 0;
+    },
+    /** The canvases' sizes and the pixel ratio; whether any size changed. */
+    setSizes(sizes, ratio) {
+      const before = data.sizes;
+      data.sizes = sizes;
+      data.ratio = ratio;
+      return !before || sizes.some((s, i) => s[0] !== before[i][0] || s[1] !== before[i][1]);
+    },
+    setPlaying(on) {
+      data.playing = on;
+    },
+  };
+}

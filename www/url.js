@@ -1,0 +1,31 @@
+// The state in the URL: the hash written from the store (hash.js), at most once per
+// 100 ms while a control moves and at the latest when the result is shown; once a
+// second while the animation plays and when it pauses (the browser throttles history
+// updates, and then drops hash changes, past about 200 in 10 s).
+
+import { encodeHash } from './hash.js';
+
+/** The URL of the store's state: this page with the state's hash. */
+export function urlOf(store) {
+  const hash = encodeHash(store.state, store.ctx);
+  return `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
+}
+
+/** Keeps the store's state in the URL: {schedule(), flush()}. */
+export function createUrlSync(store) {
+  let timer = null;
+  function flush() {
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+    const url = urlOf(store);
+    if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
+  }
+  return {
+    /** Writes the hash soon: in 100 ms, or 1 s while playing. */
+    schedule() {
+      if (timer === null) timer = setTimeout(flush, store.playing ? 1000 : 100);
+    },
+    /** Writes the hash now. */
+    flush,
+  };
+}

@@ -1,0 +1,37 @@
+// The paper's cases (Figs 4 to 9) in the "Paper case" menu, grouped by figure, and
+// the menu kept on the case the params equal.
+
+import { cloneParams } from '../params.js';
+
+/** Builds the menu `select` from `ctx.presets`; `onChoose(params)` gets a case's params. */
+export function createPresets(ctx, select, onChoose) {
+  let group = null;
+  for (const p of ctx.presets) {
+    if (!group || group.dataset.figure !== String(p.figure)) {
+      group = document.createElement('optgroup');
+      group.label = p.figureLabel;
+      group.dataset.figure = String(p.figure);
+      select.append(group);
+    }
+    group.append(new Option(p.title, p.id));
+  }
+  select.addEventListener('input', () => {
+    const id = select.value;
+    if (!id) return;
+    const p = ctx.presets.find((x) => x.id === id);
+    onChoose(cloneParams(p ? p.params : ctx.defaults));
+  });
+  const texts = new Map([['defaults', JSON.stringify(ctx.defaults)], ...ctx.presets.map((p) => [p.id, JSON.stringify(p.params)])]);
+  return {
+    /** Shows the case the params equal, or "custom". */
+    show(params) {
+      const now = JSON.stringify(params);
+      // Several entries may hold the same params (Fig. 5a is the defaults): the one
+      // chosen stays shown while it matches, so the keyboard can step past it.
+      if (select.value && texts.get(select.value) === now) return;
+      const match = [...texts].find(([, text]) => text === now);
+      const value = match ? match[0] : '';
+      if (select.value !== value) select.value = value;
+    },
+  };
+}

@@ -1,0 +1,65 @@
+// The readouts beside the charts: the figures of the view shown (figures.js) and the
+// validity warnings, each by its kind's label and meaning, with its time span.
+
+import { flexibleFigures, paperFigures, replayFigures } from '../figures.js';
+
+/** The figures a result's view shows, as [term, description] rows. */
+function figuresOf(ctx, view, summary) {
+  if (!summary) return [];
+  if (view === 'paper') return [...paperFigures(summary), ...replayFigures(summary, ctx.facts)];
+  if (view === 'flexible') return [...flexibleFigures(summary, ctx.facts), ...replayFigures(summary, ctx.facts)];
+  return [];
+}
+
+/** The readouts of `ctx` in the elements `figures` (a dl) and `warnings` (a ul). */
+export function createReadouts(ctx, { figures, warnings }) {
+  const byKind = new Map(ctx.warningKinds.map((k) => [k.kind, k]));
+  // The last content of each list, so an unchanged one is not rebuilt (no layout).
+  const shown = new Map();
+  const unchanged = (el, content) => {
+    const key = JSON.stringify(content);
+    if (shown.get(el) === key) return true;
+    shown.set(el, key);
+    return false;
+  };
+
+  function renderFigures(rows) {
+    if (unchanged(figures, rows)) return;
+    figures.replaceChildren(...rows.flatMap(([k, v]) => {
+      const dt = document.createElement('dt');
+      dt.textContent = k;
+      const dd = document.createElement('dd');
+      dd.textContent = v;
+      return [dt, dd];
+    }));
+  }
+
+  function renderWarnings(list) {
+    if (unchanged(warnings, list)) return;
+    if (list.length === 0) {
+      const li = document.createElement('li');
+      li.textContent = "none: the results stay within the model's assumptions";
+      warnings.replaceChildren(li);
+      return;
+    }
+    warnings.replaceChildren(...list.map((w) => {
+      const kind = byKind.get(w.kind);
+      const li = document.createElement('li');
+      li.dataset.kind = w.kind;
+      const name = document.createElement('strong');
+      name.textContent = kind ? kind.label : w.kind;
+      const span = w.from !== null && w.to !== null ? ` (${w.from.toFixed(2)} s to ${w.to.toFixed(2)} s, shaded on the time plots)` : '';
+      li.append(name, `${span}: ${w.text}. ${kind ? kind.meaning : ''}`);
+      return li;
+    }));
+  }
+
+  return {
+    /** Shows the figures and warnings of a result of `view`. */
+    show(view, result) {
+      const s = result.summary;
+      renderFigures(figuresOf(ctx, view, s));
+      if (s) renderWarnings(s.diagnostics.warnings || []);
+    },
+  };
+}

@@ -1,0 +1,70 @@
+// What the page is doing: document.body.dataset.state ("loading", "busy" while a
+// state is computed, "ready" once it is drawn, "error" when the solver refused it or
+// the engine stopped after crashes, "stopped" after Cancel), the progress bar, the
+// refusal next to the control that caused it, and the time a result took.
+
+const byId = (id) => document.getElementById(id);
+
+/** Clears every refusal message and mark. */
+function clearErrors() {
+  for (const el of document.querySelectorAll('.error')) el.textContent = '';
+  for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+}
+
+export const status = {
+  /** The page state, as the tests and the benchmark read it. */
+  set(state) {
+    document.body.dataset.state = state;
+  },
+  get: () => document.body.dataset.state,
+
+  /** A computation started ('computing') or went on ('progress', with done and total). */
+  progress(msg) {
+    byId('progress').hidden = false;
+    const bar = byId('progress-bar');
+    if (msg.type === 'progress') {
+      bar.max = msg.total;
+      bar.value = msg.done;
+      byId('progress-text').textContent = `${msg.what === 'sweep' ? 'sweep' : 'variants'}: ${msg.done} of ${msg.total}`;
+    } else {
+      bar.removeAttribute('value');
+      byId('progress-text').textContent = 'computing';
+    }
+  },
+
+  /** A result arrived: no progress, no refusal, fresh plots; `timing` when not playing. */
+  shown(result, { mode, playing }) {
+    byId('progress').hidden = true;
+    clearErrors();
+    byId('plots').classList.remove('stale');
+    if (result.timing && !playing) {
+      const where = mode === 'worker' ? 'in a worker' : 'on the page';
+      byId('timing').textContent = `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`;
+    }
+    status.set(result.stopped ? 'stopped' : 'ready');
+  },
+
+  /** The solver refused the state: its message by the control that caused it, plots greyed. */
+  refused(error) {
+    byId('progress').hidden = true;
+    clearErrors();
+    const input = error.param ? document.querySelector(`#controls [data-key="${CSS.escape(error.param)}"]`) : null;
+    if (input) {
+      input.setAttribute('aria-invalid', 'true');
+      const more = input.closest('details');
+      if (more) more.open = true;
+      byId(`${input.id}-error`).textContent = error.message;
+    } else {
+      byId('solver-error').textContent = error.message;
+    }
+    byId('plots').classList.add('stale');
+    status.set('error');
+  },
+
+  /** Cancel ended a long run: no result comes for it. */
+  stopped() {
+    byId('progress').hidden = true;
+    byId('solver-error').textContent = 'Stopped: change a setting to compute again.';
+    status.set('stopped');
+  },
+};

@@ -1,0 +1,27 @@
+// The time controls: the cursor's slider (a sample index) with the time it stands
+// for, and the Play button.
+
+const byId = (id) => document.getElementById(id);
+
+export const timeControls = {
+  /** The cursor at sample `t` of `samples`. */
+  show(t, samples) {
+    const time = byId('time');
+    const max = String(Math.max(0, samples - 1));
+    if (time.max !== max) time.max = max;
+    if (time.value !== String(t)) time.value = String(t);
+  },
+  /** The time of the cursor's sample, s. */
+  showTime(seconds) {
+    const text = `${seconds.toFixed(2)} s`;
+    if (byId('time-value').textContent !== text) byId('time-value').textContent = text;
+  },
+  /** The Play button as playing or paused. */
+  showPlaying(on) {
+    const play = byId('play');
+    play.textContent = on ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(on));
+  },
+  /** The slider's sample index. */
+  value: () => Number(byId('time').value),
+};

@@ -1,0 +1,57 @@
+// The page's inputs, each wired to the controller: the tabs (click and arrow keys),
+// the view choices, the time slider and Play, Reset, Cancel, Copy link, the notice,
+// a click on a sweep chart, and the link changed by hand.
+
+import { pickValue } from './views/sweep.js';
+import { createPlayback } from './playback.js';
+
+const byId = (id) => document.getElementById(id);
+
+/** Wires the page's inputs to `controller`, reading `store`; `client.canvases` are the plots. */
+export function wire({ store, controller, client }) {
+  const { ctx } = store;
+  for (const view of ctx.viewIds) byId(`tab-${view}`).addEventListener('click', () => controller.choose('view', view));
+  byId('tabs').addEventListener('keydown', (e) => {
+    const step = { ArrowRight: 1, ArrowLeft: -1 }[e.key];
+    if (!step) return;
+    const ids = ctx.viewIds;
+    const next = ids[(ids.indexOf(store.state.view) + step + ids.length) % ids.length];
+    controller.choose('view', next);
+    byId(`tab-${next}`).focus();
+  });
+  for (const key of ['motor', 'wrist']) {
+    const box = byId(`view-${key}`);
+    box.addEventListener('input', () => controller.choose(key, box.checked));
+  }
+  const playback = createPlayback(store, controller);
+  byId('time').addEventListener('input', () => controller.moveTime(Number(byId('time').value)));
+  byId('play').addEventListener('click', () => playback.toggle());
+  byId('reset').addEventListener('click', () => controller.reset());
+  byId('cancel').addEventListener('click', () => { controller.cancel(); });
+  byId('copy-link').addEventListener('click', async () => {
+    const out = byId('link-output');
+    const href = location.href;
+    out.textContent = href;
+    try {
+      await navigator.clipboard.writeText(href);
+      out.textContent = `copied: ${href}`;
+    } catch {
+      out.textContent = `copy this link: ${href}`;
+    }
+  });
+  byId('notice-close').addEventListener('click', () => { byId('notice').hidden = true; });
+  byId('plots').addEventListener('click', (e) => {
+    const { result } = store;
+    if (store.state.view !== 'sweep' || !result || !result.sweep) return;
+    const canvas = e.target.closest('canvas');
+    const layout = canvas && result.layouts[client.canvases.indexOf(canvas)];
+    if (!layout) return;
+    const rect = canvas.getBoundingClientRect();
+    const x = ((e.clientX - rect.left) / rect.width) * layout.width;
+    const y = ((e.clientY - rect.top) / rect.height) * layout.height;
+    const spec = ctx.byKey.get(store.state.sweep.key);
+    const value = pickValue(layout, result.sweep.rows, spec, x, y);
+    if (value !== null) controller.setParam(spec.key, value);
+  });
+  window.addEventListener('hashchange', controller.loadFromHash);
+}
