@@ -23,6 +23,7 @@ pub mod simulate;
 pub mod spec;
 pub mod surface;
 pub mod sweep;
+mod sweep_row;
 pub mod validate;
 
 pub use choice::Choice;

@@ -5,11 +5,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::error::FlexError;
 use crate::model::params::{Params, Replay};
-use crate::model::results::{Results, WarningKind};
 use crate::model::simulate::simulate;
 use crate::model::spec::{self, Domain, ParamSpec};
 #[cfg(feature = "parallel")]
 use crate::model::validate::{output_numbers, OUTPUT_BUDGET};
+
+pub use crate::model::sweep_row::{SweepRow, SWEEP_COLUMNS};
 
 /// Fewest values of a sweep.
 pub const MIN_SWEEP_POINTS: usize = 2;
@@ -30,65 +31,6 @@ pub struct SweepRequest {
     /// Logarithmic spacing.
     pub log: bool,
 }
-
-/// One row of a sweep: the value used and the run's figures (all null, with the
-/// refusal's message, where the run was refused).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SweepRow {
-    /// The parameter's value for this run (a whole number for a count).
-    pub value: f64,
-    /// The refusal's message, if the run was refused.
-    pub error: Option<String>,
-    /// max |tau1| over all samples, N m.
-    pub peak_abs_tau1: Option<f64>,
-    /// max |tau2|, N m.
-    pub peak_abs_tau2: Option<f64>,
-    /// max |u1|, N m.
-    pub peak_abs_motor1: Option<f64>,
-    /// max |u2|, N m.
-    pub peak_abs_motor2: Option<f64>,
-    /// max fn, N.
-    pub peak_fn: Option<f64>,
-    /// max |tau1 - tau1_rigid|, N m.
-    pub peak_abs_flex_tau1: Option<f64>,
-    /// max |tau2 - tau2_rigid|, N m.
-    pub peak_abs_flex_tau2: Option<f64>,
-    /// max |w| / l2.
-    pub max_abs_w_over_l2: Option<f64>,
-    /// Deepest penetration, m.
-    pub peak_penetration: Option<f64>,
-    /// Residual vibration in the hold, m (null without a hold of 4 samples or more).
-    pub residual_vibration: Option<f64>,
-    /// Actuator energy, J.
-    pub motor_energy: Option<f64>,
-    /// Relative torque change with one mode fewer (null for one mode).
-    pub mode_change: Option<f64>,
-    /// The warning kinds present, sorted.
-    pub warning_kinds: Option<Vec<WarningKind>>,
-    /// The replay's tip error, m, when the base parameters ask for a replay.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub replay_tip_error: Option<Option<f64>>,
-}
-
-/// The columns of a sweep's CSV, in order (the replay's last, when it runs).
-pub const SWEEP_COLUMNS: [&str; 16] = [
-    "value",
-    "error",
-    "peak_abs_tau1",
-    "peak_abs_tau2",
-    "peak_abs_motor1",
-    "peak_abs_motor2",
-    "peak_fn",
-    "peak_abs_flex_tau1",
-    "peak_abs_flex_tau2",
-    "max_abs_w_over_l2",
-    "peak_penetration",
-    "residual_vibration",
-    "motor_energy",
-    "mode_change",
-    "warning_kinds",
-    "replay_tip_error",
-];
 
 fn request_error(param: &str, message: String) -> FlexError {
     FlexError::Request { param: param.to_string(), message }
@@ -169,66 +111,6 @@ fn spaced(a: f64, b: f64, s: f64, log: bool) -> f64 {
             a + span * s
         } else {
             a * (1.0 - s) + b * s
-        }
-    }
-}
-
-/// The largest |v|.
-fn peak_abs(values: &[f64]) -> f64 {
-    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
-}
-
-/// The largest |a - b|.
-fn peak_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-}
-
-impl SweepRow {
-    /// The row of one run's results.
-    pub fn of(value: f64, r: &Results) -> SweepRow {
-        let d = &r.diagnostics;
-        let mut kinds: Vec<WarningKind> = d.warnings.iter().map(|w| w.kind).collect();
-        kinds.sort();
-        kinds.dedup();
-        SweepRow {
-            value,
-            error: None,
-            peak_abs_tau1: Some(peak_abs(&r.tau1)),
-            peak_abs_tau2: Some(peak_abs(&r.tau2)),
-            peak_abs_motor1: Some(peak_abs(&r.motor1)),
-            peak_abs_motor2: Some(peak_abs(&r.motor2)),
-            peak_fn: Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))),
-            peak_abs_flex_tau1: Some(peak_abs_diff(&r.tau1, &r.tau1_rigid)),
-            peak_abs_flex_tau2: Some(peak_abs_diff(&r.tau2, &r.tau2_rigid)),
-            max_abs_w_over_l2: Some(d.max_abs_w_over_l2),
-            peak_penetration: Some(d.peak_penetration),
-            residual_vibration: d.residual_vibration,
-            motor_energy: Some(d.motor_energy),
-            mode_change: d.mode_change,
-            warning_kinds: Some(kinds),
-            replay_tip_error: (r.params.replay != Replay::None).then(|| d.replay.as_ref().map(|x| x.replay_tip_error)),
-        }
-    }
-
-    /// The row of a refused run: its message and null figures.
-    pub fn refused(value: f64, error: &FlexError, replay: bool) -> SweepRow {
-        SweepRow {
-            value,
-            error: Some(error.to_string()),
-            peak_abs_tau1: None,
-            peak_abs_tau2: None,
-            peak_abs_motor1: None,
-            peak_abs_motor2: None,
-            peak_fn: None,
-            peak_abs_flex_tau1: None,
-            peak_abs_flex_tau2: None,
-            max_abs_w_over_l2: None,
-            peak_penetration: None,
-            residual_vibration: None,
-            motor_energy: None,
-            mode_change: None,
-            warning_kinds: None,
-            replay_tip_error: replay.then_some(None),
         }
     }
 }
@@ -316,31 +198,19 @@ fn csv_field(text: &str) -> String {
 /// and the page's sweep export are this text.
 pub fn sweep_csv(rows: &[SweepRow]) -> String {
     let replay = rows.iter().any(|r| r.replay_tip_error.is_some());
-    let columns = if replay { &SWEEP_COLUMNS[..] } else { &SWEEP_COLUMNS[..SWEEP_COLUMNS.len() - 1] };
+    let columns = if replay { SWEEP_COLUMNS } else { &SWEEP_COLUMNS[..SWEEP_COLUMNS.len() - 1] };
     let mut out = columns.join(",");
     out.push('\n');
     let mut buffer = zmij::Buffer::new();
     let mut number = |v: Option<f64>| v.map_or(String::new(), |x| buffer.format(x).to_string());
     for r in rows {
-        let mut fields = vec![
-            number(Some(r.value)),
-            r.error.as_deref().map(csv_field).unwrap_or_default(),
-            number(r.peak_abs_tau1),
-            number(r.peak_abs_tau2),
-            number(r.peak_abs_motor1),
-            number(r.peak_abs_motor2),
-            number(r.peak_fn),
-            number(r.peak_abs_flex_tau1),
-            number(r.peak_abs_flex_tau2),
-            number(r.max_abs_w_over_l2),
-            number(r.peak_penetration),
-            number(r.residual_vibration),
-            number(r.motor_energy),
-            number(r.mode_change),
+        let mut fields = vec![number(Some(r.value)), r.error.as_deref().map(csv_field).unwrap_or_default()];
+        fields.extend(r.figures().into_iter().map(&mut number));
+        fields.push(
             r.warning_kinds
                 .as_ref()
                 .map_or(String::new(), |k| k.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(";")),
-        ];
+        );
         if replay {
             fields.push(number(r.replay_tip_error.flatten()));
         }

@@ -1,0 +1,122 @@
+//! One row of a sweep (docs/model.md §10.6), declared once: each whole-run figure with
+//! its unit, meaning and how it is read off a run's results. [`SweepRow`] (its JSON),
+//! [`SWEEP_COLUMNS`] (the CSV's header), the CSV's fields, the refused row, the
+//! bindings' summaries and the compare table all come from the `figures!` list below:
+//! adding a figure is one line of it.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::error::FlexError;
+use crate::model::params::Replay;
+use crate::model::results::{Results, WarningKind};
+
+/// The largest |v|.
+fn peak_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// The largest |a - b|.
+fn peak_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+macro_rules! figures {
+    ($( $field:ident, $unit:literal, $doc:literal, |$r:ident| $value:expr; )+) => {
+        /// One row of a sweep: the value used and the run's figures (all null, with the
+        /// refusal's message, where the run was refused).
+        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+        pub struct SweepRow {
+            /// The parameter's value for this run (a whole number for a count).
+            pub value: f64,
+            /// The refusal's message, if the run was refused.
+            pub error: Option<String>,
+            $(
+                #[doc = concat!($doc, " (", $unit, ").")]
+                pub $field: Option<f64>,
+            )+
+            /// The warning kinds present, sorted.
+            pub warning_kinds: Option<Vec<WarningKind>>,
+            /// The replay's tip error, m, when the base parameters ask for a replay.
+            #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub replay_tip_error: Option<Option<f64>>,
+        }
+
+        /// The columns of a sweep's CSV and the keys of its JSON rows, in order (the
+        /// replay's last, present only when it runs).
+        pub const SWEEP_COLUMNS: &[&str] =
+            &["value", "error", $( stringify!($field), )+ "warning_kinds", "replay_tip_error"];
+
+        impl SweepRow {
+            /// The row of one run's results.
+            pub fn of(value: f64, r: &Results) -> SweepRow {
+                let mut kinds: Vec<WarningKind> = r.diagnostics.warnings.iter().map(|w| w.kind).collect();
+                kinds.sort();
+                kinds.dedup();
+                let replay = r.params.replay != Replay::None;
+                SweepRow {
+                    value,
+                    error: None,
+                    $( $field: { let $r = r; $value }, )+
+                    warning_kinds: Some(kinds),
+                    replay_tip_error: replay
+                        .then(|| r.diagnostics.replay.as_ref().map(|x| x.replay_tip_error)),
+                }
+            }
+
+            /// The row of a refused run: its message and null figures.
+            pub fn refused(value: f64, error: &FlexError, replay: bool) -> SweepRow {
+                SweepRow {
+                    value,
+                    error: Some(error.to_string()),
+                    $( $field: None, )+
+                    warning_kinds: None,
+                    replay_tip_error: replay.then_some(None),
+                }
+            }
+
+            /// The numeric figures between `error` and `warning_kinds`, in the order of
+            /// [`SWEEP_COLUMNS`].
+            pub fn figures(&self) -> Vec<Option<f64>> {
+                vec![$( self.$field ),+]
+            }
+        }
+    };
+}
+
+figures! {
+    peak_abs_tau1, "N m", "max |tau1| over all samples", |r| Some(peak_abs(&r.tau1));
+    peak_abs_tau2, "N m", "max |tau2|", |r| Some(peak_abs(&r.tau2));
+    peak_abs_motor1, "N m", "max |u1|", |r| Some(peak_abs(&r.motor1));
+    peak_abs_motor2, "N m", "max |u2|", |r| Some(peak_abs(&r.motor2));
+    peak_fn, "N", "max fn", |r| Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v)));
+    peak_abs_flex_tau1, "N m", "max |tau1 - tau1_rigid|", |r| Some(peak_abs_diff(&r.tau1, &r.tau1_rigid));
+    peak_abs_flex_tau2, "N m", "max |tau2 - tau2_rigid|", |r| Some(peak_abs_diff(&r.tau2, &r.tau2_rigid));
+    max_abs_w_over_l2, "", "max |w| / l2", |r| Some(r.diagnostics.max_abs_w_over_l2);
+    peak_penetration, "m", "Deepest penetration", |r| Some(r.diagnostics.peak_penetration);
+    residual_vibration, "m", "Residual vibration in the hold (null without a hold of 4 samples or more)",
+        |r| r.diagnostics.residual_vibration;
+    motor_energy, "J", "Actuator energy", |r| Some(r.diagnostics.motor_energy);
+    mode_change, "", "Relative torque change with one mode fewer (null for one mode)", |r| r.diagnostics.mode_change;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_columns_are_the_json_keys_in_order() {
+        let row = SweepRow {
+            replay_tip_error: Some(None),
+            ..SweepRow::refused(1.0, &FlexError::Request { param: "n".into(), message: "m".into() }, false)
+        };
+        let json = serde_json::to_string(&row).unwrap();
+        let mut at = 0;
+        for name in SWEEP_COLUMNS {
+            let key = format!("\"{name}\":");
+            let found = json[at..].find(&key).unwrap_or_else(|| panic!("{name} missing or out of order in {json}"));
+            at += found + key.len();
+        }
+        assert_eq!(json.matches("\":").count(), SWEEP_COLUMNS.len());
+        assert_eq!(row.figures().len(), SWEEP_COLUMNS.len() - 4);
+    }
+}
