@@ -213,6 +213,9 @@ fn finite_or_refused(p: Params) -> Result<(), TestCaseError> {
             prop_assert!(r.w.as_slice().iter().chain(r.zeta.as_slice()).all(|v| v.is_finite()));
             let d = &r.diagnostics;
             prop_assert!(d.max_abs_w.is_finite() && d.motor_energy.is_finite() && d.motor_energy_rigid.is_finite());
+            prop_assert!(
+                d.foreshortening.is_finite() && d.foreshortening >= 0.0 && d.foreshortening_over_l2.is_finite()
+            );
             prop_assert!([d.residual_vibration, d.mode_change].iter().flatten().all(|v| v.is_finite()));
             let mut json = serde_json::to_value(&r).unwrap();
             json.as_object_mut().unwrap().remove("diagnostics");

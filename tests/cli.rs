@@ -73,6 +73,8 @@ fn simulate_json_has_exactly_the_model_keys_and_the_library_numbers() {
         diag,
         [
             "contact_lost_intervals",
+            "foreshortening",
+            "foreshortening_over_l2",
             "max_abs_w",
             "max_abs_w_over_l2",
             "mode_change",

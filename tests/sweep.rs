@@ -32,6 +32,7 @@ fn check_row(row: &SweepRow, p: &Params) {
     assert_eq!(row.peak_abs_flex_tau1, Some(diff(&r.tau1, &r.tau1_rigid)));
     assert_eq!(row.peak_abs_flex_tau2, Some(diff(&r.tau2, &r.tau2_rigid)));
     assert_eq!(row.max_abs_w_over_l2, Some(d.max_abs_w_over_l2));
+    assert_eq!(row.foreshortening, Some(d.foreshortening));
     assert_eq!(row.peak_penetration, Some(d.peak_penetration));
     assert_eq!(row.residual_vibration, d.residual_vibration);
     assert_eq!(row.motor_energy, Some(d.motor_energy));
@@ -147,7 +148,7 @@ fn the_command_line_writes_the_librarys_rows_in_csv_and_json() {
     let parsed: Vec<SweepRow> = serde_json::from_str(&run("json")).unwrap();
     assert_eq!(parsed, rows);
     let header = run("csv").lines().next().unwrap().to_string();
-    assert_eq!(header, "value,error,peak_abs_tau1,peak_abs_tau2,peak_abs_motor1,peak_abs_motor2,peak_fn,peak_abs_flex_tau1,peak_abs_flex_tau2,max_abs_w_over_l2,peak_penetration,residual_vibration,motor_energy,mode_change,warning_kinds");
+    assert_eq!(header, "value,error,peak_abs_tau1,peak_abs_tau2,peak_abs_motor1,peak_abs_motor2,peak_fn,peak_abs_flex_tau1,peak_abs_flex_tau2,max_abs_w_over_l2,foreshortening,peak_penetration,residual_vibration,motor_energy,mode_change,warning_kinds");
 }
 
 proptest! {

@@ -75,6 +75,8 @@ pub struct Beam {
     pub moment: DVector<f64>,
     /// int rho2 phi_i phi_j: the quadratic form of int rho2 w w~.
     pub gram: DMatrix<f64>,
+    /// int phi_i' phi_j': the quadratic form of int w'^2 (docs/model.md §10.7).
+    pub slope_gram: DMatrix<f64>,
     /// phi_j'(0): the linear form of w'(0).
     pub slope_root: DVector<f64>,
     /// phi_j'(l2): the linear form of w'(l2).
@@ -86,8 +88,8 @@ impl Beam {
     /// flexural rigidity `ei`, with `modes` assumed modes.
     ///
     /// The integrals use one Gauss-Legendre rule of 4 n + 24 points (docs/model.md §6 asks for
-    /// at least 2 n + 8): exact for the polynomial parts and, for the products of two
-    /// sines of up to 2 n half-waves, accurate to rounding.
+    /// at least 2 n + 8, §10.7 for 4 n + 24): exact for the polynomial parts and, for the
+    /// products of two sines or two cosines of up to 2 n half-waves, accurate to rounding.
     pub fn new(length: f64, rho: f64, ei: f64, modes: usize) -> Self {
         let n = modes;
         let rule = GaussLegendre::new(NonZeroUsize::new(4 * n + 24).expect("4 n + 24 > 0"));
@@ -101,6 +103,7 @@ impl Beam {
         let mut moment = DVector::zeros(dim);
         let mut area = DVector::zeros(dim);
         let mut gram = DMatrix::zeros(dim, dim);
+        let mut slope_gram = DMatrix::zeros(dim, dim);
         let mut phi = DVector::zeros(dim);
         for &(x, weight) in &points {
             basis_into(x, length, rho, n, phi.as_mut_slice());
@@ -108,6 +111,8 @@ impl Beam {
             moment.axpy(rho * x * weight, &phi, 1.0);
             area.axpy(weight, &phi, 1.0);
             gram.ger(rho * weight, &phi, &phi, 1.0);
+            let slopes = basis_slopes(x, length, rho, n);
+            slope_gram.ger(weight, &slopes, &slopes, 1.0);
         }
         let integrals = ModalIntegrals {
             g: moment.rows(0, n).iter().copied().collect(),
@@ -125,9 +130,24 @@ impl Beam {
             mass,
             moment,
             gram,
+            slope_gram,
             slope_root: basis_slopes(0.0, length, rho, n),
             slope_tip: basis_slopes(length, length, rho, n),
         }
+    }
+
+    /// The chord's shortening of an inextensible beam bent by w = phi . c, to first
+    /// order (docs/model.md §10.7): delta = 1/2 int_0^l2 w'^2 dx = 1/2 c^T S c with
+    /// S = [`Beam::slope_gram`], m. Costs (n + 2)^2 products, so every sample can have it.
+    pub fn foreshortening(&self, coord: &[f64]) -> f64 {
+        let dim = self.modes + 2;
+        debug_assert_eq!(coord.len(), dim);
+        let mut sum = 0.0;
+        for (j, col) in self.slope_gram.as_slice().chunks_exact(dim).enumerate() {
+            let s_c: f64 = col.iter().zip(coord).map(|(s, c)| s * c).sum();
+            sum += coord[j] * s_c;
+        }
+        0.5 * sum
     }
 
     /// The n + 2 basis values (v_1..v_n, h, q) at x.

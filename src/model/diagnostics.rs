@@ -19,6 +19,8 @@ pub(crate) struct Measured<'a> {
     pub(crate) ambiguous: &'a [bool],
     /// Largest |w| over all samples, m.
     pub(crate) max_abs_w: f64,
+    /// Largest chord shortening 1/2 int w'^2 over all samples, m (§10.7).
+    pub(crate) foreshortening: f64,
     /// Largest |modal part of w| in the hold, m, if the hold is long enough.
     pub(crate) residual_vibration: Option<f64>,
     /// The torques with one mode fewer over the motion before the stop, if n >= 2.
@@ -64,6 +66,20 @@ pub fn motor_energy(tau1: &[f64], tau2: &[f64], rate1: &[f64], rate2: &[f64], dt
     energy
 }
 
+/// A figure for a sentence, to three significant digits (18.7, 4.66, 0.0123), with
+/// an exponent outside 0.001 to 999999.
+pub(crate) fn three_digits(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let exponent = libm::floor(libm::log10(x.abs()));
+    if !(-3.0..6.0).contains(&exponent) {
+        return format!("{x:.2e}");
+    }
+    let decimals = (2.0 - exponent).max(0.0) as usize;
+    format!("{x:.decimals$}")
+}
+
 /// mode_change of docs/model.md §10.4: max over the joints of
 /// max |tau_j(n) - tau_j(n-1)| / max |tau_j(n)|, both over i = 0..stop-1; a joint
 /// whose torque is 0 throughout is left out (0 if both are).
@@ -91,8 +107,9 @@ pub(crate) fn diagnose(p: &Params, m: &Measured) -> Diagnostics {
         warnings.push(Warning {
             kind: WarningKind::LargeDeflection,
             text: format!(
-                "max |w|/l2 = {:.1} % exceeds 5 %: the beam bends beyond small-deflection theory, so the results are only qualitative",
-                100.0 * ratio
+                "max |w|/l2 = {:.1} % exceeds 5 %: the beam bends beyond small-deflection theory, so the results are only qualitative; an inextensible beam's chord would shorten by {} mm, which the model leaves out",
+                100.0 * ratio,
+                three_digits(1e3 * m.foreshortening)
             ),
             from: None,
             to: None,
@@ -136,6 +153,8 @@ pub(crate) fn diagnose(p: &Params, m: &Measured) -> Diagnostics {
     Diagnostics {
         max_abs_w: m.max_abs_w,
         max_abs_w_over_l2: ratio,
+        foreshortening: m.foreshortening,
+        foreshortening_over_l2: m.foreshortening / p.l2,
         contact_lost_intervals: lost,
         peak_penetration: s.gap.iter().fold(0.0f64, |d, g| d.max(-g)),
         residual_vibration: m.residual_vibration,
@@ -158,6 +177,16 @@ mod tests {
         let flags = [false, true, true, false, true, false];
         assert_eq!(runs_of(&t, |i| flags[i]), vec![[1.0, 2.0], [4.0, 4.0]]);
         assert!(runs_of(&t, |_| false).is_empty());
+    }
+
+    #[test]
+    fn three_digits_keeps_three_significant_digits() {
+        let cases = [(18.71, "18.7"), (4.6649, "4.66"), (1.118, "1.12"), (0.012345, "0.0123"), (123.4, "123")];
+        for (x, want) in cases {
+            assert_eq!(three_digits(x), want);
+        }
+        assert_eq!(three_digits(1.5e-5), "1.50e-5");
+        assert_eq!(three_digits(0.0), "0");
     }
 
     #[test]

@@ -140,6 +140,12 @@ pub struct Diagnostics {
     pub max_abs_w: f64,
     /// max_abs_w / l2, dimensionless.
     pub max_abs_w_over_l2: f64,
+    /// Largest shortening of the chord of an inextensible beam bent as w, 1/2 int w'^2,
+    /// over all samples (the hold included), m: what the small-deflection model leaves
+    /// out (docs/model.md §10.7).
+    pub foreshortening: f64,
+    /// foreshortening / l2.
+    pub foreshortening_over_l2: f64,
     /// [t_first, t_last] of each run of samples with gap > 0, s.
     pub contact_lost_intervals: Vec<[f64; 2]>,
     /// Deepest penetration of the tip into the surface spring, max(0, -gap), m.
@@ -256,6 +262,11 @@ impl Results {
         let d = &self.diagnostics;
         let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| x.to_string());
         writeln!(w, "# max_abs_w = {} m; max_abs_w_over_l2 = {}", d.max_abs_w, d.max_abs_w_over_l2)?;
+        writeln!(
+            w,
+            "# foreshortening = {} m; foreshortening_over_l2 = {}",
+            d.foreshortening, d.foreshortening_over_l2
+        )?;
         writeln!(w, "# peak_penetration = {} m", d.peak_penetration)?;
         writeln!(
             w,

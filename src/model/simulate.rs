@@ -102,6 +102,8 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
     let mut dense_row = vec![0.0; dense.as_ref().map_or(0, |g| g.xs.len())];
     let mut search_row = vec![0.0; search_grid.xs.len()];
     let mut peak = Peak::new(dim);
+    // The largest chord shortening of docs/model.md §10.7, over every sample.
+    let mut foreshortening = 0.0f64;
     // The hold's free vibration, from sample stop + 2 on (docs/model.md §10.2).
     let stop = traj.stop;
     let hold = samples - 1 - stop;
@@ -131,6 +133,7 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
             fewer[1].push(tau_fewer[1]);
         }
         series.push(&Sample { tau, w_mid: mid.dot(&state.coord), ..r.sample });
+        foreshortening = foreshortening.max(beam.foreshortening(state.coord.as_slice()));
         let row = w_rows.push_zeroed_row();
         output_grid.eval_into(&state.coord, row);
         match &dense {
@@ -154,6 +157,7 @@ pub fn simulate(params: &Params) -> Result<Results, FlexError> {
         series: &series,
         ambiguous: &ambiguous,
         max_abs_w: peak.refine(&beam),
+        foreshortening,
         residual_vibration: residual.map(|r| r.refine(&beam)),
         fewer_modes: fewer.as_ref().map(|[a, b]| [a.as_slice(), b.as_slice()]),
         stop,
@@ -308,6 +312,7 @@ fn check_finite(r: &Results) -> Result<(), FlexError> {
     let d = &r.diagnostics;
     let figures = [
         ("max_abs_w", Some(d.max_abs_w)),
+        ("foreshortening", Some(d.foreshortening)),
         ("residual_vibration", d.residual_vibration),
         ("motor_energy", Some(d.motor_energy)),
         ("motor_energy_rigid", Some(d.motor_energy_rigid)),

@@ -92,6 +92,8 @@ figures! {
     peak_abs_flex_tau1, "N m", "max |tau1 - tau1_rigid|", |r| Some(peak_abs_diff(&r.tau1, &r.tau1_rigid));
     peak_abs_flex_tau2, "N m", "max |tau2 - tau2_rigid|", |r| Some(peak_abs_diff(&r.tau2, &r.tau2_rigid));
     max_abs_w_over_l2, "", "max |w| / l2", |r| Some(r.diagnostics.max_abs_w_over_l2);
+    foreshortening, "m", "Largest chord shortening of an inextensible beam bent as w (docs/model.md §10.7)",
+        |r| Some(r.diagnostics.foreshortening);
     peak_penetration, "m", "Deepest penetration", |r| Some(r.diagnostics.peak_penetration);
     residual_vibration, "m", "Residual vibration in the hold (null without a hold of 4 samples or more)",
         |r| r.diagnostics.residual_vibration;

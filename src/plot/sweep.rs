@@ -16,7 +16,8 @@ pub enum SweepPanel {
     Torque,
     /// Peak normal force.
     Force,
-    /// max |w| / l2 and the residual vibration / l2.
+    /// max |w| / l2, the residual vibration / l2 and the foreshortening / l2
+    /// (docs/model.md §10.7: the chord shortening of an inextensible beam).
     Deflection,
     /// Motor energy, flexible and rigid torques alike as computed.
     Energy,
@@ -105,17 +106,20 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
             axis,
         )],
         SweepPanel::Deflection => {
-            let residual: Vec<(f64, f64)> = rows
-                .iter()
-                .zip(axis.l2.iter().chain(std::iter::repeat(&f64::NAN)))
-                .map(|(r, l2)| (axis.x(r.value), r.residual_vibration.map_or(f64::NAN, |v| 100.0 * v / l2)))
-                .collect();
+            // Figures in metres shown as % of each row's l2 (l2 may be the swept value).
+            let of_l2 = |pick: fn(&SweepRow) -> Option<f64>| -> Vec<(f64, f64)> {
+                rows.iter()
+                    .zip(axis.l2.iter().chain(std::iter::repeat(&f64::NAN)))
+                    .map(|(r, l2)| (axis.x(r.value), pick(r).map_or(f64::NAN, |v| 100.0 * v / l2)))
+                    .collect()
+            };
             vec![xy(
-                "Deflection",
+                "Deflection and foreshortening",
                 "% of l2",
                 vec![
                     Line::solid("max |w| / l2", palette::BLUE, series(rows, axis, 100.0, |r| r.max_abs_w_over_l2)),
-                    Line::solid("residual vibration / l2", palette::GREEN, residual),
+                    Line::solid("residual vibration / l2", palette::GREEN, of_l2(|r| r.residual_vibration)),
+                    Line::solid("chord shortening / l2", palette::VERMILLION, of_l2(|r| r.foreshortening)),
                 ],
                 rows,
                 axis,

@@ -19,8 +19,10 @@ pub const CSP: &str = "default-src 'none'; style-src 'self'; img-src 'self'; bas
 
 /// The numbered sections every rendering must hold as headings, because code, tests
 /// and the page cite them as `docs/model.md §N` (`§N.M`).
-pub const SECTIONS: [&str; 18] =
-    ["1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "10.1", "10.2", "10.3", "10.4", "10.5", "10.6", "11", "12"];
+pub const SECTIONS: [&str; 19] = [
+    "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "10.1", "10.2", "10.3", "10.4", "10.5", "10.6", "10.7", "11",
+    "12",
+];
 
 const DESCRIPTION: &str = "What flexarm computes: the rigid-flexible two-link arm on a rotating surface after \
 Ata and Johar, every equation with its symbols and units, every choice and fix made to the paper, the defaults \
