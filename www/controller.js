@@ -70,7 +70,7 @@ export function createController({ store, client, views, hooks }) {
     timeControls.show(state.t, store.samples);
     if (msg.time !== undefined) timeControls.showTime(msg.time);
     views.readouts.show(state.view, msg);
-    if (msg.variants) renderVariants(byId('compare-table'), msg.variants);
+    if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
     status.shown(msg, { mode: client.mode, playing: store.playing });
     if (hooks.firstReady === undefined) hooks.firstReady = performance.now();

@@ -23,6 +23,7 @@ export function tablesOf(flexarm) {
     presets: flexarm.presets(),
     warningKinds: flexarm.warningKinds(),
     compareKeys: flexarm.compareKeys(),
+    compareColumns: flexarm.compareColumns(),
     maxTimeIndex: flexarm.maxTimeIndex(),
     views: flexarm.views(),
     facts: flexarm.pageFacts(),

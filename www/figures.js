@@ -7,6 +7,11 @@ const nm = (x) => `${x.toFixed(4)} N m`;
 /** Three significant digits, in the shortest form: 0.0085, 10.6, 1.21. */
 const sig = (x) => String(Number(x.toPrecision(3)));
 
+/** What the small-deflection model leaves out (docs/model.md §10.7): the chord an
+ * inextensible beam bent as w would lose. */
+const foreshortening = (d) => ['Foreshortening',
+  `${mm(d.foreshortening)} = ${pct(d.foreshortening_over_l2)} of l2: an inextensible beam bent so would have a chord this much shorter, which the small-deflection model leaves out`];
+
 /** The paper view's figures. */
 export function paperFigures(summary) {
   const { row, diagnostics: d, omega } = summary;
@@ -16,6 +21,7 @@ export function paperFigures(summary) {
     ['Peak |tau2|', nm(row.peak_abs_tau2)],
     ['Peak normal force', `${row.peak_fn.toFixed(4)} N`],
     ['Largest deflection', `max |w| = ${mm(d.max_abs_w)} = ${pct(d.max_abs_w_over_l2)} of l2`],
+    foreshortening(d),
     ['Peak penetration', `${mm(d.peak_penetration)} into the surface spring`],
     ['Contact lost', d.contact_lost_intervals.length === 0 ? 'never'
       : d.contact_lost_intervals.map(([a, b]) => `${a.toFixed(2)} s to ${b.toFixed(2)} s`).join('; ')],
@@ -37,6 +43,7 @@ export function flexibleFigures(summary, facts) {
       : `${pct(d.mode_change)} change of the torques with one mode fewer`],
     ['Motor energy', `${d.motor_energy.toFixed(4)} J flexible, ${d.motor_energy_rigid.toFixed(4)} J rigid${energy}`],
     ['Largest deflection', `max |w| = ${mm(d.max_abs_w)} = ${pct(d.max_abs_w_over_l2)} of l2`],
+    foreshortening(d),
   ];
 }
 
@@ -50,7 +57,7 @@ export function replayFigures(summary, facts) {
   if (!replay || replay === 'none' || typeof d.replay_tip_error !== 'number') return [];
   const torques = `the ${replay} torques`;
   const tip = d.replay_stopped_at === null
-    ? `${torques} keep the tip within ${sig(1e3 * d.replay_tip_error)} mm of the plan`
+    ? `${torques} keep the tip within ${sig(1e3 * d.replay_tip_error)} mm of the plan (within this small-deflection model; an inextensible beam's chord would shorten by up to ${sig(1e3 * d.foreshortening)} mm)`
     : `the arm leaves the plan at t = ${d.replay_stopped_at.toFixed(2)} s: driven by ${torques}, its tip is more than ${sig(1e3 * facts.replayStopM)} mm off the plan (the replay stops there)`;
   const force = d.replay_force_error === null
     ? 'no normal force to compare'

@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 pub use context2d::{Context2d, ContextBackend, TextBox};
-pub use tables::{columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
+pub use tables::{compare_columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
 use crate::model::sweep::SweepRow;

@@ -7,13 +7,25 @@ use wasm_bindgen::prelude::*;
 
 use super::to_js;
 use crate::model::choice::Choice;
-use crate::model::columns::COLUMNS;
 use crate::model::diagnostics::MIN_HOLD_STEPS;
 use crate::model::presets::PRESETS;
 use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::spec::{ParamSpec, PARAMS};
+use crate::model::sweep::{Figure, SWEEP_FIGURES};
 use crate::model::{Params, WarningKind};
 use crate::plot::views::{MAX_CANVASES, VIEWS};
+
+/// The figures of the compare view's table, in its column order (keys of [`SWEEP_FIGURES`]).
+pub const COMPARE_FIGURES: [&str; 8] = [
+    "peak_abs_tau1",
+    "peak_abs_tau2",
+    "peak_fn",
+    "max_abs_w_over_l2",
+    "foreshortening",
+    "residual_vibration",
+    "motor_energy",
+    "mode_change",
+];
 
 /// The choices the compare view overlays, in the order of its menu.
 pub const COMPARE_KEYS: [&str; 5] = ["surface.profile", "joint_profile", "formulation", "contact", "planning"];
@@ -126,10 +138,24 @@ pub fn warning_kinds() -> Result<JsValue, JsValue> {
     to_js(&kinds)
 }
 
-/// The per-sample outputs as [{name, unit, doc}].
-#[wasm_bindgen]
-pub fn columns() -> Result<JsValue, JsValue> {
-    to_js(&COLUMNS)
+/// The columns of the compare view's table: [{key, label, unit, scale}] (the shown
+/// number is scale times the row's), the replay's tip error last, in mm.
+#[wasm_bindgen(js_name = compareColumns)]
+pub fn compare_columns() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Column {
+        #[serde(flatten)]
+        figure: Figure,
+        scale: f64,
+    }
+    let mut columns: Vec<Column> = COMPARE_FIGURES
+        .iter()
+        .filter_map(|key| SWEEP_FIGURES.iter().find(|f| f.key == *key))
+        .map(|figure| Column { figure: *figure, scale: 1.0 })
+        .collect();
+    let replay = Figure { key: "replay_tip_error", label: "replay tip error", unit: "mm" };
+    columns.push(Column { figure: replay, scale: 1e3 });
+    to_js(&columns)
 }
 
 /// The keys of the choices the compare view can overlay.

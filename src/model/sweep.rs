@@ -10,7 +10,7 @@ use crate::model::spec::{self, Domain, ParamSpec};
 #[cfg(feature = "parallel")]
 use crate::model::validate::{output_numbers, OUTPUT_BUDGET};
 
-pub use crate::model::sweep_row::{SweepRow, SWEEP_COLUMNS};
+pub use crate::model::sweep_row::{Figure, SweepRow, SWEEP_COLUMNS, SWEEP_FIGURES};
 
 /// Fewest values of a sweep.
 pub const MIN_SWEEP_POINTS: usize = 2;

@@ -20,8 +20,19 @@ fn peak_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
+/// A numeric figure of a sweep row, as tables label it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Figure {
+    /// Its key in the row (JSON) and the CSV's header.
+    pub key: &'static str,
+    /// A short label for a table's header.
+    pub label: &'static str,
+    /// Its unit ("" if dimensionless).
+    pub unit: &'static str,
+}
+
 macro_rules! figures {
-    ($( $field:ident, $unit:literal, $doc:literal, |$r:ident| $value:expr; )+) => {
+    ($( $field:ident, $unit:literal, $label:literal, $doc:literal, |$r:ident| $value:expr; )+) => {
         /// One row of a sweep: the value used and the run's figures (all null, with the
         /// refusal's message, where the run was refused).
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -45,6 +56,9 @@ macro_rules! figures {
         /// replay's last, present only when it runs).
         pub const SWEEP_COLUMNS: &[&str] =
             &["value", "error", $( stringify!($field), )+ "warning_kinds", "replay_tip_error"];
+
+        /// Each numeric figure of a row: its key, short label and unit, in column order.
+        pub const SWEEP_FIGURES: &[Figure] = &[$( Figure { key: stringify!($field), label: $label, unit: $unit }, )+];
 
         impl SweepRow {
             /// The row of one run's results.
@@ -84,21 +98,26 @@ macro_rules! figures {
 }
 
 figures! {
-    peak_abs_tau1, "N m", "max |tau1| over all samples", |r| Some(peak_abs(&r.tau1));
-    peak_abs_tau2, "N m", "max |tau2|", |r| Some(peak_abs(&r.tau2));
-    peak_abs_motor1, "N m", "max |u1|", |r| Some(peak_abs(&r.motor1));
-    peak_abs_motor2, "N m", "max |u2|", |r| Some(peak_abs(&r.motor2));
-    peak_fn, "N", "max fn", |r| Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v)));
-    peak_abs_flex_tau1, "N m", "max |tau1 - tau1_rigid|", |r| Some(peak_abs_diff(&r.tau1, &r.tau1_rigid));
-    peak_abs_flex_tau2, "N m", "max |tau2 - tau2_rigid|", |r| Some(peak_abs_diff(&r.tau2, &r.tau2_rigid));
-    max_abs_w_over_l2, "", "max |w| / l2", |r| Some(r.diagnostics.max_abs_w_over_l2);
-    foreshortening, "m", "Largest chord shortening of an inextensible beam bent as w (docs/model.md §10.7)",
+    peak_abs_tau1, "N m", "peak |tau1|", "max |tau1| over all samples", |r| Some(peak_abs(&r.tau1));
+    peak_abs_tau2, "N m", "peak |tau2|", "max |tau2|", |r| Some(peak_abs(&r.tau2));
+    peak_abs_motor1, "N m", "peak |u1|", "max |u1|", |r| Some(peak_abs(&r.motor1));
+    peak_abs_motor2, "N m", "peak |u2|", "max |u2|", |r| Some(peak_abs(&r.motor2));
+    peak_fn, "N", "peak fn", "max fn", |r| Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v)));
+    peak_abs_flex_tau1, "N m", "peak |tau1 - tau1 rigid|", "max |tau1 - tau1_rigid|",
+        |r| Some(peak_abs_diff(&r.tau1, &r.tau1_rigid));
+    peak_abs_flex_tau2, "N m", "peak |tau2 - tau2 rigid|", "max |tau2 - tau2_rigid|",
+        |r| Some(peak_abs_diff(&r.tau2, &r.tau2_rigid));
+    max_abs_w_over_l2, "", "max |w| / l2", "max |w| / l2", |r| Some(r.diagnostics.max_abs_w_over_l2);
+    foreshortening, "m", "foreshortening",
+        "Largest chord shortening of an inextensible beam bent as w (docs/model.md §10.7)",
         |r| Some(r.diagnostics.foreshortening);
-    peak_penetration, "m", "Deepest penetration", |r| Some(r.diagnostics.peak_penetration);
-    residual_vibration, "m", "Residual vibration in the hold (null without a hold of 4 samples or more)",
+    peak_penetration, "m", "peak penetration", "Deepest penetration", |r| Some(r.diagnostics.peak_penetration);
+    residual_vibration, "m", "residual vibration",
+        "Residual vibration in the hold (null without a hold of 4 samples or more)",
         |r| r.diagnostics.residual_vibration;
-    motor_energy, "J", "Actuator energy", |r| Some(r.diagnostics.motor_energy);
-    mode_change, "", "Relative torque change with one mode fewer (null for one mode)", |r| r.diagnostics.mode_change;
+    motor_energy, "J", "motor energy", "Actuator energy", |r| Some(r.diagnostics.motor_energy);
+    mode_change, "", "mode change", "Relative torque change with one mode fewer (null for one mode)",
+        |r| r.diagnostics.mode_change;
 }
 
 #[cfg(test)]

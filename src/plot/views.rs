@@ -121,7 +121,10 @@ pub const VIEWS: [ViewSpec; 4] = [
         panels: &[
             panel("torque", "Peak joint torques against the swept parameter"),
             panel("force", "Peak normal force against the swept parameter"),
-            panel("deflection", "Largest deflection and residual vibration against the swept parameter"),
+            panel(
+                "deflection",
+                "Largest deflection, residual vibration and foreshortening against the swept parameter",
+            ),
             panel("energy", "Motor energy against the swept parameter"),
         ],
         replay: panel("replay", "Tip error of the replay against the swept parameter"),

@@ -6,7 +6,7 @@ import test from 'node:test';
 
 import { decodeHash, encodeHash } from '../hash.js';
 import { cloneParams } from '../params.js';
-import { replayFigures } from '../figures.js';
+import { flexibleFigures, paperFigures, replayFigures } from '../figures.js';
 import { defaultState, panelsOf } from '../state.js';
 import { ctx, flexarm } from './context.js';
 
@@ -45,6 +45,18 @@ test('the consistent torques keep the tip within about 0.01 mm, the rigid ones a
     assert.ok(mm >= lo && mm <= hi, `${replay}: ${mm} mm`);
     assert.equal(forceTerm, 'Replay force error');
     assert.ok(numberIn(force, 'at most', '%') >= 0, force);
+  }
+});
+
+test("the replay's figure says what the model leaves out: the foreshortening, 1.12 mm at the defaults", () => {
+  const summary = summaryOf({ replay: 'flexible' });
+  const [[, tip]] = replayFigures(summary, ctx.facts);
+  const mm = numberIn(tip, 'would shorten by up to', 'mm');
+  assert.equal(mm, Number((1e3 * summary.diagnostics.foreshortening).toPrecision(3)));
+  assert.equal(mm, 1.12);
+  for (const rows of [paperFigures(summary), flexibleFigures(summary, ctx.facts)]) {
+    const [, text] = rows.find(([term]) => term === 'Foreshortening');
+    assert.equal(Number(text.split(' mm')[0]), Number((1e3 * summary.diagnostics.foreshortening).toFixed(2)));
   }
 });
 

@@ -1,18 +1,7 @@
 // The compare view: the choice to compare (options from the parameter table) and a
-// table of each variant's figures (the core's sweep-row figures; the replay's tip
-// error too when the base params ask for a replay, which every variant then runs).
-
-const COLUMNS = [
-  ['peak_abs_tau1', 'peak |tau1| (N m)'],
-  ['peak_abs_tau2', 'peak |tau2| (N m)'],
-  ['peak_fn', 'peak fn (N)'],
-  ['max_abs_w_over_l2', 'max |w| / l2'],
-  ['residual_vibration', 'residual vibration (m)'],
-  ['motor_energy', 'motor energy (J)'],
-  ['mode_change', 'mode change'],
-];
-/** The replay's column (docs/model.md §11), in mm, when the rows have it. */
-const REPLAY_COLUMN = ['replay_tip_error', 'replay tip error (mm)', 1e3];
+// table of each variant's figures (the core's sweep-row figures, columns from
+// `compareColumns()`; the replay's tip error only when the base params ask for a
+// replay, which every variant then runs).
 
 const number = (v) => (v === null || v === undefined ? '–' : Number(v.toPrecision(4)).toString());
 
@@ -31,11 +20,15 @@ export function buildCompare(ctx, onChoose) {
   };
 }
 
-/** Fills the variants table. */
-export function renderVariants(table, rows) {
-  const columns = rows.some((r) => r.replay_tip_error !== undefined) ? [...COLUMNS, REPLAY_COLUMN] : COLUMNS;
+/** A column's header: its label and unit. */
+const header = (c) => (c.unit ? `${c.label} (${c.unit})` : c.label);
+
+/** Fills the variants table with the context's compare columns. */
+export function renderVariants(ctx, table, rows) {
+  const replay = rows.some((r) => r.replay_tip_error !== undefined);
+  const columns = ctx.compareColumns.filter((c) => replay || c.key !== 'replay_tip_error');
   const head = document.createElement('tr');
-  for (const text of ['variant', ...columns.map((c) => c[1]), 'warnings']) {
+  for (const text of ['variant', ...columns.map(header), 'warnings']) {
     const th = document.createElement('th');
     th.scope = 'col';
     th.textContent = text;
@@ -57,7 +50,7 @@ export function renderVariants(table, rows) {
       tr.append(td);
       return tr;
     }
-    for (const [key, , scale = 1] of columns) {
+    for (const { key, scale } of columns) {
       const td = document.createElement('td');
       td.textContent = number(row[key] === null || row[key] === undefined ? row[key] : scale * row[key]);
       tr.append(td);
