@@ -20,12 +20,14 @@ pub struct Line {
     pub width: u32,
     /// The points, in data coordinates; a non-finite y breaks the line (a gap).
     pub points: Vec<(f64, f64)>,
+    /// The factor the points' y are drawn magnified by (its label states it); 1 for none.
+    pub scale: f64,
 }
 
 impl Line {
     /// A solid line of width 2.
     pub fn solid(label: &str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
-        Line { label: label.to_string(), color, dashed: false, width: 2, points }
+        Line { label: label.to_string(), color, dashed: false, width: 2, points, scale: 1.0 }
     }
 
     /// A dashed line of width 2.

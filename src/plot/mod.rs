@@ -10,8 +10,10 @@
 //! returns what it drew where ([`Drawn`]).
 
 mod chart;
+pub mod describe;
 pub mod figures;
 mod layout;
+mod panels;
 mod replay;
 mod scene;
 pub mod sweep;
@@ -24,6 +26,7 @@ use crate::model::{Results, WarningKind};
 
 pub use chart::{downsample, Band, Line, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
+pub use panels::{compare_time_chart, full_width, panel_named, time_chart, ComparePanel, RunPanel};
 pub use replay::{compare_replay_chart, replay_chart, tip_error_mm};
 pub use scene::{auto_exaggeration, draw_scene};
 
@@ -205,16 +208,18 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
     let peaks = parts.each_ref().map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
     let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
     let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
+    let mut factor = 1.0;
     if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
-        let factor = scene::round_factor(peaks[large] / peaks[small]);
+        factor = scene::round_factor(peaks[large] / peaks[small]);
         parts[small].iter_mut().for_each(|x| *x *= factor);
         labels[small] = format!("{}, x {factor}", labels[small]);
     }
     let [tau1, tau2] = parts;
-    let lines = vec![
+    let mut lines = vec![
         Line::solid(&labels[0], palette::BLUE, downsample(&r.t, &tau1, width)),
         Line::solid(&labels[1], palette::VERMILLION, downsample(&r.t, &tau2, width)),
     ];
+    lines[small].scale = factor;
     one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)
 }
 
@@ -316,12 +321,9 @@ fn shape_mm(r: &Results, i: usize) -> Result<Vec<(f64, f64)>, PlotError> {
     Ok(r.beam_x.iter().zip(row).map(|(x, w)| (*x, 1e3 * w)).collect())
 }
 
-/// The beam shape w(x) at six evenly spaced times and at the view's time, in mm.
-pub fn draw_beam<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    r: &Results,
-    view: &View,
-) -> Result<Drawn, PlotError> {
+/// The beam shape w(x) at six evenly spaced times of the motion and at the view's
+/// time ("now", the last line), in mm.
+pub fn beam_chart(r: &Results, view: &View) -> Result<XyChart, PlotError> {
     let last = last_index(r)?;
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
@@ -334,18 +336,21 @@ pub fn draw_beam<DB: DrawingBackend>(
     let mut current = Line::solid(&format!("now {:.2} s", at(&r.t, now, "t")?), palette::INK, shape_mm(r, now)?);
     current.width = 3;
     lines.push(current);
-    draw_beam_chart(area, "Beam shape w(x)".to_string(), lines, r.params.l2, view)
+    Ok(beam_xy("Beam shape w(x)".to_string(), lines, r.params.l2))
 }
 
-/// Draws beam shapes (x in m along link 2 from 0 to `l2`, w in mm) on a fresh area.
-fn draw_beam_chart<DB: DrawingBackend>(
+/// Draws the beam shape w(x) at six evenly spaced times and at the view's time, in mm.
+pub fn draw_beam<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: String,
-    lines: Vec<Line>,
-    l2: f64,
+    r: &Results,
     view: &View,
 ) -> Result<Drawn, PlotError> {
-    let chart = XyChart {
+    draw_xy_chart(area, &beam_chart(r, view)?, view)
+}
+
+/// A chart of beam shapes (x in m along link 2 from 0 to `l2`, w in mm).
+fn beam_xy(title: String, lines: Vec<Line>, l2: f64) -> XyChart {
+    XyChart {
         title,
         x_label: "x along link 2 (m)".to_string(),
         y_label: "w (mm)".to_string(),
@@ -354,19 +359,23 @@ fn draw_beam_chart<DB: DrawingBackend>(
         log_x: false,
         marker: None,
         dots: false,
-    };
+    }
+}
+
+/// Draws an x-y chart on a fresh area.
+fn draw_xy_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &XyChart,
+    view: &View,
+) -> Result<Drawn, PlotError> {
     let mut drawn = Drawn::default();
     area.fill(&WHITE).map_err(fail)?;
-    chart::draw_xy(area, &chart, view.font_px, &mut drawn)?;
+    chart::draw_xy(area, chart, view.font_px, &mut drawn)?;
     Ok(drawn)
 }
 
-/// The beam shape of every variant at the view's time, in mm.
-pub fn draw_compare_beam<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    runs: &[Variant],
-    view: &View,
-) -> Result<Drawn, PlotError> {
+/// The beam shape of every variant at the view's time, in mm; one line per variant.
+pub fn compare_beam_chart(runs: &[Variant], view: &View) -> Result<XyChart, PlotError> {
     let mut lines = Vec::new();
     let mut l2: f64 = 0.0;
     let mut time = 0.0;
@@ -376,7 +385,16 @@ pub fn draw_compare_beam<DB: DrawingBackend>(
         l2 = l2.max(r.params.l2);
         lines.push(Line::solid(name, palette::VARIANTS[k % palette::VARIANTS.len()], shape_mm(r, i)?));
     }
-    draw_beam_chart(area, format!("Beam shape at t = {time:.2} s"), lines, l2, view)
+    Ok(beam_xy(format!("Beam shape at t = {time:.2} s"), lines, l2))
+}
+
+/// Draws the beam shape of every variant at the view's time, in mm.
+pub fn draw_compare_beam<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    runs: &[Variant],
+    view: &View,
+) -> Result<Drawn, PlotError> {
+    draw_xy_chart(area, &compare_beam_chart(runs, view)?, view)
 }
 
 /// Draws the four panels of one result into a 2 x 2 grid: torques, force, beam, scene.

@@ -7,21 +7,23 @@ use plotters::prelude::*;
 use super::chart::{self, Line, XyChart};
 use super::layout::Drawn;
 use super::{fail, palette, PlotError, View};
+use crate::model::choice::choice;
 use crate::model::sweep::SweepRow;
 
-/// Which figures a sweep chart shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SweepPanel {
-    /// Peak |tau1| and |tau2|.
-    Torque,
-    /// Peak normal force.
-    Force,
-    /// max |w| / l2 and the residual vibration / l2.
-    Deflection,
-    /// Motor energy, flexible and rigid torques alike as computed.
-    Energy,
-    /// The replay's tip error (docs/model.md §11), when the base parameters ask for one.
-    Replay,
+choice! {
+    /// Which figures a sweep chart shows.
+    SweepPanel ("chart of a sweep") {
+        /// Peak |tau1| and |tau2|.
+        Torque = "torque",
+        /// Peak normal force.
+        Force = "force",
+        /// max |w| / l2 and the residual vibration / l2.
+        Deflection = "deflection",
+        /// Motor energy, flexible and rigid torques alike as computed.
+        Energy = "energy",
+        /// The replay's tip error (docs/model.md §11), when the base parameters ask for one.
+        Replay = "replay",
+    }
 }
 
 /// The swept parameter as the charts label it.

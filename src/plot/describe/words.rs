@@ -1,0 +1,253 @@
+//! The numbers and phrases of the descriptions: three significant digits with their
+//! unit, and what a series does (its extremes, its sign changes, its oscillation in
+//! the hold), measured on the points a chart draws.
+
+/// The longest description, in words (W3C WAI's long descriptions of complex images
+/// are short paragraphs; about 60 words is the aim).
+pub const WORD_LIMIT: usize = 80;
+
+/// Below this fraction of a series' largest magnitude a value counts as zero for its
+/// sign (the rounding noise of a quantity that is zero, such as fx without contact).
+pub const SIGN_NOISE: f64 = 1e-9;
+
+/// An oscillation smaller than this fraction of the series' largest magnitude is
+/// not described (it is rounding, not vibration).
+pub const OSCILLATION_FLOOR: f64 = 1e-6;
+
+/// `x` with three significant digits, trailing zeros kept as JavaScript's
+/// `toPrecision(3)` writes them ("2.50", "0.0123", "1230"), with an exponent below
+/// 1e-4 and from 1e6 ("1.23e-5"); "0" for zero.
+pub fn sig3(x: f64) -> String {
+    if !x.is_finite() {
+        return "undefined".to_string();
+    }
+    if x == 0.0 {
+        return "0".to_string();
+    }
+    let text = format!("{x:.2e}");
+    let Some((mantissa, exp)) = text.split_once('e') else { return text };
+    let Ok(exp) = exp.parse::<i32>() else { return text };
+    if !(-4..6).contains(&exp) {
+        return format!("{mantissa}e{exp}");
+    }
+    let sign = if x < 0.0 { "-" } else { "" };
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    let body = if exp >= 2 {
+        format!("{digits}{}", "0".repeat(exp as usize - 2))
+    } else if exp >= 0 {
+        let k = exp as usize + 1;
+        format!("{}.{}", &digits[..k], &digits[k..])
+    } else {
+        format!("0.{}{digits}", "0".repeat((-exp - 1) as usize))
+    };
+    format!("{sign}{body}")
+}
+
+/// A number with its unit ("0.123 N m", "45.0°", "1.2 % of l2", or bare without one).
+pub fn with_unit(x: f64, unit: &str) -> String {
+    match unit {
+        "" => sig3(x),
+        "°" => format!("{}°", sig3(x)),
+        _ => format!("{} {unit}", sig3(x)),
+    }
+}
+
+/// A time, "2.50 s".
+pub fn secs(t: f64) -> String {
+    with_unit(t, "s")
+}
+
+/// An angle in radians as degrees, "45.0°".
+pub fn degrees(rad: f64) -> String {
+    with_unit(rad.to_degrees(), "°")
+}
+
+/// The unit of an axis label: what its last parentheses hold ("torque (N m)" gives
+/// "N m"), or the whole label for a label that is a unit ("mm", "% of l2").
+pub fn unit_of(label: &str) -> &str {
+    parenthesised_unit(label).unwrap_or(label)
+}
+
+/// What the last parentheses of a label hold, if it ends with them.
+pub fn parenthesised_unit(label: &str) -> Option<&str> {
+    let inner = label.strip_suffix(')')?;
+    let open = inner.rfind(" (")?;
+    Some(&inner[open + 2..])
+}
+
+/// The label without its unit in parentheses ("torque (N m)" gives "torque").
+pub fn without_unit(label: &str) -> &str {
+    match parenthesised_unit(label) {
+        Some(unit) => label[..label.len() - unit.len() - 3].trim_end(),
+        None => label,
+    }
+}
+
+/// Items joined as a sentence lists them: "a", "a and b", "a, b and c".
+pub fn list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+/// "once", "twice", "3 times".
+pub fn times(n: usize) -> String {
+    match n {
+        1 => "once".to_string(),
+        2 => "twice".to_string(),
+        _ => format!("{n} times"),
+    }
+}
+
+/// Words in a text, as a reader counts them (runs of non-space).
+pub fn word_count(text: &str) -> usize {
+    text.split_whitespace().count()
+}
+
+/// Sentences within the word limit: the required ones always, the optional ones in
+/// the order given while they fit.
+#[derive(Debug, Default)]
+pub struct Paragraph {
+    sentences: Vec<String>,
+    words: usize,
+}
+
+impl Paragraph {
+    /// Adds a sentence whatever its length.
+    pub fn require(&mut self, sentence: String) {
+        self.words += word_count(&sentence);
+        self.sentences.push(sentence);
+    }
+
+    /// Adds a sentence, if there is one, whatever its length.
+    pub fn require_some(&mut self, sentence: Option<String>) {
+        if let Some(s) = sentence {
+            self.require(s);
+        }
+    }
+
+    /// Adds a sentence if it fits within [`WORD_LIMIT`].
+    pub fn offer(&mut self, sentence: String) {
+        let n = word_count(&sentence);
+        if n > 0 && self.words + n <= WORD_LIMIT {
+            self.words += n;
+            self.sentences.push(sentence);
+        }
+    }
+
+    /// The paragraph.
+    pub fn text(&self) -> String {
+        self.sentences.join(" ")
+    }
+}
+
+/// The extremes of a series as drawn: (t, y) of its smallest, largest, largest in
+/// magnitude and last finite point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremes {
+    /// The smallest y and its (first) time.
+    pub min: (f64, f64),
+    /// The largest y and its (first) time.
+    pub max: (f64, f64),
+    /// The y of largest magnitude and its (first) time.
+    pub peak: (f64, f64),
+    /// The last point.
+    pub last: (f64, f64),
+}
+
+/// The extremes of the finite points, `None` without any.
+pub fn extremes(points: &[(f64, f64)]) -> Option<Extremes> {
+    let mut finite = points.iter().copied().filter(|(t, y)| t.is_finite() && y.is_finite());
+    let first = finite.next()?;
+    let mut e = Extremes { min: first, max: first, peak: first, last: first };
+    for p in finite {
+        if p.1 < e.min.1 {
+            e.min = p;
+        }
+        if p.1 > e.max.1 {
+            e.max = p;
+        }
+        if p.1.abs() > e.peak.1.abs() {
+            e.peak = p;
+        }
+        e.last = p;
+    }
+    Some(e)
+}
+
+/// How often a series changes sign, and the time of the first change: values within
+/// [`SIGN_NOISE`] of its largest magnitude are skipped.
+pub fn sign_changes(points: &[(f64, f64)]) -> (usize, Option<f64>) {
+    let peak = points.iter().map(|p| p.1).filter(|y| y.is_finite()).fold(0.0f64, |m, y| m.max(y.abs()));
+    let floor = SIGN_NOISE * peak;
+    let mut last_sign = 0.0;
+    let (mut count, mut first) = (0, None);
+    for &(t, y) in points {
+        if !y.is_finite() || y.abs() <= floor {
+            continue;
+        }
+        let sign = y.signum();
+        if last_sign != 0.0 && sign != last_sign {
+            count += 1;
+            first.get_or_insert(t);
+        }
+        last_sign = sign;
+    }
+    (count, first)
+}
+
+/// A steady oscillation of a series: its period (s) and half its peak-to-peak range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oscillation {
+    /// The mean spacing of its upward crossings, s.
+    pub period: f64,
+    /// Half the range of the points, in the series' unit.
+    pub amplitude: f64,
+}
+
+/// The oscillation of `points` about their mean, if they swing through it at least
+/// three times upwards: crossings are counted with hysteresis (up past the mean plus
+/// 30 % of the amplitude after being below the mean minus as much), so that a smaller
+/// faster mode riding on the slowest one adds none; the period is the mean spacing of
+/// those crossings, each interpolated between samples. `scale` is the series' largest
+/// magnitude: an oscillation below [`OSCILLATION_FLOOR`] of it is none.
+pub fn oscillation(points: &[(f64, f64)], scale: f64) -> Option<Oscillation> {
+    let finite: Vec<(f64, f64)> = points.iter().copied().filter(|(t, y)| t.is_finite() && y.is_finite()).collect();
+    if finite.len() < 8 {
+        return None;
+    }
+    let mean = finite.iter().map(|p| p.1).sum::<f64>() / finite.len() as f64;
+    let (lo, hi) = finite.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let amplitude = 0.5 * (hi - lo);
+    if amplitude <= OSCILLATION_FLOOR * scale.abs() {
+        return None;
+    }
+    let (low, high) = (mean - 0.3 * amplitude, mean + 0.3 * amplitude);
+    let mut armed = false;
+    let mut ups = Vec::new();
+    for pair in finite.windows(2) {
+        let ((t0, y0), (t1, y1)) = (pair[0], pair[1]);
+        if y0 < low {
+            armed = true;
+        }
+        if armed && y0 <= high && y1 > high {
+            ups.push(t0 + (t1 - t0) * (high - y0) / (y1 - y0));
+            armed = false;
+        }
+    }
+    let (&first, &last) = (ups.first()?, ups.last()?);
+    let spacings = ups.len().saturating_sub(1);
+    (spacings >= 2).then(|| Oscillation { period: (last - first) / spacings as f64, amplitude })
+}
+
+/// The mode whose period 2 pi / omega_k is within 3 % of `period`, as (k, 2 pi / omega_k).
+pub fn matching_mode(period: f64, omega: &[f64]) -> Option<(usize, f64)> {
+    omega
+        .iter()
+        .enumerate()
+        .filter(|(_, w)| **w > 0.0)
+        .map(|(k, w)| (k + 1, std::f64::consts::TAU / w))
+        .find(|(_, p)| (p - period).abs() <= 0.03 * p)
+}
