@@ -128,7 +128,7 @@ pub fn comparison_description(
     } else if panel == ComparePanel::Beam {
         let chart = compare_beam_chart(runs, view)?;
         let unit = unit_of(&chart.y_label);
-        label = format!("{} along link 2, {variants}", chart.title);
+        label = format!("{} along link 2, by {what}", chart.title);
         p.require(format!(
             "{}: w ({unit}) against x along link 2, 0 to {}, {variants}.",
             chart.title,

@@ -2,11 +2,15 @@
 //! the swept value, where it is largest and smallest, and the refused values (the
 //! chart's gaps).
 
-use super::words::{extremes, list, parenthesised_unit, unit_of, with_unit, without_unit, Paragraph, SIGN_NOISE};
+use super::words::{extremes, parenthesised_unit, unit_of, with_unit, without_unit, Paragraph};
 use super::Description;
 use crate::model::sweep::SweepRow;
 use crate::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
 use crate::plot::Line;
+
+/// A change smaller than this fraction of a figure's largest magnitude is no trend (it
+/// does not show in three digits).
+const TREND_FLOOR: f64 = 5e-3;
 
 /// How a figure goes as the swept value grows: "rises", "falls", "rises, then falls" ...
 fn trend(points: &[(f64, f64)]) -> &'static str {
@@ -14,7 +18,7 @@ fn trend(points: &[(f64, f64)]) -> &'static str {
     let mut turns: Vec<f64> = Vec::new();
     for pair in points.windows(2) {
         let d = pair[1].1 - pair[0].1;
-        if d.abs() > SIGN_NOISE * span && turns.last() != Some(&d.signum()) {
+        if d.abs() > TREND_FLOOR * span && turns.last() != Some(&d.signum()) {
             turns.push(d.signum());
         }
     }
@@ -25,6 +29,19 @@ fn trend(points: &[(f64, f64)]) -> &'static str {
         [s, _] if s > 0.0 => "rises, then falls",
         [_, _] => "falls, then rises",
         _ => "goes up and down",
+    }
+}
+
+/// A swept value with its unit; a whole number (a count such as `steps`) as one.
+fn value_text(v: f64, unit: &str) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        if unit.is_empty() {
+            format!("{v:.0}")
+        } else {
+            format!("{v:.0} {unit}")
+        }
+    } else {
+        with_unit(v, unit)
     }
 }
 
@@ -41,7 +58,7 @@ fn line_sentence(line: &Line, values: &[f64], unit: &str, x_unit: &str) -> Strin
     let (Some(e), Some(first)) = (extremes(&points), points.first()) else {
         return format!("{name} has no value at any swept value.");
     };
-    let at = |(v, y): (f64, f64)| format!("{} at {}", with_unit(y, unit), with_unit(v, x_unit));
+    let at = |(v, y): (f64, f64)| format!("{} at {}", with_unit(y, unit), value_text(v, x_unit));
     let how = trend(&points);
     if how == "stays level" {
         return format!("{name} stays at {}.", with_unit(first.1, unit));
@@ -62,9 +79,9 @@ pub fn sweep_description(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis)
     let x_name = without_unit(&axis.label);
     let range = match (values.first(), values.last()) {
         (Some(a), Some(b)) if values.len() > 1 => {
-            format!("{} values from {} to {}", values.len(), with_unit(*a, x_unit), with_unit(*b, x_unit))
+            format!("{} values from {} to {}", values.len(), value_text(*a, x_unit), value_text(*b, x_unit))
         }
-        (Some(a), _) => format!("one value, {}", with_unit(*a, x_unit)),
+        (Some(a), _) => format!("one value, {}", value_text(*a, x_unit)),
         _ => "no values yet".to_string(),
     };
     let spacing = if axis.log { ", spaced logarithmically" } else { "" };
@@ -78,14 +95,13 @@ pub fn sweep_description(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis)
             p.require(line_sentence(line, &values, unit, x_unit));
         }
     }
-    let refused: Vec<String> = rows.iter().filter(|r| r.error.is_some()).map(|r| with_unit(r.value, x_unit)).collect();
+    let refused: Vec<String> = rows.iter().filter(|r| r.error.is_some()).map(|r| value_text(r.value, x_unit)).collect();
     if !refused.is_empty() {
-        let shown: Vec<String> = refused.iter().take(3).cloned().collect();
         let more = if refused.len() > 3 { format!(" and {} more", refused.len() - 3) } else { String::new() };
-        p.require(format!("Refused, so gaps: {}{more}.", list(&shown)));
+        p.require(format!("Refused, so gaps: {}{more}.", refused[..refused.len().min(3)].join(", ")));
     }
     if let Some(v) = axis.current.filter(|v| v.is_finite()) {
-        p.offer(format!("A line marks the current value, {}.", with_unit(v, x_unit)));
+        p.offer(format!("A line marks the current value, {}.", value_text(v, x_unit)));
     }
     Description { label, description: p.text() }
 }
