@@ -11,6 +11,7 @@
 
 mod chart;
 pub mod describe;
+pub mod diagram;
 pub mod figures;
 mod layout;
 mod panels;
