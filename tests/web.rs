@@ -141,3 +141,33 @@ fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() 
     let message: Error = refused.unwrap_err().dyn_into().unwrap();
     assert!(String::from(message.message()).contains("no replay"), "a run without a replay has no replay chart");
 }
+
+#[wasm_bindgen_test]
+fn each_chart_is_described_tabled_and_read_out_and_the_diagram_is_svg() {
+    let sim = run(&default_params().unwrap());
+    let view: JsValue = Object::new().into();
+    set(&view, "timeIndex", 1000.into());
+    for name in ["torque", "force", "beam", "scene", "flex_torque", "deflection", "modal"] {
+        let d = sim.describe(name, view.clone()).unwrap();
+        let text = Reflect::get(&d, &"description".into()).unwrap().as_string().unwrap();
+        assert!(!Reflect::get(&d, &"label".into()).unwrap().as_string().unwrap().is_empty(), "{name}");
+        assert!(text.split_whitespace().count() <= 80, "{name}: {text}");
+        let table = sim.table(name, view.clone()).unwrap();
+        let rows = js_sys::Array::from(&Reflect::get(&table, &"rows".into()).unwrap());
+        let columns = js_sys::Array::from(&Reflect::get(&table, &"columns".into()).unwrap());
+        assert!(rows.length() >= 1 && rows.length() <= 50, "{name}");
+        assert!(Reflect::has(&columns.get(0), &"unit".into()).unwrap(), "{name}");
+    }
+    let panels = js_sys::Array::of2(&"torque".into(), &"force".into());
+    set(&view, "panels", panels.into());
+    let text = sim.readout(1000, view.clone()).unwrap();
+    let tau1 = sim.series("tau1").unwrap().get_index(1000);
+    assert!(text.starts_with("t = 2.50 s: tau1 ") && text.contains(" fn "), "{text}");
+    let said: f64 = text["t = 2.50 s: tau1 ".len()..].split(' ').next().unwrap().parse().unwrap();
+    assert!((said - tau1).abs() <= 5e-3 * tau1.abs(), "{text} against {tau1}");
+    assert!(sim.describe("nothing", view).is_err());
+    let svg = flexarm::bindings::diagram_svg().unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains(">\nr\n</text>"), "the diagram with its labels");
+    // The page draws the same bits as the command line: its diagram is the checked-in one.
+    assert!(svg == include_str!("../docs/diagram.svg"), "the wasm diagram differs from docs/diagram.svg");
+}

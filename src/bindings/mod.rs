@@ -8,6 +8,7 @@
 //! and say what they drew where.
 
 mod context2d;
+mod describe;
 mod sweep;
 mod tables;
 
@@ -21,13 +22,14 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 pub use context2d::{Context2d, ContextBackend, TextBox};
+pub use describe::diagram_svg;
 pub use tables::{columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
 use crate::model::sweep::SweepRow;
 use crate::model::validate::check_budget;
 use crate::model::{Choice, FlexError, Params, Results};
-use crate::plot::{self, Drawn, PlotError, View};
+use crate::plot::{self, ComparePanel, Drawn, PlotError, RunPanel, View};
 
 /// Installs the panic hook, so a Rust panic reaches the console with its message.
 #[wasm_bindgen(start)]
@@ -84,14 +86,22 @@ struct ViewOptions {
     font_px: Option<u32>,
     /// Record every drawn text box and curve, for the layout tests.
     record: bool,
+    /// The charts the view shows, for the readout (`torque` and `force` when absent).
+    panels: Option<Vec<String>>,
+}
+
+fn view_options(value: JsValue) -> Result<ViewOptions, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(ViewOptions::default());
+    }
+    serde_wasm_bindgen::from_value(value).map_err(|e| Error::new(&format!("view options: {e}")).into())
 }
 
 fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
-    let o: ViewOptions = if value.is_undefined() || value.is_null() {
-        ViewOptions::default()
-    } else {
-        serde_wasm_bindgen::from_value(value).map_err(|e| Error::new(&format!("view options: {e}")))?
-    };
+    view_of(&view_options(value)?)
+}
+
+fn view_of(o: &ViewOptions) -> Result<(View, bool), JsValue> {
     let view = View {
         motor: o.motor,
         wrist: o.wrist,
@@ -139,10 +149,6 @@ fn on_context(
         texts: texts.map(|t| t.take()),
     };
     to_js(&layout)
-}
-
-fn unknown_panel(panel: &str) -> PlotError {
-    PlotError(format!("no chart named `{panel}`"))
 }
 
 /// The results of one simulation.
@@ -257,16 +263,11 @@ impl Simulation {
     /// returns its layout.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
         let r = &self.results;
-        on_context(context, view, |area, view, width| match panel {
-            "torque" => plot::draw_time_chart(area, &plot::torque_chart(r, view, width)?, view),
-            "force" => plot::draw_time_chart(area, &plot::force_chart(r, view, width)?, view),
-            "flex_torque" => plot::draw_time_chart(area, &plot::flex_torque_chart(r, view, width)?, view),
-            "deflection" => plot::draw_time_chart(area, &plot::deflection_chart(r, view, width)?, view),
-            "modal" => plot::draw_time_chart(area, &plot::modal_chart(r, view, width)?, view),
-            "replay" => plot::draw_time_chart(area, &plot::replay_chart(r, view, width)?, view),
-            "beam" => plot::draw_beam(area, r, view),
-            "scene" => plot::draw_scene(area, r, view),
-            _ => Err(unknown_panel(panel)),
+        let panel: RunPanel = plot::panel_named(panel).map_err(plot_error)?;
+        on_context(context, view, |area, view, width| match plot::time_chart(r, panel, view, width) {
+            Some(chart) => plot::draw_time_chart(area, &chart?, view),
+            None if panel == RunPanel::Beam => plot::draw_beam(area, r, view),
+            None => plot::draw_scene(area, r, view),
         })
     }
 }
@@ -392,23 +393,25 @@ impl Comparison {
         to_js(&rows)
     }
 
+    /// The variants that ran, by option.
+    fn variants(&self) -> Vec<plot::Variant<'_>> {
+        self.runs.iter().filter_map(|(o, r)| r.as_ref().ok().map(|r| (o.as_str(), r))).collect()
+    }
+
     /// Draws a chart of every variant that ran (`torque`, `force`, `beam`, and
     /// `replay` when the base params ask for a replay), or the current variant's `scene`.
     pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
-        let runs: Vec<plot::Variant> =
-            self.runs.iter().filter_map(|(o, r)| r.as_ref().ok().map(|r| (o.as_str(), r))).collect();
+        let runs = self.variants();
         let what = self.label.as_str();
         let current = self.runs.iter().find(|(o, _)| *o == self.current).and_then(|(_, r)| r.as_ref().ok());
-        on_context(context, view, |area, view, width| match panel {
-            "torque" => plot::draw_time_chart(area, &plot::compare_torque_chart(&runs, what, view, width)?, view),
-            "force" => plot::draw_time_chart(area, &plot::compare_force_chart(&runs, what, view, width)?, view),
-            "beam" => plot::draw_compare_beam(area, &runs, view),
-            "replay" => plot::draw_time_chart(area, &plot::compare_replay_chart(&runs, what, view, width)?, view),
-            "scene" => match current.or(runs.first().map(|(_, r)| *r)) {
+        let panel: ComparePanel = plot::panel_named(panel).map_err(plot_error)?;
+        on_context(context, view, |area, view, width| match plot::compare_time_chart(&runs, what, panel, view, width) {
+            Some(chart) => plot::draw_time_chart(area, &chart?, view),
+            None if panel == ComparePanel::Beam => plot::draw_compare_beam(area, &runs, view),
+            None => match current.or(runs.first().map(|(_, r)| *r)) {
                 Some(r) => plot::draw_scene(area, r, view),
                 None => Err(PlotError("no variant ran".to_string())),
             },
-            _ => Err(unknown_panel(panel)),
         })
     }
 }

@@ -3,10 +3,12 @@
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
-use super::{js_error, on_context, params_from_js, plot_error, to_js, unknown_panel, Context2d};
+use super::{js_error, on_context, params_from_js, plot_error, to_js, view_options, Context2d};
 use crate::model::spec;
 use crate::model::sweep::{sweep_csv, sweep_row, sweep_values, SweepRequest, SweepRow};
 use crate::model::Params;
+use crate::plot::describe::{sweep_description, sweep_table};
+use crate::plot::panel_named;
 use crate::plot::sweep::{draw_sweep, SweepAxis, SweepPanel};
 
 /// A sweep in progress (docs/model.md §10.6): the request checked once, then one
@@ -71,10 +73,9 @@ impl SweepTable {
         sweep_csv(&self.rows)
     }
 
-    /// Draws a panel (`torque`, `force`, `deflection`, `energy`, and `replay` when the
-    /// base params ask for a replay) of the rows so far, with a marker at `current`
-    /// (the parameter's value in the base params).
-    pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
+    /// The rows so far with their values in the control's units (degrees for angles),
+    /// and the axis the charts label them with.
+    fn shown(&self) -> (Vec<SweepRow>, SweepAxis) {
         let scale = self.spec.control.map_or(1.0, |c| c.scale);
         let unit = self.spec.control.map_or(self.spec.unit, |c| c.unit);
         let shown: Vec<SweepRow> = self.rows.iter().map(|r| SweepRow { value: r.value / scale, ..r.clone() }).collect();
@@ -85,14 +86,34 @@ impl SweepTable {
             current: self.spec.number(&self.base).map(|v| v / scale),
             l2,
         };
-        let panel = match panel {
-            "torque" => SweepPanel::Torque,
-            "force" => SweepPanel::Force,
-            "deflection" => SweepPanel::Deflection,
-            "energy" => SweepPanel::Energy,
-            "replay" => SweepPanel::Replay,
-            _ => return Err(plot_error(unknown_panel(panel))),
-        };
+        (shown, axis)
+    }
+
+    /// Draws a panel (`torque`, `force`, `deflection`, `energy`, and `replay` when the
+    /// base params ask for a replay) of the rows so far, with a marker at `current`
+    /// (the parameter's value in the base params).
+    pub fn draw(&self, panel: &str, context: Context2d, view: JsValue) -> Result<JsValue, JsValue> {
+        let panel: SweepPanel = panel_named(panel).map_err(plot_error)?;
+        let (shown, axis) = self.shown();
         on_context(context, view, |area, view, _| draw_sweep(area, panel, &shown, &axis, view))
+    }
+
+    /// A panel in words: `{label, description}` (the trend of each figure against the
+    /// swept value, where it is largest, the refused values).
+    pub fn describe(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        view_options(view)?;
+        let panel: SweepPanel = panel_named(panel).map_err(plot_error)?;
+        let (shown, axis) = self.shown();
+        to_js(&sweep_description(panel, &shown, &axis))
+    }
+
+    /// A panel's numbers: `{caption, columns: [{name, unit}], rows}`, the swept value in
+    /// the axis's units and each figure as charted (null for a refused value), at most
+    /// 50 rows.
+    pub fn table(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        view_options(view)?;
+        let panel: SweepPanel = panel_named(panel).map_err(plot_error)?;
+        let (shown, axis) = self.shown();
+        to_js(&sweep_table(panel, &shown, &axis))
     }
 }

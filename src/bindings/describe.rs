@@ -1,0 +1,86 @@
+//! The charts for readers who cannot see them: each chart in words, its numbers as a
+//! table, the cursor's values as a sentence, and the diagram of the model.
+
+use wasm_bindgen::prelude::*;
+
+use super::{plot_error, to_js, view_of, view_options, Comparison, Simulation, ViewOptions};
+use crate::model::{Params, Results};
+use crate::plot::describe::{
+    comparison_description, comparison_readout, comparison_table, run_description, run_readout, run_table,
+};
+use crate::plot::{self, ComparePanel, RunPanel, View};
+
+/// The view and its `panels` (the readout's charts; `torque` and `force` when absent).
+fn view_and_panels<P: crate::model::Choice>(
+    o: &ViewOptions,
+    time_index: Option<usize>,
+) -> Result<(View, Vec<P>), JsValue> {
+    let (mut view, _) = view_of(o)?;
+    if let Some(i) = time_index {
+        view.time_index = i;
+    }
+    let names = o.panels.clone().unwrap_or_else(|| vec!["torque".to_string(), "force".to_string()]);
+    let panels = names.iter().map(|n| plot::panel_named(n)).collect::<Result<Vec<P>, _>>().map_err(plot_error)?;
+    Ok((view, panels))
+}
+
+#[wasm_bindgen]
+impl Simulation {
+    /// A chart in words, `{label, description}`: what is plotted, the extremes and
+    /// their times, the last values, the sign changes, the hold's oscillation and the
+    /// warnings' spans (the panels of `draw`).
+    pub fn describe(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: RunPanel = plot::panel_named(panel).map_err(plot_error)?;
+        to_js(&run_description(&self.results, panel, &view).map_err(plot_error)?)
+    }
+
+    /// A chart's numbers, `{caption, columns: [{name, unit}], rows}`: the CSV's series
+    /// at at most 50 evenly spaced samples (first and last included); the beam as x
+    /// against w at the cursor; the scene as one row at the cursor.
+    pub fn table(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: RunPanel = plot::panel_named(panel).map_err(plot_error)?;
+        to_js(&run_table(&self.results, panel, &view).map_err(plot_error)?)
+    }
+
+    /// The values of the view's time charts (`view.panels`) at sample `time_index`,
+    /// one sentence: "t = 2.50 s: tau1 0.123 N m, tau2 0.861 N m, fn 1.02 N."
+    pub fn readout(&self, time_index: usize, view: JsValue) -> Result<String, JsValue> {
+        let (view, panels) = view_and_panels::<RunPanel>(&view_options(view)?, Some(time_index))?;
+        run_readout(&self.results, &panels, &view).map_err(plot_error)
+    }
+}
+
+#[wasm_bindgen]
+impl Comparison {
+    /// A chart of the variants in words, `{label, description}`: the variants with the
+    /// largest and the smallest peak of each series, and each one's peak.
+    pub fn describe(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: ComparePanel = plot::panel_named(panel).map_err(plot_error)?;
+        let d = comparison_description(&self.variants(), &self.label, Some(&self.current), panel, &view);
+        to_js(&d.map_err(plot_error)?)
+    }
+
+    /// A chart's numbers, `{caption, columns, rows}`: every variant's series side by
+    /// side at at most 50 samples, the beams at the cursor, or the current scene.
+    pub fn table(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: ComparePanel = plot::panel_named(panel).map_err(plot_error)?;
+        to_js(&comparison_table(&self.variants(), Some(&self.current), panel, &view).map_err(plot_error)?)
+    }
+
+    /// Every variant's values on the view's time charts at sample `time_index`, one sentence.
+    pub fn readout(&self, time_index: usize, view: JsValue) -> Result<String, JsValue> {
+        let (view, panels) = view_and_panels::<ComparePanel>(&view_options(view)?, Some(time_index))?;
+        comparison_readout(&self.variants(), &panels, &view).map_err(plot_error)
+    }
+}
+
+/// The diagram of the model (docs/model.md §1 and §3) from the default run, as SVG text.
+#[wasm_bindgen(js_name = diagramSvg)]
+pub fn diagram_svg() -> Result<String, JsValue> {
+    let r: Results = crate::model::simulate(&Params::default()).map_err(|e| super::js_error(&e))?;
+    plot::diagram::diagram_svg(&r).map_err(plot_error)
+}
