@@ -204,3 +204,19 @@ pub fn sweep_table(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> Da
         rows: table_rows,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::thinned_indices;
+
+    #[test]
+    fn thinned_indices_are_evenly_spaced_with_both_ends() {
+        assert_eq!(thinned_indices(3), [0, 1, 2]);
+        for n in [51, 99, 2001, 400001] {
+            let k = thinned_indices(n);
+            assert_eq!((k.len(), k[0], k[49]), (50, 0, n - 1));
+            let step = (n - 1) as f64 / 49.0;
+            assert!(k.windows(2).all(|w| ((w[1] - w[0]) as f64 - step).abs() <= 1.0), "{n}: {k:?}");
+        }
+    }
+}

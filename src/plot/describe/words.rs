@@ -251,3 +251,42 @@ pub fn matching_mode(period: f64, omega: &[f64]) -> Option<(usize, f64)> {
         .map(|(k, w)| (k + 1, std::f64::consts::TAU / w))
         .find(|(_, p)| (p - period).abs() <= 0.03 * p)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn three_significant_digits_as_to_precision_writes_them() {
+        // JavaScript's (x).toPrecision(3) for these, and exponents only outside 1e-4 to 1e6.
+        let cases = [(2.5, "2.50"), (0.0123, "0.0123"), (1234.0, "1230"), (9.996, "10.0"), (-0.000456, "-0.000456")];
+        for (x, want) in cases.into_iter().chain([(0.0, "0"), (-0.0, "0"), (1.23456e-5, "1.23e-5"), (2e7, "2.00e7")]) {
+            assert_eq!(sig3(x), want, "{x}");
+        }
+        assert_eq!(sig3(f64::NAN), "undefined");
+        assert_eq!((with_unit(45.04, "°"), with_unit(1.0, "N m")), ("45.0°".to_string(), "1.00 N m".to_string()));
+        assert_eq!((unit_of("torque (N m)"), unit_of("mm"), without_unit("fn (N)")), ("N m", "mm", "fn"));
+    }
+
+    #[test]
+    fn a_sine_with_a_faster_ripple_has_the_sines_period_and_a_sine_its_zeros_as_sign_changes() {
+        // y = 2 sin(2 pi t / 0.3) + 0.3 sin(2 pi t / 0.04) + 5, sampled every 2 ms for 3 s.
+        let tau = std::f64::consts::TAU;
+        let points: Vec<(f64, f64)> = (0..1500)
+            .map(|i| {
+                let t = 0.002 * i as f64;
+                (t, 2.0 * libm::sin(tau * t / 0.3) + 0.3 * libm::sin(tau * t / 0.04) + 5.0)
+            })
+            .collect();
+        let o = oscillation(&points, 7.3).unwrap();
+        assert!((o.period - 0.3).abs() < 1e-3 && (o.amplitude - 2.3).abs() < 0.05, "{o:?}");
+        assert_eq!(matching_mode(o.period, &[tau / 0.3, 100.0]).map(|m| m.0), Some(1));
+        assert!(oscillation(&points[..5], 7.3).is_none());
+        // A pure sine of 0.3 s crosses zero at 0.15 s, 0.30 s, ... 2.85 s: 19 times (the zero at t = 0
+        // and those that land on a sample within the noise floor count once).
+        let sine: Vec<(f64, f64)> = points.iter().map(|(t, _)| (*t, 2.0 * libm::sin(tau * t / 0.3))).collect();
+        let (count, first) = sign_changes(&sine);
+        assert_eq!(count, 19);
+        assert!((first.unwrap() - 0.15).abs() <= 0.003, "{first:?}");
+    }
+}
