@@ -1,61 +1,14 @@
 //! The page's views and the charts each shows, one canvas each, in order: the one
-//! table the page, the bindings' `draw` and the page tests read.
+//! table the page and the page tests read. Each chart's id is a panel the bindings
+//! draw for that view ([`super::RunPanel`], [`super::ComparePanel`],
+//! [`super::sweep::SweepPanel`]; a test below checks it).
 
 use serde::Serialize;
-
-/// A chart, by the id the page and the bindings name it with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Panel {
-    /// Joint (or motor) torques against time; in a sweep, their peaks.
-    Torque,
-    /// Contact force against time; in a sweep, its peak.
-    Force,
-    /// The beam's shape along link 2 at the cursor's time.
-    Beam,
-    /// The arm and the surface to scale at the cursor's time.
-    Scene,
-    /// tau - tau_rigid against time.
-    FlexTorque,
-    /// The mid-span deflection against time; in a sweep, the largest deflection.
-    Deflection,
-    /// The modal part of the mid-span deflection against time.
-    Modal,
-    /// Motor energy against the swept value.
-    Energy,
-    /// The replay's tip error (docs/model.md §11).
-    Replay,
-}
-
-impl Panel {
-    /// Every panel with its id.
-    pub const ALL: [(Panel, &'static str); 9] = [
-        (Panel::Torque, "torque"),
-        (Panel::Force, "force"),
-        (Panel::Beam, "beam"),
-        (Panel::Scene, "scene"),
-        (Panel::FlexTorque, "flex_torque"),
-        (Panel::Deflection, "deflection"),
-        (Panel::Modal, "modal"),
-        (Panel::Energy, "energy"),
-        (Panel::Replay, "replay"),
-    ];
-
-    /// The panel's id.
-    pub fn id(self) -> &'static str {
-        Panel::ALL.iter().find(|(p, _)| *p == self).map_or("", |(_, id)| id)
-    }
-
-    /// The panel of an id, if it is one.
-    pub fn from_id(id: &str) -> Option<Panel> {
-        Panel::ALL.iter().find(|(_, name)| *name == id).map(|(p, _)| *p)
-    }
-}
 
 /// A chart of a view: which panel, and its name for screen readers.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct PanelSpec {
-    /// The panel's id.
+    /// The panel's id, as `draw(panel, ...)` takes it.
     pub id: &'static str,
     /// What the chart shows, as its accessible name.
     pub name: &'static str,
@@ -133,3 +86,26 @@ pub const VIEWS: [ViewSpec; 4] = [
 
 /// The most canvases a view draws on: its charts and the replay's.
 pub const MAX_CANVASES: usize = 5;
+
+#[cfg(test)]
+mod tests {
+    use super::super::sweep::SweepPanel;
+    use super::super::{ComparePanel, RunPanel};
+    use super::VIEWS;
+    use crate::model::choice::Choice;
+
+    #[test]
+    fn every_chart_of_a_view_is_a_panel_its_drawing_knows() {
+        for view in VIEWS {
+            for panel in view.panels.iter().chain([&view.replay]) {
+                let known = match view.id {
+                    "compare" => ComparePanel::from_name(panel.id).is_some(),
+                    "sweep" => SweepPanel::from_name(panel.id).is_some(),
+                    _ => RunPanel::from_name(panel.id).is_some(),
+                };
+                assert!(known, "{}: {} is not a chart of that view", view.id, panel.id);
+            }
+            assert!(view.panels.len() < super::MAX_CANVASES);
+        }
+    }
+}
