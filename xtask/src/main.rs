@@ -135,7 +135,7 @@ fn test() -> Result<(), String> {
         // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
         .and_then(|()| {
             cargo_test(
-                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "web"],
+                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "bindings"],
                 &mut totals,
             )
         })

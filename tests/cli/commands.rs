@@ -1,15 +1,13 @@
 //! The `flexarm` command line: defaults, simulate in JSON and CSV, --set, --params,
 //! and the exit code 2 with nothing on stdout for invalid input.
 
-mod common;
-
 use std::process::Output;
 
 use flexarm::{simulate, Params};
 use serde_json::Value;
 
 fn flexarm(args: &[&str], stdin: Option<&str>) -> Output {
-    common::flexarm(args, stdin.unwrap_or("").as_bytes())
+    crate::common::flexarm(args, stdin.unwrap_or("").as_bytes())
 }
 
 /// The keys of docs/model.md §8, plus `params`.

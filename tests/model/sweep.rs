@@ -3,6 +3,7 @@
 //! refused values keep their row; the rows do not depend on the thread count; the
 //! command line writes the library's rows.
 
+use crate::common::peak;
 use std::process::Command;
 
 use flexarm::model::sweep::{sweep_csv, sweep_values, SweepRow};
@@ -11,10 +12,6 @@ use proptest::prelude::*;
 
 fn request(key: &str, from: f64, to: f64, n: usize, log: bool) -> SweepRequest {
     SweepRequest { key: key.to_string(), from, to, n, log }
-}
-
-fn peak(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 /// The row's figures, recomputed from a single run's series.

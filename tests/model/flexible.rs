@@ -1,6 +1,7 @@
 //! The flexible terms of eq. 1 (docs/model.md §6) against a direct evaluation of
 //! int rho2 r-ddot . dr/dtheta_i over the deflected link, by Simpson's rule.
 
+use crate::common::simpson;
 use flexarm::model::beam::{mode_shape, shift_h, shift_h_slope, shift_q, shift_q_slope, Beam};
 use flexarm::model::flexible::{flexible_torque, BeamState, DeflectionIntegrals};
 use flexarm::model::kinematics::{Frames, JointState};
@@ -8,16 +9,6 @@ use flexarm::model::params::{Formulation, Params};
 use flexarm::model::rigid::{Payload, RigidArm};
 use nalgebra::{DVector, Vector2};
 use proptest::prelude::*;
-
-fn simpson(f: impl Fn(f64) -> f64, l: f64) -> f64 {
-    let n = 2000;
-    let h = l / n as f64;
-    let mut sum = f(0.0) + f(l);
-    for i in 1..n {
-        sum += f(i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    sum * h / 3.0
-}
 
 /// w, or w-dot, or w-ddot at x from beam coordinates (v_1..v_n, h, q).
 fn field(c: &DVector<f64>, x: f64, p: &Params) -> f64 {
@@ -76,8 +67,8 @@ proptest! {
                 - 2.0 * wd * om[1] * e2
                 - w * (al[1] * e2 + om[1] * om[1] * e2p)
         };
-        let q1 = simpson(|x| p.rho2 * accel_at(x).dot(&(p.l1 * e1p)), p.l2);
-        let q2 = simpson(|x| p.rho2 * accel_at(x).dot(&(x * e2p - field(&bs.coord, x, &p) * e2)), p.l2);
+        let q1 = simpson_2000(|x| p.rho2 * accel_at(x).dot(&(p.l1 * e1p)), p.l2);
+        let q2 = simpson_2000(|x| p.rho2 * accel_at(x).dot(&(x * e2p - field(&bs.coord, x, &p) * e2)), p.l2);
         // Rigid bodies: link 1 with hub 1; hub 2 turning with theta2 + w'(0); the tip mass
         // at p = l1 e1 + l2 e2 (w(l2) = 0) turning with theta2 + w'(l2).
         let tip_acc = p.l1 * (al[0] * e1p - om[0] * om[0] * e1) + p.l2 * (al[1] * e2p - om[1] * om[1] * e2);
@@ -107,12 +98,12 @@ fn deflection_integrals_match_direct_quadrature() {
     let wdd = |x: f64| field(&bs.accel, x, &p);
     let r = p.rho2;
     let pairs = [
-        (d.w, simpson(|x| r * w(x), p.l2)),
-        (d.w_rate, simpson(|x| r * wd(x), p.l2)),
-        (d.w_accel, simpson(|x| r * wdd(x), p.l2)),
-        (d.x_w_accel, simpson(|x| r * x * wdd(x), p.l2)),
-        (d.w_w, simpson(|x| r * w(x) * w(x), p.l2)),
-        (d.w_w_rate, simpson(|x| r * w(x) * wd(x), p.l2)),
+        (d.w, simpson_2000(|x| r * w(x), p.l2)),
+        (d.w_rate, simpson_2000(|x| r * wd(x), p.l2)),
+        (d.w_accel, simpson_2000(|x| r * wdd(x), p.l2)),
+        (d.x_w_accel, simpson_2000(|x| r * x * wdd(x), p.l2)),
+        (d.w_w, simpson_2000(|x| r * w(x) * w(x), p.l2)),
+        (d.w_w_rate, simpson_2000(|x| r * w(x) * wd(x), p.l2)),
         (d.root_slope_accel, slope(&bs.accel, 0.0, &p)),
         (d.tip_slope_accel, slope(&bs.accel, p.l2, &p)),
     ];
@@ -141,4 +132,9 @@ fn paper_formulation_keeps_the_printed_coriolis_sign_and_drops_the_slope_inertia
         + p.hub2_inertia() * d.root_slope_accel;
     assert!((consistent[0] - paper[0]).abs() < 1e-15);
     assert!(((consistent[1] - paper[1]) - want).abs() < 1e-12);
+}
+
+/// Simpson's rule over [0, l] with 2000 intervals.
+fn simpson_2000(f: impl Fn(f64) -> f64, l: f64) -> f64 {
+    simpson(f, l, 2000)
 }

@@ -140,7 +140,7 @@ fn the_slope_integrals_match_their_closed_forms() {
 }
 
 /// Held still against the surface the beam takes its static shape w = h f (zeta = 0,
-/// tests/statics.rs), so delta = f^2/2 int h'^2 = f^2 l2^3 / 90, with f = -tau2 / EI and
+/// tests/model/statics.rs), so delta = f^2/2 int h'^2 = f^2 l2^3 / 90, with f = -tau2 / EI and
 /// tau2 the torque of the contact force at the tip.
 #[test]
 fn the_static_shape_shortens_the_chord_by_f_squared_l2_cubed_over_90() {

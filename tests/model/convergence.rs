@@ -1,10 +1,7 @@
 //! Convergence of the default run in time steps and in modes (docs/model.md §6).
 
+use crate::common::peak;
 use flexarm::{simulate, Params};
-
-fn peak(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
-}
 
 #[test]
 fn tau2_converges_between_2000_and_4000_steps() {

@@ -3,6 +3,7 @@
 //! integral of the power, mode_change is two separate runs, the ambiguous contact
 //! point is where the distance has two local minima, and the tie rule's choice.
 
+use crate::common::simpson_samples;
 use flexarm::model::params::{JointProfile, SurfaceProfile};
 use flexarm::model::{Warning, WarningKind};
 use flexarm::{simulate, Params, Results};
@@ -78,14 +79,6 @@ fn residual_vibration_grows_as_the_sine_motion_gets_faster_and_needs_a_hold_of_4
     assert_eq!(simulate(&Params::default()).unwrap().diagnostics.residual_vibration, None);
 }
 
-/// Simpson's rule of samples spaced dt (an even number of intervals).
-fn simpson(y: &[f64], dt: f64) -> f64 {
-    let n = y.len() - 1;
-    assert_eq!(n % 2, 0);
-    let inner: f64 = (1..n).map(|i| y[i] * if i % 2 == 1 { 4.0 } else { 2.0 }).sum();
-    (y[0] + y[n] + inner) * dt / 3.0
-}
-
 #[test]
 fn motor_energy_is_the_work_where_the_power_keeps_its_sign_and_never_below_the_net_work() {
     // A deep preload on a stationary surface: each motor's power keeps one sign.
@@ -101,7 +94,7 @@ fn motor_energy_is_the_work_where_the_power_keeps_its_sign_and_never_below_the_n
     assert!(p2.iter().all(|v| *v >= 0.0) || p2.iter().all(|v| *v <= 0.0));
     // Then the energy is |work of each motor|, and the power is tau . theta-dot.
     let power: Vec<f64> = (0..n).map(|i| r.tau1[i] * r.dtheta1[i] + r.tau2[i] * r.dtheta2[i]).collect();
-    let work = (simpson(&p1, dt).abs() + simpson(&p2, dt).abs(), simpson(&power, dt).abs());
+    let work = (simpson_samples(&p1, dt).abs() + simpson_samples(&p2, dt).abs(), simpson_samples(&power, dt).abs());
     let energy = r.diagnostics.motor_energy;
     assert!((energy - work.0).abs() < 1e-6 * energy, "{energy} vs {}", work.0);
     if p1[n / 2].signum() == p2[n / 2].signum() {
@@ -116,7 +109,7 @@ fn motor_energy_is_the_work_where_the_power_keeps_its_sign_and_never_below_the_n
             (&r.tau1_rigid, &r.tau2_rigid, r.diagnostics.motor_energy_rigid),
         ] {
             let power: Vec<f64> = (0..r.t.len()).map(|i| tau1[i] * r.dtheta1[i] + tau2[i] * r.dtheta2[i]).collect();
-            let net = simpson(&power, dt).abs();
+            let net = simpson_samples(&power, dt).abs();
             assert!(energy >= net * (1.0 - 1e-6), "{energy} < {net}");
         }
     }

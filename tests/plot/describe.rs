@@ -3,6 +3,7 @@
 //! here, the tables against the CSV's text read back, the readout against the series,
 //! and the diagram's labels against the points they name.
 
+use crate::common::params_with;
 use flexarm::model::{presets::PRESETS, Choice, Contact, Params, Replay, SurfaceProfile, WarningKind};
 use flexarm::plot::describe::{self, words::word_count, DataTable, Description};
 use flexarm::plot::sweep::{SweepAxis, SweepPanel};
@@ -38,12 +39,6 @@ fn run(p: &Params) -> Results {
     simulate(p).expect("the params are accepted")
 }
 
-fn with(f: impl FnOnce(&mut Params)) -> Params {
-    let mut p = Params::default();
-    f(&mut p);
-    p
-}
-
 #[test]
 fn the_torque_description_states_the_extremes_and_last_values_of_the_series() {
     let r = run(&Params::default());
@@ -75,7 +70,7 @@ fn the_torque_description_states_the_extremes_and_last_values_of_the_series() {
 
 #[test]
 fn the_hold_is_described_with_the_period_of_the_first_mode() {
-    let r = run(&with(|p| p.dwell = 2.0));
+    let r = run(&params_with(|p| p.dwell = 2.0));
     let period = std::f64::consts::TAU / r.omega[0];
     for panel in [RunPanel::Deflection, RunPanel::Modal] {
         let d = describe::run_description(&r, panel, &View::default()).unwrap();
@@ -88,7 +83,7 @@ fn the_hold_is_described_with_the_period_of_the_first_mode() {
 
 #[test]
 fn the_warnings_spans_are_the_diagnostics_spans() {
-    let r = run(&with(|p| {
+    let r = run(&params_with(|p| {
         p.contact = Contact::Unilateral;
         p.path.preload_depth = -0.01;
     }));
@@ -122,7 +117,7 @@ fn sample_indices(table: &DataTable, r: &Results) -> Vec<usize> {
 
 #[test]
 fn the_tables_hold_the_csvs_numbers_at_evenly_spaced_samples() {
-    let r = run(&with(|p| {
+    let r = run(&params_with(|p| {
         p.replay = Replay::Flexible;
         p.dwell = 0.5;
     }));
@@ -242,7 +237,7 @@ proptest! {
         ks in 0.0f64..500.0, depth in -0.05f64..0.05, a in -2.0f64..2.0, duration in 0.05f64..10.0,
         unilateral in any::<bool>(), replay in 0usize..3, profile in 0usize..5, beam_points in 2usize..80,
     ) {
-        let p = with(|p| {
+        let p = params_with(|p| {
             (p.steps, p.modes, p.dwell, p.ks, p.path.preload_depth, p.surface.a) = (steps, modes, dwell, ks, depth, a);
             (p.duration, p.beam_points) = (duration, beam_points);
             p.contact = if unilateral { Contact::Unilateral } else { Contact::Bilateral };
@@ -260,7 +255,7 @@ fn comparisons_name_the_variants_with_the_largest_and_smallest_peaks() {
     let runs: Vec<(&str, Results)> = SurfaceProfile::ALL
         .iter()
         .map(|(profile, name)| {
-            (*name, run(&with(|p| (p.surface.profile, p.steps, p.replay) = (*profile, 400, Replay::Rigid))))
+            (*name, run(&params_with(|p| (p.surface.profile, p.steps, p.replay) = (*profile, 400, Replay::Rigid))))
         })
         .collect();
     let variants: Vec<(&str, &Results)> = runs.iter().map(|(n, r)| (*n, r)).collect();
@@ -290,7 +285,7 @@ fn comparisons_name_the_variants_with_the_largest_and_smallest_peaks() {
 
 #[test]
 fn sweeps_are_described_with_their_trend_and_their_gaps() {
-    let base = with(|p| p.steps = 200);
+    let base = params_with(|p| p.steps = 200);
     let request = flexarm::SweepRequest { key: "steps".to_string(), from: 2.0, to: 40.0, n: 6, log: false };
     let rows = flexarm::sweep(&base, &request).unwrap();
     assert!(rows[0].error.is_some(), "steps = 2 is refused");

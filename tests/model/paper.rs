@@ -1,5 +1,6 @@
 //! The paper's claims as docs/model.md §9 states them, on the default parameters.
 
+use crate::common::peak;
 use flexarm::model::params::{Formulation, JointProfile, Params, SurfaceProfile};
 use flexarm::{simulate, Results};
 
@@ -12,10 +13,6 @@ fn run(joint: JointProfile, surface: SurfaceProfile, formulation: Formulation) -
     p.surface.profile = surface;
     p.formulation = formulation;
     simulate(&p).unwrap()
-}
-
-fn peak(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
 }
 
 fn magnitudes(x: &[f64], y: &[f64]) -> Vec<f64> {

@@ -2,12 +2,10 @@
 //! and `rigid` add the `replay` object and its three figures to JSON and prefixed
 //! columns to CSV; sweeps gain `replay_tip_error`; `replay=none` adds nothing.
 
-use std::process::Command;
-
 use serde_json::Value;
 
 fn flexarm(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_flexarm")).args(args).output().unwrap();
+    let out = crate::common::flexarm(args, b"");
     assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
     String::from_utf8(out.stdout).unwrap()
 }

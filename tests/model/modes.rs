@@ -1,6 +1,7 @@
 //! The assumed-mode basis of link 2 (docs/model.md §6) against closed forms and
 //! independent quadrature.
 
+use crate::common::simpson;
 use std::f64::consts::PI;
 
 use flexarm::model::beam::{mode_shape, shift_g, shift_h, shift_h_slope, shift_q, shift_q_slope, Beam};
@@ -8,17 +9,6 @@ use flexarm::model::beam::{mode_shape, shift_g, shift_h, shift_h_slope, shift_q,
 const L: f64 = 0.75;
 const RHO: f64 = 0.27;
 const EI: f64 = 2.4507;
-
-/// Composite Simpson's rule on [0, l] with `n` (even) intervals: independent of the
-/// Gauss-Legendre quadrature the code uses.
-fn simpson(f: impl Fn(f64) -> f64, l: f64, n: usize) -> f64 {
-    let h = l / n as f64;
-    let mut sum = f(0.0) + f(l);
-    for i in 1..n {
-        sum += f(i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    sum * h / 3.0
-}
 
 /// The closed forms printed in docs/model.md §6 (beta = k pi, sgn = (-1)^k).
 struct ClosedForm {

@@ -1,8 +1,9 @@
-//! The hold of docs/model.md §10 leaves today's results alone: with dwell = 0 every
-//! series of the default run and of two paper cases equals, bit for bit, the output
-//! of flexarm before section 10 (tests/golden/before_section_10.json, SHA-256 digests
-//! of each series' IEEE-754 bits, made from `flexarm simulate` at commit 56bd63d before
-//! any change); and with a hold every sample before the stop equals the run without it.
+//! What docs/model.md §10 adds leaves the results of §1 to §9 alone: with dwell = 0
+//! every series of the default run and of two paper cases equals, bit for bit, the
+//! reference digests (`reference_digests.json`: SHA-256 of each series' IEEE-754 bits,
+//! made by `flexarm simulate` before the hold and its checks existed, as its
+//! `made_by` says); and with a hold every sample before the stop equals the run
+//! without it.
 
 use flexarm::{simulate, Params};
 use serde_json::Value;
@@ -13,8 +14,8 @@ use sha2::{Digest, Sha256};
 /// compared to 1e-12 of their largest magnitude instead of bit for bit.
 const FROM_THE_OSCILLATOR: [&str; 7] = ["tau1", "tau2", "motor1", "motor2", "w_mid", "w", "zeta"];
 
-fn golden() -> Value {
-    serde_json::from_str(include_str!("golden/before_section_10.json")).unwrap()
+fn reference() -> Value {
+    serde_json::from_str(include_str!("reference_digests.json")).unwrap()
 }
 
 /// Every series of a result as flat numbers, by name (in_contact as 1 or 0).
@@ -41,9 +42,9 @@ fn digest(name: &str, values: &[f64]) -> String {
 }
 
 #[test]
-fn with_no_hold_every_series_is_as_before_section_10() {
-    let golden = golden();
-    for (case, want) in golden["cases"].as_object().unwrap() {
+fn with_no_hold_every_series_equals_its_reference_digest() {
+    let reference = reference();
+    for (case, want) in reference["cases"].as_object().unwrap() {
         let params = Params::from_value(want["params"].clone()).unwrap();
         let r = simulate(&params).unwrap();
         let got = series(&r);

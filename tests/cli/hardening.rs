@@ -2,12 +2,10 @@
 //! test): every failure is a short message and exit code 2 (input) or 1 (output),
 //! never a panic, an abort, unbounded memory or an echo of the whole input.
 
-mod common;
-
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 
-use common::flexarm;
+use crate::common::flexarm;
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()

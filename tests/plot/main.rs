@@ -1,0 +1,9 @@
+//! The plotting module (`src/plot`) drawn to plotters' SVG backend, the same code the
+//! page draws on its canvases (`svg`), and the charts for readers who cannot see them:
+//! descriptions, tables, the cursor's readout and the model's diagram (`describe`).
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod describe;
+mod svg;
