@@ -6,6 +6,7 @@
 //!   cargo xtask web     only build the page into www/pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
+//!   cargo xtask about   render docs/about.md into index.html's About panel
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
@@ -16,9 +17,12 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod about;
 mod bench_memory;
 mod docs;
 mod lint;
+mod markdown;
+mod math;
 mod static_site;
 
 fn main() -> ExitCode {
@@ -27,11 +31,12 @@ fn main() -> ExitCode {
         "serve" => serve(),
         "web" => build_web(),
         "dist" => dist(),
+        "about" => about(),
         "test" => test(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -315,10 +320,19 @@ fn serve() -> Result<(), String> {
     Ok(())
 }
 
+/// Renders `docs/about.md` into `index.html`'s About panel (between its markers).
+fn about() -> Result<(), String> {
+    let changed = about::update(&root())?;
+    println!("about: index.html {}", if changed { "rewritten from docs/about.md" } else { "already up to date" });
+    Ok(())
+}
+
 /// The page for a static host: `dist/` with relative paths only (works at a domain's
 /// root or under a sub-path), and `dist/flexarm-offline.html`, one self-contained file
 /// (wasm embedded as base64, no module imports) that works from file://.
 fn dist() -> Result<(), String> {
+    // index.html is copied as it is: its About panel must be docs/about.md's rendering.
+    about::check_fresh(&root())?;
     build_web()?;
     let root = root();
     let dist = root.join("dist");
