@@ -7,6 +7,7 @@
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
 //!   cargo xtask about   render docs/about.md into index.html's About panel
+//!   cargo xtask vnu     the W3C Nu HTML checker on index.html and dist/docs/
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
@@ -24,6 +25,7 @@ mod lint;
 mod markdown;
 mod math;
 mod static_site;
+mod vnu;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
@@ -32,11 +34,12 @@ fn main() -> ExitCode {
         "web" => build_web(),
         "dist" => dist(),
         "about" => about(),
+        "vnu" => vnu::check(&root()),
         "test" => test(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -117,6 +120,7 @@ fn test() -> Result<(), String> {
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
     lint::actionlint(&root())?;
     dist()?;
+    vnu::check(&root())?;
     // After dist: it installs the wasm32 target the bindings' documentation needs.
     rustdoc()?;
     cargo(&[
