@@ -2,8 +2,9 @@
 //! `docs/NAME.md` rendered into `dist/docs/NAME.html` at build time (markdown.rs: every
 //! formula MathML, written by temml, with its TeX as the annotation), checked, and the
 //! stylesheets beside the page's other files in `dist/www/` (which the flexarm server and
-//! `_headers` already cover): `www/model.css` and temml's own stylesheet and font
-//! (`node_modules/temml/dist/Temml-Local.css` as `temml.css`, `Temml.woff2`). The pages
+//! `_headers` already cover): `www/model.css`, temml's own stylesheet and font
+//! (`node_modules/temml/dist/Temml-Local.css` as `temml.css`, `Temml.woff2`) and a math
+//! font (`noto-sans-math.woff2`, from the npm package `@fontsource/noto-sans-math`). The pages
 //! run no script. Every heading gets an id from its text, `## 10.4 Validity checks`
 //! giving `10-4-validity-checks`, so that `model.html#10-4-validity-checks` links to it.
 
@@ -43,12 +44,15 @@ and how each part is checked.",
     sections: &SECTIONS,
 }];
 
-/// The stylesheets and font the pages use, copied into `dist/`: (from, relative to the
-/// repository root; to, relative to `dist/`).
-const ASSETS: [(&str, &str); 3] = [
+/// The stylesheets and fonts the pages use, copied into `dist/`: (from, relative to the
+/// repository root; to, relative to `dist/`). Noto Sans Math (OFL) is a font with an
+/// OpenType MATH table, without which a browser draws scripts at full size and cannot
+/// stretch brackets; `www/model.css` names it.
+const ASSETS: [(&str, &str); 4] = [
     ("www/model.css", "www/model.css"),
     ("node_modules/temml/dist/Temml-Local.css", "www/temml.css"),
     ("node_modules/temml/dist/Temml.woff2", "www/Temml.woff2"),
+    ("node_modules/@fontsource/noto-sans-math/files/noto-sans-math-latin-400-normal.woff2", "www/noto-sans-math.woff2"),
 ];
 
 impl DocPage {
