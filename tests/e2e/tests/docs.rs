@@ -1,0 +1,80 @@
+//! The rendered model, `dist/docs/model.html`, as a reader's browser shows it: every
+//! formula MathML (no TeX left in the visible text), the page's stylesheets and math font
+//! loaded under its own policy (no script), and nothing wider than a phone.
+
+use flexarm_e2e::{repo_root, Page};
+
+/// TeX a reader must never see: the commands the model's source uses most.
+const TEX: [&str; 5] = ["\\frac", "\\ddot", "^{", "\\theta", "\\rho"];
+
+/// Opens `dist/docs/model.html` through the flexarm server (its CSP from the meta tag).
+async fn open_model(width: u32, height: u32) -> Page {
+    let dist = repo_root().join("dist");
+    assert!(
+        dist.join("docs/model.html").exists(),
+        "dist/ is not built: run `cargo xtask dist` (cargo xtask test does)"
+    );
+    let page = Page::open_serving(&dist, "/", width, height).await;
+    let url = format!("{}docs/model.html", page.url);
+    page.client.goto(&url).await.unwrap_or_else(|e| panic!("{url}: {e}"));
+    // Fonts load after the first layout: wait for them, as a reader's eye does.
+    page.js("return document.fonts.ready.then(() => document.fonts.status)").await;
+    page
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_formula_of_the_model_is_mathml_and_no_tex_is_visible() {
+    let page = open_model(1280, 900).await;
+    let text = page.js("return document.body.innerText").await.as_str().unwrap().to_string();
+    for tex in TEX {
+        assert!(!text.contains(tex), "`{tex}` is in the visible text of docs/model.html");
+    }
+    let command = page.js("return (document.body.innerText.match(/\\\\[A-Za-z]+/) || [null])[0]").await;
+    assert!(command.is_null(), "TeX command {command} in the visible text");
+    // Every formula the build wrote is a <math> element in the document, each with its
+    // display and its TeX annotation.
+    let html = std::fs::read_to_string(repo_root().join("dist/docs/model.html")).unwrap();
+    let written = html.matches("<math display=").count();
+    assert!(written > 600, "{written} formulas");
+    let counts = page
+        .js("return [document.querySelectorAll('math').length, \
+             document.querySelectorAll('math[display=inline], math[display=block]').length, \
+             document.querySelectorAll('math > semantics > annotation[encoding=\"application/x-tex\"]').length, \
+             document.querySelectorAll('math[display=block]').length]")
+        .await;
+    let counts: Vec<u64> = counts.as_array().unwrap().iter().map(|v| v.as_u64().unwrap()).collect();
+    assert_eq!(&counts[..3], [written as u64; 3], "math elements, with a display, with an annotation");
+    assert!(counts[3] > 30, "{} displayed formulas", counts[3]);
+    // The browser lays them out as mathematics: a fraction stacks (taller than a line).
+    let tallest = page
+        .js("return Math.max(...Array.from(document.querySelectorAll('math[display=block]')).map(m => m.getBoundingClientRect().height))")
+        .await;
+    assert!(tallest.as_f64().unwrap() > 40.0, "the tallest displayed formula is {tallest} px");
+    assert_eq!(page.js("return document.scripts.length").await, 0);
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_stylesheets_and_math_font_load_and_the_page_fits_a_phone() {
+    let page = open_model(390, 844).await;
+    // www/model.css applied (the displayed formulas' background), and its classes for
+    // temml's styles (an accent keeps the size of its base).
+    let background =
+        page.js("return getComputedStyle(document.querySelector('math[display=block]')).backgroundColor").await;
+    assert_eq!(background, "rgb(243, 245, 249)");
+    let depth = page.js("return getComputedStyle(document.querySelector('.tml-depth-0')).mathDepth").await;
+    assert_eq!(depth, "0");
+    // temml.css applied: its rule for array cells.
+    let align = page.js("return getComputedStyle(document.querySelector('mtd.tml-right')).textAlign").await;
+    assert!(align.as_str().unwrap().contains("right"), "{align}");
+    // The math font came from the site, allowed by the page's own policy.
+    let fonts =
+        page.js("return Array.from(document.fonts).map(f => f.family.replace(/\"/g, '') + ': ' + f.status)").await;
+    let fonts: Vec<&str> = fonts.as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
+    assert!(fonts.contains(&"Noto Sans Math: loaded"), "{fonts:?}");
+    // Nothing makes the page scroll sideways: long formulas scroll in their own box.
+    let widths = page.js("return [document.documentElement.scrollWidth, window.innerWidth]").await;
+    let (scroll, inner) = (widths[0].as_f64().unwrap(), widths[1].as_f64().unwrap());
+    assert!(scroll <= inner + 1.0, "the page is {scroll} px wide in a {inner} px window");
+    page.close().await;
+}
