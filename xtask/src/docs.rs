@@ -20,8 +20,10 @@ pub const CSP: &str =
 
 /// The numbered sections of `docs/model.md` every rendering must hold as headings,
 /// because code, tests and the page cite them as `docs/model.md §N` (`§N.M`).
-pub const SECTIONS: [&str; 18] =
-    ["1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "10.1", "10.2", "10.3", "10.4", "10.5", "10.6", "11", "12"];
+pub const SECTIONS: [&str; 19] = [
+    "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "10.1", "10.2", "10.3", "10.4", "10.5", "10.6", "10.7", "11",
+    "12",
+];
 
 /// A document of `docs/` that `dist/docs/` holds as a page.
 #[derive(Debug, Clone, Copy)]
@@ -63,8 +65,8 @@ impl DocPage {
     }
 }
 
-/// Renders every page of [`PAGES`] into `dist/docs/`, checks each (see [`check`]), and
-/// copies the stylesheets and font (`ASSETS`) into `dist/www/`.
+/// Renders every page of [`PAGES`] into `dist/docs/` with the images it shows, checks
+/// each (see [`check`]), and copies the stylesheets and fonts (`ASSETS`) into `dist/www/`.
 pub fn write(root: &Path, dist: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dist.join("docs")).map_err(|e| e.to_string())?;
     for page in PAGES {
@@ -74,6 +76,13 @@ pub fn write(root: &Path, dist: &Path) -> Result<(), String> {
         check(&markdown, &html, page.sections).map_err(|e| format!("{} renders wrongly: {e}", page.source))?;
         let path = dist.join("docs").join(page.html_name());
         std::fs::write(&path, &html).map_err(|e| format!("{}: {e}", path.display()))?;
+        // The images it shows, beside it as in the repository.
+        let folder = Path::new(page.source).parent().expect("a page is in docs/");
+        for image in markdown::images(&markdown).map_err(|e| format!("{}: {e}", page.source))? {
+            let (from, to) = (root.join(folder).join(&image), dist.join("docs").join(&image));
+            std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
+            std::fs::copy(&from, &to).map_err(|e| format!("{}: {e} (shown by {})", from.display(), page.source))?;
+        }
         println!("docs: {} ({:.0} KB)", path.display(), html.len() as f64 / 1024.0);
     }
     crate::page::ensure_npm()?;
@@ -189,6 +198,13 @@ mod tests {
         }
         for (from, _) in ASSETS {
             assert!(crate::root().join(from).is_file(), "{from}");
+        }
+        for image in markdown::images(&markdown).unwrap() {
+            assert!(
+                crate::root().join("docs").join(&image).is_file(),
+                "docs/model.md shows {image}, which docs/ lacks"
+            );
+            assert!(html.contains(&format!("src=\"{image}\"")), "{image}");
         }
     }
 

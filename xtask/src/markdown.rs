@@ -61,6 +61,23 @@ pub fn formulas(markdown: &str, ids: Ids) -> Vec<Formula> {
         .collect()
 }
 
+/// The images a markdown text shows, by their link (`![alt](diagram.svg)` gives
+/// `diagram.svg`), in order; an error for a link that leaves the document's folder or
+/// names another site (a page carries only its own files).
+pub fn images(markdown: &str) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for event in Parser::new_ext(markdown, options(Ids::FromText)) {
+        if let Event::Start(Tag::Image { dest_url, .. }) = event {
+            let url = dest_url.to_string();
+            if url.contains(':') || url.starts_with('/') || url.split('/').any(|part| part == "..") {
+                return Err(format!("the image `{url}` is not a file beside the document"));
+            }
+            out.push(url);
+        }
+    }
+    Ok(out)
+}
+
 /// The heading id of a text: ASCII letters and digits kept (lowercased), every run of
 /// spaces, dots, hyphens and underscores one hyphen, everything else dropped.
 pub fn slug(text: &str) -> String {
@@ -283,6 +300,14 @@ mod tests {
         assert!(!html.contains("<math"), "{html}");
         assert!(!html.to_ascii_lowercase().contains("<script") && !html.contains("<b>") && !html.contains("<div"));
         assert!(html.contains("&lt;script&gt;"), "{html}");
+    }
+
+    #[test]
+    fn images_are_files_beside_the_document() {
+        assert_eq!(images("![a](diagram.svg) and ![b](img/x.png)\n").unwrap(), ["diagram.svg", "img/x.png"]);
+        for bad in ["![a](https://x.org/a.svg)", "![a](/a.svg)", "![a](../a.svg)"] {
+            assert!(images(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

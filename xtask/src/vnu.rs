@@ -8,12 +8,9 @@ use std::process::Command;
 use super::{ensure_apt, path_str};
 
 /// Errors of the page's own markup that its owner is to fix, allowed until then: the
-/// file (relative to the repository root or `dist/`) and vnu's exact message. Each
-/// entry must still be reported (a fixed one is to be removed from here).
-pub const PAGE_ERRORS_FOR_THE_LEAD: [(&str, &str); 1] = [(
-    "index.html",
-    "Any \u{201c}output\u{201d} descendant of a \u{201c}label\u{201d} element with a \u{201c}for\u{201d} attribute must have an ID value that matches that \u{201c}for\u{201d} attribute.",
-)];
+/// file (relative to the repository root) and vnu's exact message. Each entry must
+/// still be reported (a fixed one is to be removed from here). Empty: none is allowed.
+pub const PAGE_ERRORS_FOR_THE_LEAD: [(&str, &str); 0] = [];
 
 /// One message of the checker.
 #[derive(Debug, Clone, PartialEq)]
@@ -64,7 +61,7 @@ pub fn check(root: &Path) -> Result<(), String> {
         Command::new("java").args(&args).current_dir(root).output().map_err(|e| format!("cannot run java: {e}"))?;
     let findings = parse(&String::from_utf8_lossy(&output.stdout), root)
         .map_err(|e| format!("{e}; vnu's stderr: {}", String::from_utf8_lossy(&output.stderr)))?;
-    let (errors, allowed, warnings) = sort(&findings);
+    let (errors, allowed, warnings) = sort(&findings, &PAGE_ERRORS_FOR_THE_LEAD);
     for f in &findings {
         let kind = if !f.error {
             "warning"
@@ -120,10 +117,10 @@ fn parse(json: &str, root: &Path) -> Result<Vec<Finding>, String> {
         .collect())
 }
 
-/// The errors not allowed, the allowed ones, and the number of warnings.
-fn sort(findings: &[Finding]) -> (Vec<&Finding>, Vec<&Finding>, usize) {
-    let is_allowed =
-        |f: &Finding| PAGE_ERRORS_FOR_THE_LEAD.iter().any(|(file, message)| f.file == *file && f.message == *message);
+/// The errors not in `allow` (file, exact message), the allowed ones, and the number of
+/// warnings.
+fn sort<'a>(findings: &'a [Finding], allow: &[(&str, &str)]) -> (Vec<&'a Finding>, Vec<&'a Finding>, usize) {
+    let is_allowed = |f: &Finding| allow.iter().any(|(file, message)| f.file == *file && f.message == *message);
     let errors = findings.iter().filter(|f| f.error && !is_allowed(f)).collect();
     let allowed = findings.iter().filter(|f| f.error && is_allowed(f)).collect();
     (errors, allowed, findings.iter().filter(|f| !f.error).count())
@@ -136,6 +133,7 @@ mod tests {
     #[test]
     fn the_report_is_read_and_only_the_listed_page_error_is_allowed() {
         let root = Path::new("/repo");
+        let listed = "Stray start tag \u{201c}div\u{201d}.";
         let json = format!(
             r#"{{"messages":[
                 {{"type":"error","url":"file:/repo/index.html","lastLine":63,"message":"{}"}},
@@ -144,12 +142,12 @@ mod tests {
                 {{"type":"info","subType":"warning","url":"file:/repo/index.html","lastLine":11,"message":"w"}},
                 {{"type":"non-document-error","url":"file:/repo/dist/docs/gone.html","message":"File not found."}}
             ]}}"#,
-            PAGE_ERRORS_FOR_THE_LEAD[0].1, PAGE_ERRORS_FOR_THE_LEAD[0].1
+            listed, listed
         );
         let findings = parse(&json, root).unwrap();
         assert_eq!(findings[0].file, "index.html");
         assert_eq!(findings[0].line, 63);
-        let (errors, allowed, warnings) = sort(&findings);
+        let (errors, allowed, warnings) = sort(&findings, &[("index.html", listed)]);
         // The same message in another file is not allowed.
         assert_eq!(
             errors.iter().map(|f| f.file.as_str()).collect::<Vec<_>>(),
@@ -157,6 +155,7 @@ mod tests {
         );
         assert_eq!(allowed.len(), 1);
         assert_eq!(warnings, 1);
+        assert_eq!(sort(&findings, &PAGE_ERRORS_FOR_THE_LEAD).0.len(), 4);
         assert!(parse("not json", root).is_err());
     }
 }

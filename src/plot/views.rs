@@ -1,0 +1,111 @@
+//! The page's views and the charts each shows, one canvas each, in order: the one
+//! table the page and the page tests read. Each chart's id is a panel the bindings
+//! draw for that view ([`super::RunPanel`], [`super::ComparePanel`],
+//! [`super::sweep::SweepPanel`]; a test below checks it).
+
+use serde::Serialize;
+
+/// A chart of a view: which panel, and its name for screen readers.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct PanelSpec {
+    /// The panel's id, as `draw(panel, ...)` takes it.
+    pub id: &'static str,
+    /// What the chart shows, as its accessible name.
+    pub name: &'static str,
+}
+
+/// A view of the page: its id (in the link), its tab's label and its charts.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ViewSpec {
+    /// The view's id, as the link writes it (`view=sweep`).
+    pub id: &'static str,
+    /// The tab's label.
+    pub tab: &'static str,
+    /// Its charts, one per canvas, in order.
+    pub panels: &'static [PanelSpec],
+    /// The replay's chart, on the next canvas while a replay runs.
+    pub replay: PanelSpec,
+}
+
+const fn panel(id: &'static str, name: &'static str) -> PanelSpec {
+    PanelSpec { id, name }
+}
+
+const REPLAY_IN_TIME: PanelSpec = panel("replay", "Tip error of the replayed torques against time");
+
+/// The views, in the order of their tabs (the first opens unless a link says otherwise).
+pub const VIEWS: [ViewSpec; 4] = [
+    ViewSpec {
+        id: "paper",
+        tab: "Paper",
+        panels: &[
+            panel("torque", "Joint torques against time"),
+            panel("force", "Contact force against time"),
+            panel("beam", "Beam shape along link 2"),
+            panel("scene", "The arm and the surface at the current time"),
+        ],
+        replay: REPLAY_IN_TIME,
+    },
+    ViewSpec {
+        id: "flexible",
+        tab: "Flexible effect",
+        panels: &[
+            panel("flex_torque", "Flexible part of the joint torques against time"),
+            panel("deflection", "Deflection at mid-span against time"),
+            panel("modal", "Modal part of the mid-span deflection against time"),
+            panel("scene", "The arm and the surface at the current time"),
+        ],
+        replay: REPLAY_IN_TIME,
+    },
+    ViewSpec {
+        id: "compare",
+        tab: "Compare",
+        panels: &[
+            panel("torque", "Joint torques of each variant against time"),
+            panel("force", "Contact force of each variant against time"),
+            panel("beam", "Beam shape of each variant along link 2"),
+            panel("scene", "The arm and the surface of the current variant at the current time"),
+        ],
+        replay: panel("replay", "Tip error of each variant's replayed torques against time"),
+    },
+    ViewSpec {
+        id: "sweep",
+        tab: "Sweep",
+        panels: &[
+            panel("torque", "Peak joint torques against the swept parameter"),
+            panel("force", "Peak normal force against the swept parameter"),
+            panel(
+                "deflection",
+                "Largest deflection, residual vibration and foreshortening against the swept parameter",
+            ),
+            panel("energy", "Motor energy against the swept parameter"),
+        ],
+        replay: panel("replay", "Tip error of the replay against the swept parameter"),
+    },
+];
+
+/// The most canvases a view draws on: its charts and the replay's.
+pub const MAX_CANVASES: usize = 5;
+
+#[cfg(test)]
+mod tests {
+    use super::super::sweep::SweepPanel;
+    use super::super::{ComparePanel, RunPanel};
+    use super::VIEWS;
+    use crate::model::choice::Choice;
+
+    #[test]
+    fn every_chart_of_a_view_is_a_panel_its_drawing_knows() {
+        for view in VIEWS {
+            for panel in view.panels.iter().chain([&view.replay]) {
+                let known = match view.id {
+                    "compare" => ComparePanel::from_name(panel.id).is_some(),
+                    "sweep" => SweepPanel::from_name(panel.id).is_some(),
+                    _ => RunPanel::from_name(panel.id).is_some(),
+                };
+                assert!(known, "{}: {} is not a chart of that view", view.id, panel.id);
+            }
+            assert!(view.panels.len() < super::MAX_CANVASES);
+        }
+    }
+}
