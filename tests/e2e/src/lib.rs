@@ -1,54 +1,67 @@
-//! The harness of the page tests: serves the repository root on 127.0.0.1, starts
-//! Debian's chromedriver and a headless Chromium session through it, and offers the
-//! few page queries the tests share. `cargo xtask test` builds `www/pkg/` first.
+//! The harness of the page tests: serves a folder on 127.0.0.1 with the project's
+//! server and drives the page in a browser through WebDriver (fantoccini), with the
+//! few page queries the tests share. `cargo xtask test` builds `www/pkg/` and `dist/`
+//! first and installs the browsers and their drivers.
+//!
+//! Each test binary opens one browser session per engine it uses (see `session.rs`);
+//! its tests take turns with it: [`Page::open`] waits for the turn and starts on a
+//! blank page with the asked viewport, in a fresh origin (each page has a server of its
+//! own, on a new port); dropping the page (or [`Page::close`]) ends the turn. A test
+//! holds one page of an engine at a time.
 
-use std::net::TcpListener;
+mod session;
+
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use fantoccini::actions::{InputSource, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
-use fantoccini::{Client, ClientBuilder, Locator};
+use fantoccini::actions::{InputSource, KeyAction, KeyActions, MouseActions, PointerAction, MOUSE_BUTTON_LEFT};
+use fantoccini::{Client, Locator};
 use flexarm_server::StaticServer;
-use hyper_util::client::legacy::connect::HttpConnector;
-use serde_json::{json, Value};
+use serde_json::Value;
+
+pub use session::{Engine, CHROME_FLAGS};
 
 /// The repository root.
 pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("the repository root exists")
 }
 
-/// Chromium's flags for a root user on a machine with no network but loopback.
-pub const CHROME_FLAGS: [&str; 8] = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-];
-
-fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).map(|a| a.port()).expect("a free port")
+/// `dist/`, the static site `cargo xtask dist` builds.
+pub fn dist_dir() -> PathBuf {
+    let dist = repo_root().join("dist");
+    assert!(dist.join("index.html").exists(), "dist/ is not built: run `cargo xtask dist` (cargo xtask test does)");
+    dist
 }
 
-/// One page test's world: the server, chromedriver and a browser session.
+/// The file:// URL of the offline single file, `dist/flexarm-offline.html`.
+pub fn offline_url() -> String {
+    let file = dist_dir().join("flexarm-offline.html");
+    assert!(file.exists(), "run `cargo xtask dist` (cargo xtask test does)");
+    format!("file://{}", file.display())
+}
+
+/// The ink (pixels neither white nor transparent) above which a chart counts as drawn.
+pub const DRAWN_INK: usize = 2000;
+
+/// The states the page settles in: drawn, refused, or a sweep stopped on the way.
+const SETTLED: [&str; 3] = ["ready", "error", "stopped"];
+
+/// One test's page: a browser session's turn and the server of the page.
 pub struct Page {
     /// The WebDriver client.
     pub client: Client,
     /// The page's URL.
     pub url: String,
+    /// The engine the page runs in.
+    pub engine: Engine,
     /// Serves the page for as long as the page lives (stops when dropped).
     _server: StaticServer,
-    driver: Child,
-    profile: PathBuf,
+    /// The session's turn, handed to the next test when the page drops (after the server).
+    _turn: session::Turn,
 }
 
 impl Page {
-    /// Serves the repository, starts chromedriver and opens a session with a window of
-    /// `width` x `height` CSS pixels.
+    /// Serves the repository in Chromium, on a blank page of `width` x `height` CSS pixels.
     pub async fn open(width: u32, height: u32) -> Page {
         let root = repo_root();
         assert!(
@@ -60,33 +73,15 @@ impl Page {
 
     /// As `open`, serving the folder `root` under the URL path `prefix`.
     pub async fn open_serving(root: &Path, prefix: &str, width: u32, height: u32) -> Page {
+        Page::open_in(Engine::Chromium, root, prefix, width, height).await
+    }
+
+    /// As `open_serving`, in the browser `engine`.
+    pub async fn open_in(engine: Engine, root: &Path, prefix: &str, width: u32, height: u32) -> Page {
         let server = StaticServer::start_under(root, 0, prefix).expect("the static server starts");
-        let port = free_port();
-        let driver_bin = std::env::var("CHROMEDRIVER").unwrap_or_else(|_| "chromedriver".to_string());
-        let driver = Command::new(&driver_bin)
-            .arg(format!("--port={port}"))
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap_or_else(|e| panic!("cannot start {driver_bin}: {e} (cargo xtask test installs it)"));
-        let profile = std::env::temp_dir().join(format!("flexarm-chrome-{}-{port}", std::process::id()));
-        let mut args: Vec<String> = CHROME_FLAGS.iter().map(|s| s.to_string()).collect();
-        args.push(format!("--user-data-dir={}", profile.display()));
-        args.push(format!("--window-size={width},{height}"));
-        let mut caps = serde_json::Map::new();
-        let binary = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_string());
-        caps.insert("goog:chromeOptions".to_string(), json!({ "binary": binary, "args": args }));
-        let webdriver = format!("http://127.0.0.1:{port}");
-        let deadline = Instant::now() + Duration::from_secs(30);
-        let client = loop {
-            match ClientBuilder::new(HttpConnector::new()).capabilities(caps.clone()).connect(&webdriver).await {
-                Ok(client) => break client,
-                Err(e) if Instant::now() > deadline => panic!("no WebDriver session: {e}"),
-                Err(_) => tokio::time::sleep(Duration::from_millis(200)).await,
-            }
-        };
+        let (client, turn) = session::take_turn(engine, width, height).await;
         let url = format!("{}{}", server.url(), prefix.trim_start_matches('/'));
-        Page { client, url, _server: server, driver, profile }
+        Page { client, url, engine, _server: server, _turn: turn }
     }
 
     /// Opens the page and waits until its first plots are drawn.
@@ -102,6 +97,28 @@ impl Page {
         self.wait_state("ready").await;
     }
 
+    /// Opens the page's URL with `hash` as a fresh load (a blank page first: a change
+    /// of the hash alone is not a load) and returns the state it settles in.
+    pub async fn open_hash(&self, hash: &str) -> String {
+        self.client.goto("about:blank").await.unwrap_or_else(|e| panic!("about:blank: {e}"));
+        let url = format!("{}#{hash}", self.url);
+        self.client.goto(&url).await.unwrap_or_else(|e| panic!("#{hash}: {e}"));
+        self.settle(120).await
+    }
+
+    /// Waits up to `secs` until the page is drawn, refused or stopped, and returns which.
+    pub async fn settle(&self, secs: u64) -> String {
+        let deadline = Instant::now() + Duration::from_secs(secs);
+        loop {
+            let state = self.state().await;
+            if SETTLED.contains(&state.as_str()) {
+                return state;
+            }
+            assert!(Instant::now() < deadline, "the page stayed {state:?}; errors {:?}", self.errors().await);
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    }
+
     /// The page's current URL.
     pub async fn href(&self) -> String {
         self.js("return location.href").await.as_str().unwrap_or_default().to_string()
@@ -115,7 +132,7 @@ impl Page {
         .await;
     }
 
-    /// Runs a script and returns its value.
+    /// Runs a script and returns its value (a promise's, once it settles).
     pub async fn js(&self, script: &str) -> Value {
         self.client.execute(script, vec![]).await.unwrap_or_else(|e| panic!("script failed: {e}\n{script}"))
     }
@@ -127,7 +144,12 @@ impl Page {
 
     /// Waits (up to 20 s) until the page state is `want`.
     pub async fn wait_state(&self, want: &str) {
-        let deadline = Instant::now() + Duration::from_secs(20);
+        self.wait_state_for(want, 20).await;
+    }
+
+    /// Waits (up to `secs`) until the page state is `want`.
+    pub async fn wait_state_for(&self, want: &str, secs: u64) {
+        let deadline = Instant::now() + Duration::from_secs(secs);
         loop {
             let state = self.state().await;
             if state == want {
@@ -148,11 +170,11 @@ impl Page {
         v.as_array().map(|a| a.iter().map(|e| e.as_str().unwrap_or_default().to_string()).collect()).unwrap_or_default()
     }
 
-    /// A fingerprint of each of the four canvases' pixels ("hash:ink"), read where
-    /// the canvases are drawn (the worker, or the page in the fallback).
+    /// A fingerprint of each canvas's pixels ("hash:ink"), read where the canvases are
+    /// drawn (the worker, or the page in the fallback).
     pub async fn canvas_prints(&self) -> Vec<String> {
         let v = self.js("return window.flexarm.prints()").await;
-        v.as_array().expect("four prints").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
+        v.as_array().expect("a print per canvas").iter().map(|s| s.as_str().unwrap_or_default().to_string()).collect()
     }
 
     /// The ink (pixels neither white nor transparent) of each canvas.
@@ -160,15 +182,26 @@ impl Page {
         self.canvas_prints().await.iter().map(|p| p.split(':').nth(1).unwrap().parse().unwrap()).collect()
     }
 
+    /// Whether every canvas holds a drawn chart (more than [`DRAWN_INK`] pixels of ink).
+    pub async fn every_canvas_drawn(&self) -> bool {
+        self.canvas_ink().await.iter().all(|ink| *ink > DRAWN_INK)
+    }
+
     /// The text of an element.
     pub async fn text(&self, css: &str) -> String {
         self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}")).text().await.unwrap()
     }
 
-    /// Focuses an element and types keys into it (real keyboard events).
+    /// Focuses an element and types keys into it: real keyboard events (WebDriver key
+    /// actions), which every engine sends to a slider or a select as a person's keys.
     pub async fn keys(&self, css: &str, keys: &str) {
-        let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
-        el.send_keys(keys).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+        let found = self.js(&format!("const e = document.querySelector('{css}'); if (e) e.focus(); return !!e")).await;
+        assert_eq!(found, true, "no element {css}");
+        let mut typing = KeyActions::new("keyboard".to_string());
+        for key in keys.chars() {
+            typing = typing.then(KeyAction::Down { value: key }).then(KeyAction::Up { value: key });
+        }
+        self.client.perform_actions(typing).await.unwrap_or_else(|e| panic!("keys into {css}: {e}"));
     }
 
     /// Clicks an element.
@@ -183,12 +216,14 @@ impl Page {
     pub async fn drag(&self, css: &str, steps: usize, step_ms: u64) {
         let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
         let width = self
-            .js(&format!("return document.querySelector('{css}').getBoundingClientRect().width"))
+            .js(&format!(
+                "const e = document.querySelector('{css}'); e.scrollIntoView({{block: 'nearest'}}); return e.getBoundingClientRect().width"
+            ))
             .await
             .as_f64()
             .unwrap_or(200.0);
-        let start = -width / 2.0 + 4.0;
-        let dx = (width - 8.0) / steps as f64;
+        let start = (-width / 2.0 + 4.0).round();
+        let dx = ((width - 8.0) / steps as f64).floor().max(1.0);
         let mut mouse = MouseActions::new("mouse".to_string())
             .then(PointerAction::MoveToElement { element: el, duration: None, x: start, y: 0.0 })
             .then(PointerAction::Down { button: MOUSE_BUTTON_LEFT });
@@ -217,15 +252,6 @@ impl Page {
         self.js("return window.flexarm.longFrames").await
     }
 
-    /// Waits (up to `secs`) until the page state is `want`.
-    pub async fn wait_state_for(&self, want: &str, secs: u64) {
-        let deadline = Instant::now() + Duration::from_secs(secs);
-        while self.state().await != want {
-            assert!(Instant::now() < deadline, "page state stayed {:?}, wanted {want:?}", self.state().await);
-            tokio::time::sleep(Duration::from_millis(100)).await;
-        }
-    }
-
     /// Saves a PNG screenshot of the window under the workspace's `target/`.
     pub async fn screenshot(&self, name: &str) -> PathBuf {
         let png = self.client.screenshot().await.expect("a screenshot");
@@ -236,20 +262,8 @@ impl Page {
         path
     }
 
-    /// Ends the session; dropping the page then stops chromedriver and the server.
-    pub async fn close(self) {
-        let _ = self.client.clone().close().await;
-    }
-}
-
-impl Drop for Page {
-    /// Stops chromedriver, also when a test fails before `close`: on SIGTERM it ends
-    /// the browsers it started.
-    fn drop(&mut self) {
-        let _ = Command::new("kill").args(["-TERM", &self.driver.id().to_string()]).status();
-        let _ = self.driver.wait();
-        let _ = std::fs::remove_dir_all(&self.profile);
-    }
+    /// Ends the test's turn with the browser (as dropping the page does).
+    pub async fn close(self) {}
 }
 
 /// The value at quantile `q` (0 to 1) of a list.
@@ -268,6 +282,8 @@ pub mod key {
     pub const END: &str = "\u{e010}";
     /// Home: a slider's minimum, the first option.
     pub const HOME: &str = "\u{e011}";
+    /// Arrow right: a slider's next step.
+    pub const RIGHT: &str = "\u{e014}";
     /// Arrow down: the next option of a select.
     pub const DOWN: &str = "\u{e015}";
 }

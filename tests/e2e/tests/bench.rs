@@ -1,18 +1,10 @@
-//! The page's speed figures of issue 11, measured from outside: real mouse drags
+//! The page's speed figures, measured from outside: real mouse drags
 //! through WebDriver actions (trusted input events), the main-thread time of each
 //! input event (the page's capturing `input` listener on document to its bubbling
 //! one), the long animation frames of the heavy cases, and the first plots after
 //! navigation. Run by `cargo xtask bench`; benchmarks, not timed tests.
 
 use flexarm_e2e::{quantile, Page};
-
-async fn settle(page: &Page, secs: u64) {
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
-    while !["ready", "error", "stopped"].contains(&page.state().await.as_str()) {
-        assert!(std::time::Instant::now() < deadline, "the page did not settle");
-        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
-    }
-}
 
 fn longest(frames: &[f64]) -> f64 {
     frames.iter().copied().fold(0.0, f64::max)
@@ -23,7 +15,7 @@ fn longest(frames: &[f64]) -> f64 {
 async fn page_benchmark() {
     let page = Page::open(1280, 720).await;
     page.client.goto(&page.url.clone()).await.unwrap();
-    settle(&page, 30).await;
+    page.settle(30).await;
     let first = page.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
     let wasm =
         std::fs::metadata(flexarm_e2e::repo_root().join("www/pkg/flexarm_bg.wasm")).map(|m| m.len()).unwrap_or(0);
@@ -32,18 +24,6 @@ async fn page_benchmark() {
         page.js("return window.flexarm.startup").await,
         page.js("return window.flexarm.mode").await
     );
-    let dist = Page::open_serving(&flexarm_e2e::repo_root().join("dist"), "/", 1280, 720).await;
-    for _ in 0..2 {
-        dist.client.goto("about:blank").await.unwrap();
-        dist.client.goto(&dist.url.clone()).await.unwrap();
-        settle(&dist, 30).await;
-        let first = dist.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
-        println!(
-            "page: dist/ (what cargo xtask serve serves), first plots {first:.0} ms after navigation start (startup steps {})",
-            dist.js("return window.flexarm.startup").await
-        );
-    }
-    dist.close().await;
     for (view, hash) in [
         ("paper", "view=paper"),
         ("flexible", "view=flexible"),
@@ -51,11 +31,11 @@ async fn page_benchmark() {
         ("paper with the replay", "view=paper&replay=flexible"),
     ] {
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
-        settle(&page, 30).await;
+        page.settle(30).await;
         page.js("window.flexarm.inputTimes.length = 0; window.flexarm.longFrames.length = 0; return 0").await;
         for _ in 0..2 {
             page.drag("#ctl-ks", 60, 16).await;
-            settle(&page, 30).await;
+            page.settle(30).await;
         }
         let times = page.input_times().await;
         let frames = page.long_frames().await;
@@ -75,7 +55,7 @@ async fn page_benchmark() {
     // The replay at the defaults (docs/model.md §11), timed where the page runs it: in
     // the worker, as the difference of the runs with and without it (target 30 ms).
     page.client.goto(&page.url.clone()).await.unwrap();
-    settle(&page, 30).await;
+    page.settle(30).await;
     let timed = page.js("return window.flexarm.timeReplay(21)").await;
     let median = |k: &str| timed[k]["median"].as_f64().unwrap_or(f64::NAN);
     println!(
@@ -94,7 +74,7 @@ async fn page_benchmark() {
         page.client.goto("about:blank").await.unwrap();
         let start = std::time::Instant::now();
         page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
-        settle(&page, 300).await;
+        page.settle(300).await;
         let frames = page.long_frames().await;
         if !frames.is_empty() {
             println!(
@@ -111,6 +91,19 @@ async fn page_benchmark() {
         );
     }
     page.close().await;
+    // dist/ on a server of its own (the session's next turn).
+    let dist = Page::open_serving(&flexarm_e2e::repo_root().join("dist"), "/", 1280, 720).await;
+    for _ in 0..2 {
+        dist.client.goto("about:blank").await.unwrap();
+        dist.client.goto(&dist.url.clone()).await.unwrap();
+        dist.settle(30).await;
+        let first = dist.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
+        println!(
+            "page: dist/ (what cargo xtask serve serves), first plots {first:.0} ms after navigation start (startup steps {})",
+            dist.js("return window.flexarm.startup").await
+        );
+    }
+    dist.close().await;
 }
 
 /// Lighthouse (npm, default mobile preset: slow 4G, 4x slower CPU) on the served
