@@ -10,6 +10,8 @@
 //!   cargo xtask vnu     the W3C Nu HTML checker on index.html and dist/docs/
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
+//!   cargo xtask e2e     only the page tests, in Chromium, Firefox and WebKitGTK
+//!                       (after dist)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 mod page;
@@ -21,6 +23,7 @@ use std::process::{Command, ExitCode, Stdio};
 mod about;
 mod bench_memory;
 mod docs;
+mod e2e;
 mod lint;
 mod markdown;
 mod math;
@@ -36,10 +39,11 @@ fn main() -> ExitCode {
         "about" => about(),
         "vnu" => vnu::check(&root()),
         "test" => test(),
+        "e2e" => e2e::standalone(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  e2e     the page tests only (after dist)\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -77,24 +81,29 @@ fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), String> 
     for line in BufReader::new(stdout).lines() {
         let line = line.map_err(|e| e.to_string())?;
         println!("{line}");
-        if let Some(rest) = line.strip_prefix("test result: ") {
-            let count = |word: &str| {
-                rest.split(';')
-                    .find_map(|part| {
-                        part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
-                    })
-                    .and_then(|n| n.trim().parse::<usize>().ok())
-                    .unwrap_or(0)
-            };
-            totals.0 += count(" passed");
-            totals.1 += count(" failed");
-        }
+        add_test_results(&line, totals);
     }
     let status = child.wait().map_err(|e| e.to_string())?;
     if status.success() {
         Ok(())
     } else {
         Err(format!("`cargo {}` failed ({status})", args.join(" ")))
+    }
+}
+
+/// Adds the counts of a libtest "test result" line to `totals` (passed, failed).
+fn add_test_results(line: &str, totals: &mut (usize, usize)) {
+    if let Some(rest) = line.strip_prefix("test result: ") {
+        let count = |word: &str| {
+            rest.split(';')
+                .find_map(|part| {
+                    part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
+                })
+                .and_then(|n| n.trim().parse::<usize>().ok())
+                .unwrap_or(0)
+        };
+        totals.0 += count(" passed");
+        totals.1 += count(" failed");
     }
 }
 
@@ -135,8 +144,8 @@ fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ])?;
-    ensure_browser()?;
-    std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
+    // Chromium for the bindings' browser tests, and every engine the page tests drive.
+    e2e::ensure_engines()?;
     let mut totals = (0, 0);
     let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
         // The page's pure modules (hash codec, state) under node's own test runner.
@@ -148,8 +157,8 @@ fn test() -> Result<(), String> {
                 &mut totals,
             )
         })
-        // The served page, end to end, two browsers at a time on two cores.
-        .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
+        // The page, end to end: a browser session per test binary, two binaries at a time.
+        .and_then(|()| e2e::run(&mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
 }
