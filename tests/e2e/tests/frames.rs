@@ -1,20 +1,13 @@
-//! Long animation frames in the heavy cases of issue 11, in a test binary of its own
-//! so that no other browser competes for the machine's two cores while it measures.
+//! Frames: no long animation frame after the first plots, and no script of the page
+//! over 50 ms, in the heavy cases, in headless Chromium: 200000 steps and 20 modes from
+//! a link, with an input while it runs (the latest input wins) and then to its end; a
+//! 201-point sweep; a sweep cancelled on the way, whose status says where it stopped.
+//! A test binary of its own, which `cargo xtask test` runs alone, so that no other
+//! browser competes for the machine's two cores while it measures. The browser's own
+//! first frames of a fresh page (parsing and first layout) are not the page's work:
+//! the benchmark reports them.
 
 use flexarm_e2e::{key, Page};
-
-/// Waits until the page is "ready", "error" or "stopped" and returns which.
-async fn settle(page: &Page) -> String {
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
-    loop {
-        let state = page.state().await;
-        if ["ready", "error", "stopped"].contains(&state.as_str()) {
-            return state;
-        }
-        assert!(std::time::Instant::now() < deadline, "the page stayed {state:?}");
-        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
-    }
-}
 
 /// Long animation frames after the first plots, and scripts of the page that ran
 /// for more than 50 ms within any frame (the browser's own first frames while it
@@ -40,7 +33,7 @@ async fn heavy_cases_have_no_long_animation_frame() {
     assert_eq!(page.state().await, "busy");
     page.keys("#ctl-ks", key::END).await;
     tokio::time::sleep(std::time::Duration::from_millis(300)).await;
-    assert_eq!(settle(&page).await, "ready");
+    assert_eq!(page.settle(120).await, "ready");
     assert_eq!(page.js("return window.flexarm.state().params.steps").await, 200000);
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames with a heavy link: {long:?}");
@@ -49,12 +42,12 @@ async fn heavy_cases_have_no_long_animation_frame() {
     page.client.goto(&format!("{}#steps=200000&modes=20&ks=20", page.url)).await.unwrap();
     tokio::time::sleep(std::time::Duration::from_millis(500)).await;
     page.click("#view-wrist").await;
-    assert_eq!(settle(&page).await, "ready");
+    assert_eq!(page.settle(120).await, "ready");
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames during the heavy run: {long:?}");
     // A 201-point sweep.
     page.client.goto(&format!("{}#view=sweep&n=201", page.url)).await.unwrap();
-    assert_eq!(settle(&page).await, "ready");
+    assert_eq!(page.settle(120).await, "ready");
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames during a 201-point sweep: {long:?}");
     // Another, cancelled on the way: its points so far stay.
@@ -62,7 +55,7 @@ async fn heavy_cases_have_no_long_animation_frame() {
     tokio::time::sleep(std::time::Duration::from_millis(800)).await;
     assert_eq!(page.js("return document.getElementById('progress').hidden").await, false, "the progress bar shows");
     page.click("#cancel").await;
-    assert_eq!(settle(&page).await, "stopped");
+    assert_eq!(page.settle(120).await, "stopped");
     assert!(page.text("#sweep-status").await.starts_with("stopped after"));
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames around a cancelled sweep: {long:?}");

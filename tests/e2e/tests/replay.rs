@@ -1,19 +1,18 @@
-//! The replay on the page (docs/model.md §11): its switch in the Paper and Flexible
-//! views and in the link, the figure as a sentence (the consistent torques within
-//! about 0.01 mm, the rigid ones about 10 mm, the paper's off the plan), the tip-error
-//! chart on its own canvas, the paths in the scene, and the compare and sweep views
-//! with a replay in their base params.
+//! The replay on the page (docs/model.md §11), in headless Chromium.
+//! - Its menu holds the parameter table's options, in the Paper and Flexible views and
+//!   in the link; with it on, a fifth chart (the tip error) is drawn.
+//! - Its figure is a sentence: the flexible torques keep the tip within 0.003 to
+//!   0.03 mm, the rigid ones 3 to 30 mm, and with formulation "paper" the arm leaves
+//!   the plan at 0.5 to 3 s; the replay leaves the other charts alone, changes the
+//!   scene, and follows the cursor; it saves
+//!   `target/screenshots/replay-paper-formulation.png`.
+//! - Every compare variant replays, equal to the single runs of its params.
+//! - The sweep charts the replay's tip error, and its CSV equals the core's.
 
 use flexarm::model::sweep::{sweep, sweep_csv, SweepRequest, SweepRow};
 use flexarm::model::{Choice, Formulation, Params, Replay};
-use flexarm_e2e::Page;
+use flexarm_e2e::{Page, DRAWN_INK};
 use serde_json::Value;
-
-/// Opens a hash on a fresh load and waits until it is drawn.
-async fn open(page: &Page, hash: &str) {
-    page.client.goto("about:blank").await.unwrap();
-    page.goto(&format!("{}#{hash}", page.url)).await;
-}
 
 /// The number a readout sentence gives after `before` and before `unit`.
 fn number_after(text: &str, before: &str, unit: &str) -> f64 {
@@ -50,7 +49,7 @@ async fn the_switch_is_in_the_paper_and_flexible_views_and_in_the_link() {
         assert!(page.href().await.contains("replay=flexible"), "{view}: {}", page.href().await);
         assert_eq!(page.js("return document.getElementById('replay-figure').hidden").await, false);
         let ink = page.canvas_ink().await;
-        assert!(ink.len() == 5 && ink.iter().all(|i| *i > 2000), "{view}: {ink:?}");
+        assert!(ink.len() == 5 && ink.iter().all(|i| *i > DRAWN_INK), "{view}: {ink:?}");
         assert!(page.text("#figures").await.contains("keep the tip within"), "{view}");
         page.choose("#ctl-replay", "none").await;
         page.wait_state("ready").await;
@@ -119,7 +118,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
     page.wait_state("ready").await;
     let flexible = page.text("#figures").await;
     assert!(flexible.contains(&format!("the arm leaves the plan at t = {t:.2} s")), "{flexible}");
-    assert!(page.canvas_ink().await.iter().all(|i| *i > 2000));
+    assert!(page.every_canvas_drawn().await);
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -127,7 +126,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
 #[tokio::test(flavor = "multi_thread")]
 async fn every_compare_variant_runs_the_replay_of_the_base_params() {
     let page = Page::open(1280, 1000).await;
-    open(&page, "view=compare&compare=formulation&replay=flexible").await;
+    assert_eq!(page.open_hash("view=compare&compare=formulation&replay=flexible").await, "ready");
     let rows = page.js("return window.flexarm.result().variants").await;
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), Formulation::NAMES.len());
@@ -147,7 +146,7 @@ async fn every_compare_variant_runs_the_replay_of_the_base_params() {
     let head = page.text("#compare-table thead").await;
     assert!(head.contains("replay tip error (mm)"), "{head}");
     let ink = page.canvas_ink().await;
-    assert!(ink.len() == 5 && ink.iter().all(|i| *i > 2000), "{ink:?}");
+    assert!(ink.len() == 5 && ink.iter().all(|i| *i > DRAWN_INK), "{ink:?}");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -155,9 +154,9 @@ async fn every_compare_variant_runs_the_replay_of_the_base_params() {
 #[tokio::test(flavor = "multi_thread")]
 async fn the_sweep_charts_the_replays_tip_error_and_its_csv_is_the_cores() {
     let page = Page::open(1280, 1000).await;
-    open(&page, "view=sweep&sweep=ks&from=5&to=20&n=4&replay=rigid").await;
+    assert_eq!(page.open_hash("view=sweep&sweep=ks&from=5&to=20&n=4&replay=rigid").await, "ready");
     let ink = page.canvas_ink().await;
-    assert!(ink.len() == 5 && ink.iter().all(|i| *i > 2000), "{ink:?}");
+    assert!(ink.len() == 5 && ink.iter().all(|i| *i > DRAWN_INK), "{ink:?}");
     let base = Params { replay: Replay::Rigid, ..Params::default() };
     let req = SweepRequest { key: "ks".into(), from: 5.0, to: 20.0, n: 4, log: false };
     let native = sweep_csv(&sweep(&base, &req).unwrap());

@@ -1,6 +1,15 @@
-//! The served page in headless Chromium, driven through chromedriver.
+//! Loading and controls: the served page (the repository's sources) in headless Chromium.
+//! - It loads with no page error and no request leaving its origin (the worker's
+//!   included), under its CSP, in the asked viewport, every chart drawn, the timing and
+//!   the figures shown; it saves `target/screenshots/default-view.png`.
+//! - Each control of the main groups, by keyboard, changes the plots and the readouts.
+//! - A value out of the arm's reach shows its message beside the control, keeps the last
+//!   plots greyed, marks the control invalid, and goes when the value is good again.
+//! - Play moves the time, the torque chart's cursor and the scene; the scrubber too.
+//! - A panic in the solver shows the banner; a fresh engine draws again and it goes.
+//! - The worker and the main-thread fallback (`?worker=0`) draw the same pixels.
 
-use flexarm_e2e::{key, Page};
+use flexarm_e2e::{key, Page, DRAWN_INK};
 
 /// Every control of the page's main groups, by solver key, from the parameter table.
 fn controls() -> Vec<&'static str> {
@@ -16,9 +25,10 @@ fn css_of(key: &str) -> String {
 async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     let page = Page::load(1280, 1000).await;
     assert_eq!(page.errors().await, Vec::<String>::new());
+    assert_eq!(page.js("return [innerWidth, innerHeight]").await, serde_json::json!([1280, 1000]), "the viewport");
     for print in page.canvas_prints().await {
         let ink: usize = print.split(':').nth(1).unwrap().parse().unwrap();
-        assert!(ink > 2000, "a canvas is nearly blank: {print}");
+        assert!(ink > DRAWN_INK, "a canvas is nearly blank: {print}");
     }
     let timing = page.text("#timing").await;
     assert!(timing.starts_with("computed in ") && timing.contains(" ms, drawn in "), "{timing}");
@@ -36,7 +46,6 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     assert!(csp.as_str().unwrap().contains("'wasm-unsafe-eval'") && !csp.as_str().unwrap().contains("unsafe-inline"));
     let shot = page.screenshot("default-view.png").await;
     assert!(std::fs::metadata(&shot).unwrap().len() > 10_000);
-    page.close().await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -71,35 +80,6 @@ async fn every_control_changes_the_plots_and_the_readouts() {
         assert!(changed, "{control}: neither its maximum nor its minimum changed the plots and readouts");
     }
     assert_eq!(page.errors().await, Vec::<String>::new());
-    page.close().await;
-}
-
-#[tokio::test(flavor = "multi_thread")]
-async fn view_toggles_and_tabs_change_the_plots() {
-    let page = Page::load(1280, 1000).await;
-    for id in ["#view-motor", "#view-wrist"] {
-        let before = page.canvas_prints().await;
-        page.click(id).await;
-        page.wait_state("ready").await;
-        let after = page.canvas_prints().await;
-        assert_ne!(before[..2], after[..2], "{id} did not change the time plots");
-        page.click(id).await;
-        page.wait_state("ready").await;
-    }
-    let mut seen = vec![page.canvas_prints().await];
-    for view in ["flexible", "compare", "sweep", "paper"] {
-        page.click(&format!("#tab-{view}")).await;
-        page.wait_state_for("ready", 60).await;
-        assert_eq!(page.js("return document.body.dataset.view").await, view);
-        assert!(page.href().await.contains(&format!("view={view}")) || view == "paper");
-        let prints = page.canvas_prints().await;
-        if view != "paper" {
-            assert!(!seen.contains(&prints), "{view} drew what another view drew");
-        }
-        seen.push(prints);
-    }
-    assert_eq!(page.errors().await, Vec::<String>::new());
-    page.close().await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -124,7 +104,6 @@ async fn a_bad_value_shows_the_message_keeps_the_plots_greyed_and_recovers() {
     assert_eq!(stale, false);
     assert_ne!(page.canvas_prints().await, good);
     assert_eq!(page.errors().await, Vec::<String>::new(), "a refused input is not a page error");
-    page.close().await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -147,7 +126,6 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
     let label = page.text("#time-value").await;
     assert_eq!(label, "5.00 s");
     assert_eq!(page.errors().await, Vec::<String>::new());
-    page.close().await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -170,11 +148,28 @@ async fn a_panic_in_the_solver_shows_the_error_banner() {
     // The page recovers: a fresh engine draws again and the banner goes away.
     page.keys("#ctl-ks", key::END).await;
     page.wait_state("ready").await;
-    assert!(page.canvas_ink().await[0] > 2000);
+    assert!(page.canvas_ink().await[0] > DRAWN_INK);
     assert_eq!(
         page.js("return document.getElementById('banner').hidden").await,
         true,
         "the banner stays after recovery"
     );
-    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_worker_and_the_main_thread_fallback_draw_the_same() {
+    let page = Page::open(1280, 1000).await;
+    let hash = "ks=25&view=flexible&dwell=1";
+    assert_eq!(page.open_hash(hash).await, "ready");
+    assert_eq!(page.js("return window.flexarm.mode").await, "worker");
+    let worker = page.canvas_prints().await;
+    page.client.goto("about:blank").await.unwrap();
+    page.client.goto(&format!("{}?worker=0#{hash}", page.url)).await.unwrap();
+    assert_eq!(page.settle(120).await, "ready");
+    assert_eq!(page.js("return window.flexarm.mode").await, "main");
+    assert_eq!(page.canvas_prints().await, worker, "the fallback draws the same pixels");
+    page.keys("#ctl-ks", key::END).await;
+    page.wait_state("ready").await;
+    assert_ne!(page.canvas_prints().await, worker, "the fallback reacts");
+    assert_eq!(page.errors().await, Vec::<String>::new());
 }

@@ -1,0 +1,176 @@
+//! Layout and accessibility, in headless Chromium.
+//! - At a projector's 1280x720 and a phone's 390x844 nothing scrolls sideways, no shown
+//!   text is below 14 px, and on the phone the controls wrap under the plots; it saves
+//!   `target/screenshots/projector-1280x720.png` and `phone-390x844.png`.
+//! - On a phone the watched chart stays on screen above a control that moves.
+//! - No two drawn labels overlap, none leaves its canvas, and no legend covers a curve,
+//!   in every view with and without the replay's chart, at widths 360 to 1920 px.
+//! - The About panel shows the equations, every choice and fix, a row per parameter of
+//!   the table; keyboard focus is outlined.
+//! - axe-core finds no violation in any view at both widths (with the notice, the About
+//!   panel and the "More" group open).
+
+use flexarm_e2e::{key, repo_root, Page};
+use serde_json::Value;
+
+/// The smallest computed font size of any element that shows text, in px.
+const SMALLEST_TEXT: &str = "let min = 1e9, what = '';
+    for (const el of document.querySelectorAll('body *')) {
+        const own = Array.from(el.childNodes).some(n => n.nodeType === 3 && n.textContent.trim());
+        if (!own || el.offsetParent === null) continue;
+        const size = parseFloat(getComputedStyle(el).fontSize);
+        if (size < min) { min = size; what = el.tagName + ' ' + el.textContent.trim().slice(0, 30); }
+    }
+    return [min, what];";
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_page_fits_a_projector_and_a_phone() {
+    for (width, height, name) in [(1280, 720, "projector-1280x720.png"), (390, 844, "phone-390x844.png")] {
+        let page = Page::load(width, height).await;
+        page.js("document.getElementById('about').open = true; return 0").await;
+        let overflow = page.js("return [document.documentElement.scrollWidth, window.innerWidth]").await;
+        let (scroll, inner) = (overflow[0].as_f64().unwrap(), overflow[1].as_f64().unwrap());
+        assert!(scroll <= inner, "{width}x{height}: the page is {scroll} px wide in a {inner} px window");
+        let smallest = page.js(SMALLEST_TEXT).await;
+        assert!(smallest[0].as_f64().unwrap() >= 14.0, "{width}x{height}: text below 14 px: {smallest}");
+        if width < 600 {
+            // At phone width the controls wrap under the plots.
+            let order = page
+                .js("return document.getElementById('controls').getBoundingClientRect().top > document.getElementById('plots').getBoundingClientRect().bottom")
+                .await;
+            assert_eq!(order, true, "the controls are not under the plots");
+        }
+        let shot = page.screenshot(name).await;
+        assert!(std::fs::metadata(shot).unwrap().len() > 10_000);
+        page.close().await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn on_a_phone_the_watched_plot_stays_on_screen_while_a_control_moves() {
+    let page = Page::load(390, 844).await;
+    // The last control of the surface group, near the bottom of the page.
+    page.js("document.getElementById('ctl-path-u_end').scrollIntoView({block: 'center'}); return 0").await;
+    page.keys("#ctl-path-u_end", key::HOME).await;
+    page.keys("#ctl-path-u_end", key::RIGHT).await; // back in reach
+    page.settle(120).await;
+    let on_screen = page
+        .js("const r = document.getElementById('plot-0').getBoundingClientRect();
+             const c = document.getElementById('ctl-path-u_end').getBoundingClientRect();
+             return [r.top, r.bottom, window.innerHeight, c.top, c.bottom]")
+        .await;
+    let v: Vec<f64> = on_screen.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(v[0] >= -1.0 && v[1] <= v[2] + 1.0, "the plot {v:?} is off screen");
+    assert!(v[3] >= v[1] && v[4] <= v[2], "the control {v:?} is under the plot and on screen");
+}
+
+/// Whether two boxes [left, top, right, bottom] overlap by more than a pixel.
+fn overlap(a: &[f64], b: &[f64]) -> bool {
+    a[0] < b[2] - 1.0 && b[0] < a[2] - 1.0 && a[1] < b[3] - 1.0 && b[1] < a[3] - 1.0
+}
+
+fn rect(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
+    let page = Page::open(1280, 900).await;
+    // With the replay, so its chart and the scene's paths are measured too; the
+    // paper's torques stop it, whose legend is the longest.
+    for (view, replay) in [
+        ("paper", "replay=none"),
+        ("paper", "replay=flexible"),
+        ("paper", "replay=flexible&formulation=paper"),
+        ("flexible", "replay=rigid"),
+        ("compare", "replay=flexible&compare=formulation"),
+        ("sweep", "replay=flexible"),
+    ] {
+        assert_eq!(page.open_hash(&format!("view={view}&dwell=1&n=21&{replay}")).await, "ready");
+        let charts = if replay == "replay=none" { 4 } else { 5 };
+        assert_eq!(page.js("return window.flexarm.layout().then(l => l.length)").await, charts, "{view} {replay}");
+        for width in [360u32, 390, 480, 768, 1024, 1280, 1600, 1920] {
+            page.client.set_window_size(width, 900).await.unwrap();
+            tokio::time::sleep(std::time::Duration::from_millis(200)).await;
+            page.settle(120).await;
+            let layouts = page.js("return window.flexarm.layout()").await;
+            for (i, l) in layouts.as_array().unwrap().iter().enumerate() {
+                let (w, h) = (l["width"].as_f64().unwrap(), l["height"].as_f64().unwrap());
+                let texts: Vec<(Vec<f64>, String)> = l["texts"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|t| (rect(&t["rect"]), t["text"].as_str().unwrap().to_string()))
+                    .collect();
+                assert!(texts.len() > 2, "{view} {replay} {width}px canvas {i}: {} texts", texts.len());
+                for (k, (a, ta)) in texts.iter().enumerate() {
+                    assert!(
+                        a[0] >= -1.0 && a[1] >= -1.0 && a[2] <= w + 1.0 && a[3] <= h + 1.0,
+                        "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} leaves the {w}x{h} canvas"
+                    );
+                    for (b, tb) in &texts[k + 1..] {
+                        assert!(
+                            !overlap(a, b),
+                            "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} overlaps `{tb}` {b:?}"
+                        );
+                    }
+                }
+                for legend in l["legends"].as_array().unwrap() {
+                    let g = rect(legend);
+                    for curve in l["curves"].as_array().unwrap() {
+                        for p in curve.as_array().unwrap() {
+                            let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+                            assert!(
+                                !(x > g[0] && x < g[2] && y > g[1] && y < g[3]),
+                                "{view} {replay} {width}px canvas {i}: the legend {g:?} covers ({x}, {y})"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        page.client.set_window_size(1280, 900).await.unwrap();
+    }
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_about_panel_shows_the_model_its_defaults_and_every_decision() {
+    let page = Page::load(1280, 1000).await;
+    page.click("#about summary").await;
+    let about = page.text("#about").await;
+    for part in ["The equations in short", "Choice:", "Fix:", "Duhamel", "sign slip", "one pass"] {
+        assert!(about.to_lowercase().contains(&part.to_lowercase()), "{part} missing");
+    }
+    let rows = page.js("return document.querySelectorAll('#about-defaults tbody tr').length").await;
+    assert_eq!(rows, flexarm::model::spec::PARAMS.len(), "one row per parameter of the table");
+    assert!(about.contains("surface.alpha_start") && about.contains("path.preload_depth"));
+    // Keyboard focus is visible: a style sheet outlines :focus-visible.
+    let rule = page
+        .js("return Array.from(document.styleSheets).flatMap(s => Array.from(s.cssRules)).some(r => r.selectorText === ':focus-visible' && r.style.outlineStyle === 'solid')")
+        .await;
+    assert_eq!(rule, true);
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn axe_finds_no_accessibility_issue_in_any_view() {
+    let axe = repo_root().join("node_modules/axe-core/axe.min.js");
+    let source =
+        std::fs::read_to_string(&axe).unwrap_or_else(|e| panic!("{}: {e} (cargo xtask installs it)", axe.display()));
+    for (width, height) in [(1280, 900), (390, 844)] {
+        let page = Page::open(width, height).await;
+        for view in ["paper", "flexible", "compare", "sweep"] {
+            page.goto(&format!("{}#view={view}&n=5&bogus=1&replay=flexible", page.url)).await;
+            page.js(
+                "document.getElementById('about').open = true; document.getElementById('more').open = true; return 0",
+            )
+            .await;
+            // axe comes in through WebDriver, not through the page's CSP.
+            page.js(&format!("{source}\nreturn 0")).await;
+            let violations = page
+                .js("return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.map(n => n.target.join(' ')) })))")
+                .await;
+            assert_eq!(violations, serde_json::json!([]), "{view} at {width} px");
+        }
+        page.close().await;
+    }
+}
