@@ -239,3 +239,36 @@ fn the_citation_scan_reads_ranges_and_lists() {
     let numbers: Vec<&str> = found.iter().map(|(_, n)| n.as_str()).collect();
     assert_eq!(numbers, ["6", "8", "4", "10.1", "12"]);
 }
+
+#[test]
+fn every_test_docs_model_md_cites_exists_where_it_says() {
+    // §12's table names its tests as `file.rs`: `function` (files under tests/).
+    let text = std::fs::read_to_string(root().join("docs/model.md")).unwrap();
+    let mut cited = 0;
+    let mut missing = Vec::new();
+    for line in text.lines().filter(|l| l.starts_with('|')) {
+        let Some(cell) = line.split('|').nth(2) else { continue };
+        let mut file: Option<String> = None;
+        for (i, part) in cell.split('`').enumerate() {
+            if i % 2 == 0 {
+                continue;
+            }
+            if part.ends_with(".rs") {
+                file = Some(part.to_string());
+                if !root().join("tests").join(part).is_file() {
+                    missing.push(format!("tests/{part}"));
+                }
+            } else if let Some(f) = &file {
+                if part.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && part.contains('_') {
+                    cited += 1;
+                    let body = std::fs::read_to_string(root().join("tests").join(f)).unwrap_or_default();
+                    if !body.contains(&format!("fn {part}(")) {
+                        missing.push(format!("tests/{f}: fn {part}"));
+                    }
+                }
+            }
+        }
+    }
+    assert!(cited > 30, "only {cited} tests cited: the scan no longer reads the table");
+    assert!(missing.is_empty(), "docs/model.md §12 cites what does not exist:\n{}", missing.join("\n"));
+}

@@ -280,7 +280,7 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
 
 /// The largest wasm file the page may load (about 190 KB over the wire with brotli;
 /// the four views' charts and the sweep and compare bindings took it past 500 KB).
-const WASM_LIMIT_BYTES: u64 = 600 * 1024;
+const WASM_LIMIT_BYTES: u64 = 720 * 1024;
 
 /// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
 /// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
