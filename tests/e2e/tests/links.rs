@@ -203,12 +203,29 @@ const BAD: [&str; 34] = [
 /// How many generated links of each kind (good entries, bad ones, both) the page opens.
 const LINKS_PER_KIND: usize = 24;
 
+/// Changes the page's hash to `hash` as following a link within the page does (the
+/// `hashchange` path, which a load takes too, without a new engine) and returns the
+/// state it settles in. The hash is first replaced without an event, so that the
+/// change fires even when the page's cleaned link already reads `hash`.
+async fn follow(page: &Page, hash: &str) -> String {
+    let quoted = serde_json::to_string(hash).unwrap();
+    page.js(&format!(
+        "history.replaceState(null, '', '#_'); return new Promise(done => {{
+           addEventListener('hashchange', () => setTimeout(done, 0), {{ once: true }});
+           location.hash = {quoted}; }})"
+    ))
+    .await;
+    page.settle(60).await
+}
+
 /// node's property test of the codec (`www/tests/hash.test.js`) decodes 2000 random
 /// hashes and checks that every entry is used or listed, and that the state survives
 /// the round trip. What node cannot check is the page around the codec: that the
 /// solver then shows "ready" or a refusal with its message, that the notice quotes
 /// exactly the bad entries as the browser keeps them in the URL (percent-encoded, cut
-/// at 80 characters), and that no error escapes; a few dozen links of each kind show it.
+/// at 80 characters), and that no error escapes; a few dozen links of each kind show
+/// it. They are followed as hash changes: a fresh load takes the same path after the
+/// engine starts, which the other tests of this file load.
 #[tokio::test(flavor = "multi_thread")]
 async fn generated_links_show_ready_or_a_named_refusal_and_list_each_bad_entry() {
     let page = Page::open(1280, 1000).await;
@@ -232,9 +249,10 @@ async fn generated_links_show_ready_or_a_named_refusal_and_list_each_bad_entry()
     }
     let garbage: String = (0..100 * 1024).map(|k| (b'a' + (k % 26) as u8) as char).collect();
     links.push((vec!["ks=20".to_string(), format!("{garbage}=1")], vec![format!("{garbage}=1")]));
+    assert_eq!(page.open_hash("").await, "ready");
     for (entries, listed) in links {
         let hash = entries.join("&");
-        let state = page.open_hash(&hash).await;
+        let state = follow(&page, &hash).await;
         assert!(state == "ready" || state == "error", "#{}: {state}", cut(&hash));
         if state == "error" {
             let named = page
