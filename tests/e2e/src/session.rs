@@ -198,10 +198,10 @@ pub(crate) async fn take_turn(engine: Engine, width: u32, height: u32) -> (Clien
             *guard = Some(open_session(engine).await);
         }
         let client = guard.as_ref().expect("a session").client.clone();
-        match tokio::time::timeout(Duration::from_secs(30), fresh_page(&client, width, height)).await {
+        match tokio::time::timeout(Duration::from_secs(15), fresh_page(&client, width, height)).await {
             Ok(Ok(())) => return (client, Turn { engine, _guard: guard }),
             Ok(Err(e)) => last_error = e,
-            Err(_) => last_error = "no blank page within 30 s".to_string(),
+            Err(_) => last_error = "no blank page within 15 s".to_string(),
         }
         // The previous test left the browser unusable: a new session.
         *guard = None;
