@@ -58,9 +58,6 @@ pub enum Engine {
 }
 
 impl Engine {
-    /// Every engine, in the order of [`Engine::index`].
-    pub const ALL: [Engine; 3] = [Engine::Chromium, Engine::Firefox, Engine::WebKit];
-
     /// The engine's name, for messages.
     pub fn name(self) -> &'static str {
         match self {
@@ -70,6 +67,7 @@ impl Engine {
         }
     }
 
+    /// Its place in [`SLOTS`] and [`HOLDERS`].
     fn index(self) -> usize {
         self as usize
     }
