@@ -2,7 +2,8 @@
 //! served site (`dist/` through the project's server, as `cargo xtask serve` serves it)
 //! and the offline file (`dist/flexarm-offline.html` from file://). In each engine, for
 //! both, the tests check that:
-//! - the page reaches "ready" in worker mode, every chart drawn, no page error;
+//! - the page reaches "ready" in worker mode, in that engine (its user agent) and the
+//!   asked viewport, every chart drawn, no page error;
 //! - a keyboard change (Home) and a pointer drag of a slider change its value and
 //!   redraw the plots;
 //! - a link's hash opens its state (the values, the view, the toggles, the time);
@@ -52,10 +53,22 @@ async fn context(page: &Page, origin: Origin) -> String {
     format!("{} {origin:?}, page errors {:?}", page.engine.name(), page.errors().await)
 }
 
+/// Whether a user agent string is the engine's (WebKitGTK's names no Chrome, Chromium's does).
+fn is_engines(engine: Engine, agent: &str) -> bool {
+    match engine {
+        Engine::Firefox => agent.contains("Firefox/"),
+        Engine::WebKit => agent.contains("AppleWebKit/") && !agent.contains("Chrome/"),
+        Engine::Chromium => agent.contains("Chrome/"),
+    }
+}
+
 async fn ready_in_worker_mode(engine: Engine) {
     for origin in ORIGINS {
         let (page, base) = open(engine, origin).await;
         assert_eq!(load(&page, &base).await, "ready", "{}", context(&page, origin).await);
+        let agent = page.js("return navigator.userAgent").await;
+        assert!(is_engines(engine, agent.as_str().unwrap_or_default()), "{} runs in {agent}", engine.name());
+        assert_eq!(page.js("return [innerWidth, innerHeight]").await, serde_json::json!([1280, 900]), "the viewport");
         assert_eq!(page.js("return window.flexarm.mode").await, "worker", "{}", context(&page, origin).await);
         assert!(page.every_canvas_drawn().await, "{:?}: {}", page.canvas_ink().await, context(&page, origin).await);
         assert!(page.text("#figures").await.contains("Peak normal force"), "{}", context(&page, origin).await);
