@@ -205,17 +205,26 @@ const LINKS_PER_KIND: usize = 24;
 
 /// Changes the page's hash to `hash` as following a link within the page does (the
 /// `hashchange` path, which a load takes too, without a new engine) and returns the
-/// state it settles in. The hash is first replaced without an event, so that the
-/// change fires even when the page's cleaned link already reads `hash`.
+/// state it settles in. Where the URL already reads `hash` (the page's cleaned link
+/// can), no `hashchange` comes: the page loads it afresh instead.
 async fn follow(page: &Page, hash: &str) -> String {
     let quoted = serde_json::to_string(hash).unwrap();
-    page.js(&format!(
-        "history.replaceState(null, '', '#_'); return new Promise(done => {{
-           addEventListener('hashchange', () => setTimeout(done, 0), {{ once: true }});
-           location.hash = {quoted}; }})"
-    ))
-    .await;
-    page.settle(60).await
+    let changed = page
+        .js(&format!(
+            "const before = location.href;
+             return new Promise(done => {{
+               const seen = () => setTimeout(() => done(true), 0);
+               addEventListener('hashchange', seen, {{ once: true }});
+               location.hash = {quoted};
+               if (location.href === before) {{ removeEventListener('hashchange', seen); done(false); }}
+             }})"
+        ))
+        .await;
+    if changed == true {
+        page.settle(60).await
+    } else {
+        page.open_hash(hash).await
+    }
 }
 
 /// node's property test of the codec (`www/tests/hash.test.js`) decodes 2000 random
