@@ -1,12 +1,14 @@
 //! The charts for readers who cannot see them: each chart in words, its numbers as a
-//! table, the cursor's values as a sentence, and the diagram of the model.
+//! table, the cursor's values as a sentence, its main series for listening, and the
+//! diagram of the model.
 
 use wasm_bindgen::prelude::*;
 
 use super::{plot_error, to_js, view_of, view_options, Comparison, Simulation, ViewOptions};
 use crate::model::{Params, Results};
 use crate::plot::describe::{
-    comparison_description, comparison_readout, comparison_table, run_description, run_readout, run_table,
+    comparison_description, comparison_readout, comparison_sound, comparison_table, run_description, run_readout,
+    run_sound, run_table,
 };
 use crate::plot::{self, ComparePanel, RunPanel, View};
 
@@ -50,6 +52,15 @@ impl Simulation {
         let (view, panels) = view_and_panels::<RunPanel>(&view_options(view)?, Some(time_index))?;
         run_readout(&self.results, &panels, &view).map_err(plot_error)
     }
+
+    /// A time chart's main series for listening, `{title, unit, t_end, range, series:
+    /// [{name, scale, t, y}]}`, each a few hundred points as drawn; null for the beam
+    /// and the scene.
+    pub fn sound(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: RunPanel = plot::panel_named(panel).map_err(plot_error)?;
+        to_js(&run_sound(&self.results, panel, &view).map_err(plot_error)?)
+    }
 }
 
 #[wasm_bindgen]
@@ -75,6 +86,14 @@ impl Comparison {
     pub fn readout(&self, time_index: usize, view: JsValue) -> Result<String, JsValue> {
         let (view, panels) = view_and_panels::<ComparePanel>(&view_options(view)?, Some(time_index))?;
         comparison_readout(&self.variants(), &panels, &view).map_err(plot_error)
+    }
+
+    /// A time chart of the variants for listening: one series a variant (its first
+    /// line), as `Simulation.sound`; null for the beam and the scene.
+    pub fn sound(&self, panel: &str, view: JsValue) -> Result<JsValue, JsValue> {
+        let (view, _) = view_of(&view_options(view)?)?;
+        let panel: ComparePanel = plot::panel_named(panel).map_err(plot_error)?;
+        to_js(&comparison_sound(&self.variants(), panel, &view).map_err(plot_error)?)
     }
 }
 

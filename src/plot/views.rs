@@ -5,13 +5,16 @@
 
 use serde::Serialize;
 
-/// A chart of a view: which panel, and its name for screen readers.
+/// A chart of a view: which panel, its name for screen readers, and whether it plots
+/// against time (then its main series can be listened to: `sound(panel, ...)`).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct PanelSpec {
     /// The panel's id, as `draw(panel, ...)` takes it.
     pub id: &'static str,
     /// What the chart shows, as its accessible name.
     pub name: &'static str,
+    /// Whether it is a time chart.
+    pub time: bool,
 }
 
 /// A view of the page: its id (in the link), its tab's label and its charts.
@@ -27,11 +30,17 @@ pub struct ViewSpec {
     pub replay: PanelSpec,
 }
 
-const fn panel(id: &'static str, name: &'static str) -> PanelSpec {
-    PanelSpec { id, name }
+/// A time chart.
+const fn timed(id: &'static str, name: &'static str) -> PanelSpec {
+    PanelSpec { id, name, time: true }
 }
 
-const REPLAY_IN_TIME: PanelSpec = panel("replay", "Tip error of the replayed torques against time");
+/// A chart against something else (x along the beam, the plane, a swept value).
+const fn panel(id: &'static str, name: &'static str) -> PanelSpec {
+    PanelSpec { id, name, time: false }
+}
+
+const REPLAY_IN_TIME: PanelSpec = timed("replay", "Tip error of the replayed torques against time");
 
 /// The views, in the order of their tabs (the first opens unless a link says otherwise).
 pub const VIEWS: [ViewSpec; 4] = [
@@ -39,8 +48,8 @@ pub const VIEWS: [ViewSpec; 4] = [
         id: "paper",
         tab: "Paper",
         panels: &[
-            panel("torque", "Joint torques against time"),
-            panel("force", "Contact force against time"),
+            timed("torque", "Joint torques against time"),
+            timed("force", "Contact force against time"),
             panel("beam", "Beam shape along link 2"),
             panel("scene", "The arm and the surface at the current time"),
         ],
@@ -50,9 +59,9 @@ pub const VIEWS: [ViewSpec; 4] = [
         id: "flexible",
         tab: "Flexible effect",
         panels: &[
-            panel("flex_torque", "Flexible part of the joint torques against time"),
-            panel("deflection", "Deflection at mid-span against time"),
-            panel("modal", "Modal part of the mid-span deflection against time"),
+            timed("flex_torque", "Flexible part of the joint torques against time"),
+            timed("deflection", "Deflection at mid-span against time"),
+            timed("modal", "Modal part of the mid-span deflection against time"),
             panel("scene", "The arm and the surface at the current time"),
         ],
         replay: REPLAY_IN_TIME,
@@ -61,12 +70,12 @@ pub const VIEWS: [ViewSpec; 4] = [
         id: "compare",
         tab: "Compare",
         panels: &[
-            panel("torque", "Joint torques of each variant against time"),
-            panel("force", "Contact force of each variant against time"),
+            timed("torque", "Joint torques of each variant against time"),
+            timed("force", "Contact force of each variant against time"),
             panel("beam", "Beam shape of each variant along link 2"),
             panel("scene", "The arm and the surface of the current variant at the current time"),
         ],
-        replay: panel("replay", "Tip error of each variant's replayed torques against time"),
+        replay: timed("replay", "Tip error of each variant's replayed torques against time"),
     },
     ViewSpec {
         id: "sweep",

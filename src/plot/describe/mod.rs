@@ -2,11 +2,13 @@
 //! complex images: a short label and a long description), and the cursor's values as
 //! one sentence. Each is computed from the chart the drawing functions build, at full
 //! resolution (one point a sample), so the words and the picture cannot disagree; the
-//! tables hold the CSV export's own numbers (docs/model.md §8) at evenly spaced samples.
+//! tables hold the CSV export's own numbers (docs/model.md §8) at evenly spaced samples;
+//! a time chart's main series, thinned as drawn, are what the page plays as sound.
 
 mod compare;
 mod readout;
 mod run;
+mod sound;
 mod sweeps;
 mod table;
 pub mod words;
@@ -16,6 +18,7 @@ use serde::Serialize;
 pub use compare::comparison_description;
 pub use readout::{comparison_readout, run_readout};
 pub use run::run_description;
+pub use sound::{comparison_sound, run_sound, Sound, SoundSeries, SOUND_BUCKETS};
 pub use sweeps::sweep_description;
 pub use table::{comparison_table, run_table, sweep_table, thinned_indices, TABLE_ROWS};
 

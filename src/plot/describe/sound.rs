@@ -1,0 +1,109 @@
+//! A time chart's main series for listening (an audio trace, as Desmos' Audio Trace
+//! plays a graph): each line as the chart draws it a few hundred pixels wide (min-max
+//! downsampled, so its peaks and sign changes stay), with the magnification it is
+//! drawn with, so that the sound follows the picture; the chart's range; and each
+//! series' name as the description says it. The page maps them to pitch and pan.
+
+use serde::Serialize;
+
+use super::run::{is_reference, line_name, primary_lines, scale_of};
+use super::words::{unit_of, without_unit};
+use crate::plot::{compare_time_chart, time_chart, ComparePanel, Line, PlotError, RunPanel, TimeChart, Variant, View};
+
+/// The time buckets a series is thinned to (at most two points each, the ends kept):
+/// a few hundred points, enough for a tone of 2 to 5 s to follow every swing a chart
+/// 200 pixels wide shows.
+pub const SOUND_BUCKETS: usize = 200;
+
+/// A time chart's main series, ready to be played.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sound {
+    /// The chart's title.
+    pub title: String,
+    /// The unit of its y axis ("" for none).
+    pub unit: String,
+    /// The end of its time axis, s.
+    pub t_end: f64,
+    /// The lowest and the highest value the chart draws (every line but the dashed
+    /// references, as drawn): the range the pitch spans.
+    pub range: (f64, f64),
+    /// The main series, in the order the description names them.
+    pub series: Vec<SoundSeries>,
+}
+
+/// One series of a [`Sound`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SoundSeries {
+    /// Its name, as the description and the readout say it.
+    pub name: String,
+    /// The factor its values are drawn magnified by (1 for none).
+    pub scale: f64,
+    /// The sample times, s, increasing.
+    pub t: Vec<f64>,
+    /// The values as drawn (the data times `scale`), in the chart's unit.
+    pub y: Vec<f64>,
+}
+
+/// The finite points of a line as drawn, split into times and values.
+fn series(name: String, line: &Line) -> SoundSeries {
+    let (t, y) = line.points.iter().filter(|(t, y)| t.is_finite() && y.is_finite()).copied().unzip();
+    SoundSeries { name, scale: scale_of(line), t, y }
+}
+
+/// The lowest and highest finite value of the chart's lines but its references.
+fn range_of(chart: &TimeChart) -> (f64, f64) {
+    let ys = chart.lines.iter().filter(|l| !is_reference(l)).flat_map(|l| l.points.iter().map(|p| p.1));
+    let (lo, hi) =
+        ys.filter(|y| y.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
+    if lo <= hi {
+        (lo, hi)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+fn sound_of(chart: &TimeChart, series: Vec<SoundSeries>) -> Sound {
+    Sound {
+        title: chart.title.clone(),
+        unit: unit_of(&chart.y_label).to_string(),
+        t_end: chart.t_end,
+        range: range_of(chart),
+        series,
+    }
+}
+
+/// The main series of a run's time chart (those its description and readout name:
+/// tau1 and tau2, fn, ...), `None` for the beam and the scene (not time charts).
+pub fn run_sound(r: &crate::model::Results, panel: RunPanel, view: &View) -> Result<Option<Sound>, PlotError> {
+    let Some(chart) = time_chart(r, panel, view, SOUND_BUCKETS) else { return Ok(None) };
+    let chart = chart?;
+    let main = chart.lines.iter().filter(|l| !is_reference(l)).take(primary_lines(panel));
+    let series = main
+        .map(|l| match panel {
+            RunPanel::Replay => series("tip error".to_string(), l),
+            _ => series(line_name(panel, l), l),
+        })
+        .collect();
+    Ok(Some(sound_of(&chart, series)))
+}
+
+/// A comparison's time chart as one series a variant, so that the variants can be
+/// told apart by ear: each one's first line (tau1 or u1, fn, the tip error), named
+/// "tau1, sine". `None` for the beam and the scene.
+pub fn comparison_sound(runs: &[Variant], panel: ComparePanel, view: &View) -> Result<Option<Sound>, PlotError> {
+    let Some(chart) = compare_time_chart(runs, "variant", panel, view, SOUND_BUCKETS) else { return Ok(None) };
+    let chart = chart?;
+    let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
+    // The torques chart draws tau1 solid and tau2 dashed for each variant, in pairs.
+    let (name, stride) = match panel {
+        ComparePanel::Torque => (if view.motor { "u1" } else { "tau1" }.to_string(), 2),
+        ComparePanel::Replay => ("tip error".to_string(), 1),
+        _ => (without_unit(&chart.y_label).to_string(), 1),
+    };
+    let series = runs
+        .iter()
+        .zip(lines.iter().step_by(stride))
+        .map(|((variant, _), line)| series(format!("{name}, {variant}"), line))
+        .collect();
+    Ok(Some(sound_of(&chart, series)))
+}
