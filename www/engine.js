@@ -6,6 +6,7 @@
 import { createMailbox } from './protocol.js';
 import { createRuns } from './runs.js';
 import { makeContext, panelsOf } from './state.js';
+import { createWords } from './words.js';
 
 const message = (e) => (e && e.message ? e.message : String(e));
 /** A refusal of the solver: a JS Error whose `param` names the parameter. */
@@ -38,9 +39,12 @@ export function createEngine(flexarm, contexts, post) {
   const ctx = makeContext(tablesOf(flexarm));
   const mailbox = createMailbox();
   const runs = createRuns(flexarm, ctx, post, mailbox);
+  const words = createWords(ctx, runs);
   const layouts = [];
   let drawnPanels = 0; // how many canvases the last drawing used
+  let drawn = null; // what the canvases show: the state, sizes and ratio of the last full drawing
   let pumping = false;
+  const idle = []; // requests waiting for the states in the mailbox to be done
 
   function setSizes(sizes) {
     sizes.forEach(([w, h], i) => {
@@ -55,6 +59,7 @@ export function createEngine(flexarm, contexts, post) {
   function drawView(state, ratio, record = false) {
     const source = runs.sourceOf(state.view);
     if (!source) return;
+    drawn = null;
     const view = { motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record };
     const panels = panelsOf(ctx, state);
     panels.forEach((panel, i) => {
@@ -74,10 +79,16 @@ export function createEngine(flexarm, contexts, post) {
       if (outcome === 'superseded') return;
       result.stopped = outcome === 'stopped';
       const t1 = performance.now();
-      if (!runs.refused(state.view)) drawView(state, ratio);
-      result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
+      // The same state at the same sizes (asked again to be described) is on the canvases already.
+      const picture = JSON.stringify([state, msg.sizes, ratio]);
+      if (!runs.refused(state.view) && picture !== drawn) {
+        drawView(state, ratio);
+        drawn = picture;
+        result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
+      }
       result.layouts = layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
       Object.assign(result, runs.summaryOf(state));
+      if (msg.describe && runs.holds(state)) Object.assign(result, words.describe(state));
     } catch (e) {
       if (!isRefusal(e)) throw e;
       result.error = refusal(e);
@@ -97,8 +108,12 @@ export function createEngine(flexarm, contexts, post) {
       }
     } finally {
       pumping = false;
+      for (const resolve of idle.splice(0)) resolve();
     }
   }
+
+  /** Resolves once no state waits or is being computed. */
+  const whenIdle = () => (pumping ? new Promise((resolve) => { idle.push(resolve); }) : Promise.resolve());
 
   /** A fingerprint of each canvas the last drawing used ("hash:ink"). */
   function prints() {
@@ -160,6 +175,15 @@ export function createEngine(flexarm, contexts, post) {
       drawView(msg.state, msg.ratio, true);
       return layouts.map((l) => l);
     }),
+    table: answer(async (msg) => {
+      await whenIdle();
+      return words.table(msg.state, msg.index);
+    }),
+    sound: answer(async (msg) => {
+      await whenIdle();
+      return words.sound(msg.state, msg.index);
+    }),
+    diagram: answer(() => flexarm.diagramSvg()),
     'time-replay': answer((msg) => timeReplay(msg.params || ctx.defaults, msg.runs || 21)),
     panic() {
       if (typeof flexarm.panicForTesting !== 'function') throw new Error('this build has no panic for testing');

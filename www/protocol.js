@@ -17,12 +17,15 @@
 
 /** What the page sends the engine, with what each carries. */
 export const REQUESTS = Object.freeze({
-  state: '{id, state, sizes, ratio}: compute and draw; a newer state replaces one not yet started',
+  state: '{id, state, sizes, ratio, describe?}: compute and draw (with describe, also each chart in words and the cursor\'s readout); a newer state replaces one not yet started',
   cancel: '{}: stop the sweep or comparison in progress; it answers with its result, marked stopped',
   export: '{call, kind, index?}: the CSV, JSON or sweep CSV text, or a canvas as a PNG blob',
   prints: '{call}: a fingerprint of each canvas the last drawing used',
   layout: '{call, state, ratio}: draw again recording every text box and curve',
   resources: '{call}: every URL the engine fetched',
+  table: '{call, state, index}: the numbers of chart `index` of the state, once it is computed (null when a newer state replaced it)',
+  sound: '{call, state, index}: the main series of time chart `index` of the state, thinned for listening (null as for table)',
+  diagram: '{call}: the diagram of the model, as SVG text',
   'time-replay': '{call, runs, params?}: time runs without and with each replay',
   panic: '{}: a Rust panic inside the engine, in builds made for the page tests',
 });
@@ -33,7 +36,7 @@ export const EVENTS = Object.freeze({
   failed: '{message}: the worker could not start (its first message)',
   computing: '{id, what}: a single run of state id started',
   progress: '{id, done, total, what}: a sweep or comparison is under way',
-  result: '{id, stopped?, error?, ...}: the figures of state id, drawn',
+  result: '{id, stopped?, error?, descriptions?, readout?, ...}: the figures of state id, drawn (and in words when asked)',
   answer: '{call, value?, error?}: the answer to a request with a call number',
   console: '{text}: the engine wrote to console.error',
   crash: '{message}: the engine failed with an error that is not a refusal',

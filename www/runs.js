@@ -136,6 +136,12 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       if (kind === 'sweep') return sweep && sweep.table;
       return sim && sim.value;
     },
+    /** Whether the work in hand (run, comparison or sweep) is the state's, not refused. */
+    holds(state) {
+      const kind = kindOf(state.view);
+      const cache = { single: sim, compare: comparison, sweep }[kind];
+      return Boolean(cache && cache.key === WORK[kind](state) && !cache.error);
+    },
     /** Whether the single run of a paper or flexible view was refused (nothing to draw). */
     refused: (view) => kindOf(view) === 'single' && Boolean(sim && sim.error),
     /** Forgets a view's work after a refusal. */
