@@ -3,6 +3,7 @@
 // from the tables Rust exports, and the controller that wires them (controller.js,
 // wire.js); the state lives in the URL hash (url.js, hash.js).
 
+import { createAccess } from './access.js';
 import { buildControls } from './controls.js';
 import { createController } from './controller.js';
 import { startEngine } from './client.js';
@@ -12,12 +13,13 @@ import { attach, installHooks, mark } from './hooks.js';
 import { watchSizes } from './sizes.js';
 import { panelsOf } from './state.js';
 import { createStore } from './store.js';
-import { buildAbout } from './views/about.js';
+import { buildAbout, buildDiagram } from './views/about.js';
 import { buildCompare } from './views/compare.js';
 import { createPresets } from './views/presets.js';
 import { createReadouts } from './views/readouts.js';
 import { status } from './views/status.js';
 import { buildSweep } from './views/sweep.js';
+import { wireKeys } from './views/keys.js';
 import { createTabs } from './views/tabs.js';
 import { wire } from './wire.js';
 
@@ -49,17 +51,24 @@ async function main(hooks) {
   views.compare = buildCompare(ctx, (key) => page.controller.choose('compare', key));
   views.sweep = buildSweep(ctx, (sweep) => page.controller.choose('sweep', sweep));
   views.presets = createPresets(ctx, byId('preset'), (params) => page.controller.setParams(params));
+  views.access = createAccess({ store, client });
   const controller = createController({ store, client, views, hooks });
   page.controller = controller;
   wire({ store, controller, client });
+  wireKeys(views.access);
   const panels = () => panelsOf(ctx, store.state).map((p) => p.id);
   wireExport(client, () => panels().map((p) => `${store.state.view}-${p}`));
   attach(hooks, { store, client, panels, dataUrl });
   await nextTask();
   controller.loadFromHash();
   page.sizes = watchSizes(store, () => client.canvases, () => controller.send());
-  // Below the fold: built when the page is idle.
-  (window.requestIdleCallback || setTimeout)(() => buildAbout(ctx, document.querySelector('#about-defaults tbody')));
+  // Below the fold: built when the page is idle, or when the About panel opens first.
+  const diagram = () => buildDiagram(client, byId('about-diagram-art'), 'about-diagram-caption').catch((e) => hooks.errors.push(`the diagram: ${e}`));
+  byId('about').addEventListener('toggle', () => { if (byId('about').open) diagram(); });
+  (window.requestIdleCallback || setTimeout)(() => {
+    buildAbout(ctx, document.querySelector('#about-defaults tbody'));
+    diagram();
+  });
 }
 
 const hooks = installHooks();

@@ -1,6 +1,8 @@
 // The controller: every event of the page (controls, tabs, time, buttons, the link)
 // changes the store, then the state goes to the engine and into the URL and the views
 // show it; every event of the engine (protocol.js EVENTS) is shown by the views.
+// A settled state (no pointer dragging a slider, the animation paused) also asks the
+// engine for its charts in words; the intermediate states of a drag never do.
 
 import { hideBanner, showBanner } from './errors.js';
 import { decodeHash } from './hash.js';
@@ -22,13 +24,25 @@ const byId = (id) => document.getElementById(id);
  */
 export function createController({ store, client, views, hooks }) {
   const url = createUrlSync(store);
+  let described = null; // the state (as JSON) whose words the charts hold
+  let asked = null; // {id, text}: the newest state sent asking for its words
+  let announce = null; // what to say once the settled state's words come: 'chart' or 'time'
 
-  /** Posts the state to the engine; the engine answers with a result for this id. */
-  function send() {
+  /** Whether the state is settled: no pointer drags a slider and the animation is paused. */
+  const calm = () => !store.dragging && !store.playing;
+
+  /**
+   * Posts the state to the engine; the engine answers with a result for this id. A
+   * `settled` state asks for its charts' words too, unless the charts hold them.
+   */
+  function send(settled = true) {
     if (store.sentId === 0) hooks.startup['first state'] = Math.round(performance.now());
     const id = store.nextId();
     status.set('busy');
-    client.send({ id, state: store.state, sizes: store.sizes, ratio: store.ratio });
+    const text = settled ? JSON.stringify(store.state) : null;
+    const describe = settled && text !== described;
+    client.send({ id, state: store.state, sizes: store.sizes, ratio: store.ratio, describe });
+    if (describe) asked = { id, text };
     if (restartsOnNewState(store.crashes)) {
       // Stopped after repeated failures: a new state gets a fresh engine.
       store.forgetCrashes();
@@ -44,6 +58,7 @@ export function createController({ store, client, views, hooks }) {
     views.compare.show(state);
     views.sweep.show(state);
     views.presets.show(state.params);
+    views.access.show(state);
     byId('view-motor').checked = state.motor;
     byId('view-wrist').checked = state.wrist;
     timeControls.show(state.t, store.samples);
@@ -52,7 +67,7 @@ export function createController({ store, client, views, hooks }) {
   /** The state changed: compute it, show it, keep it in the URL. */
   function commit() {
     if (!store.sizes) return; // still starting: the first state goes out with the sizes
-    send();
+    send(calm());
     showState();
     url.schedule();
   }
@@ -61,7 +76,16 @@ export function createController({ store, client, views, hooks }) {
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
     if (!store.playing) url.flush();
     store.setResult(msg);
+    if (msg.descriptions) {
+      described = asked && asked.id === msg.id ? asked.text : null;
+      hooks.words.described = described;
+      hooks.words.results += 1;
+    }
     if (msg.error) {
+      described = null;
+      hooks.words.described = null;
+      announce = null;
+      views.access.result(msg);
       status.refused(msg.error);
       return;
     }
@@ -69,6 +93,11 @@ export function createController({ store, client, views, hooks }) {
     const { state } = store;
     timeControls.show(state.t, store.samples);
     if (msg.time !== undefined) timeControls.showTime(msg.time);
+    views.access.result(msg);
+    if (announce && msg.descriptions) {
+      views.access.announce(announce);
+      announce = null;
+    }
     views.readouts.show(state.view, msg);
     if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
@@ -114,7 +143,23 @@ export function createController({ store, client, views, hooks }) {
   function moveTime(t) {
     store.setTime(t);
     url.schedule();
-    send();
+    send(calm());
+  }
+
+  /**
+   * The state settled (a drag ended, the animation paused): its charts in words are
+   * asked for unless they are shown or on their way; `what` ('chart' or 'time') is
+   * then said through the live region.
+   */
+  function settle(what) {
+    if (what) announce = what;
+    if (JSON.stringify(store.state) === described) {
+      if (announce) views.access.announce(announce);
+      announce = null;
+      return;
+    }
+    if (asked && asked.id === store.sentId) return; // its words are on their way
+    if (store.sizes) send(true);
   }
 
   return {
@@ -123,6 +168,7 @@ export function createController({ store, client, views, hooks }) {
     send,
     loadFromHash,
     moveTime,
+    settle,
     flushUrl: url.flush,
     /** A parameter changed on its control. */
     setParam(key, value) {

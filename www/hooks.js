@@ -5,12 +5,14 @@
 //   on document to a bubbling one, ms;
 // - longFrames: the long animation frames (PerformanceObserver), with their scripts;
 // - startup: when startup steps happened, ms after navigation; firstReady: when the
-//   first plots were shown.
+//   first plots were shown;
+// - words: the state (as JSON) whose charts' words are shown, and how many results
+//   brought words (a drag brings them once, when it ends).
 // The page adds its methods once the engine runs (`attach`).
 
 /** Creates window.flexarm with its measurements running. */
 export function installHooks() {
-  const hooks = { errors: [], inputTimes: [], longFrames: [], startup: {}, firstReady: undefined };
+  const hooks = { errors: [], inputTimes: [], longFrames: [], startup: {}, firstReady: undefined, words: { described: null, results: 0 } };
   window.flexarm = hooks;
   let start = 0;
   document.addEventListener('input', () => { start = performance.now(); }, true);

@@ -1,5 +1,7 @@
 // The animation: Play moves the time cursor through the motion and the hold in real
-// time (a full pass takes duration + dwell seconds), one state per animation frame.
+// time (a full pass takes duration + dwell seconds), one state per animation frame;
+// it starts only when the user presses Play (never by itself), and a pause settles
+// the state (the charts' words and the cursor's values are asked for then).
 
 import { timeControls } from './views/time.js';
 
@@ -24,8 +26,12 @@ export function createPlayback(store, controller) {
     store.setPlaying(on);
     timeControls.showPlaying(on);
     lastFrame = null;
-    if (on) requestAnimationFrame(frame);
-    else controller.flushUrl();
+    if (on) {
+      requestAnimationFrame(frame);
+    } else {
+      controller.flushUrl();
+      controller.settle('time');
+    }
   }
 
   return {

@@ -22,6 +22,8 @@ export function createStore(tables) {
     sentId: 0,
     crashes: 0,
     playing: false,
+    /** A pointer holds a slider: its inputs are intermediate states of a drag. */
+    dragging: false,
   };
   return {
     ctx,
@@ -48,6 +50,9 @@ export function createStore(tables) {
     },
     get playing() {
       return data.playing;
+    },
+    get dragging() {
+      return data.dragging;
     },
 
     /** A whole new state (a link, Reset). */
@@ -104,6 +109,9 @@ export function createStore(tables) {
     },
     setPlaying(on) {
       data.playing = on;
+    },
+    setDragging(on) {
+      data.dragging = on;
     },
   };
 }

@@ -1,6 +1,6 @@
 // The page's inputs, each wired to the controller: the tabs (click and arrow keys),
 // the view choices, the time slider and Play, Reset, Cancel, Copy link, the notice,
-// a click on a sweep chart, and the link changed by hand.
+// a click on a sweep chart, the link changed by hand, and the drags of the sliders.
 
 import { pickValue } from './views/sweep.js';
 import { createPlayback } from './playback.js';
@@ -54,4 +54,30 @@ export function wire({ store, controller, client }) {
     if (value !== null) controller.setParam(spec.key, value);
   });
   window.addEventListener('hashchange', controller.loadFromHash);
+  wireDrags(store, controller);
+}
+
+/**
+ * A pointer on a slider makes its inputs a drag (no words asked for them); its release
+ * settles the state: the charts' words are asked for, and the chart the user works
+ * with (or, for the time slider, the values at the cursor) is announced. A change
+ * that is not a drag (a key, a menu) settles it too.
+ */
+function wireDrags(store, controller) {
+  let held = null;
+  document.addEventListener('pointerdown', (e) => {
+    if (!(e.target instanceof Element) || !e.target.matches('input[type="range"]')) return;
+    held = e.target;
+    store.setDragging(true);
+  }, true);
+  const release = () => {
+    if (!held) return;
+    const what = held.id === 'time' ? 'time' : 'chart';
+    held = null;
+    store.setDragging(false);
+    controller.settle(what);
+  };
+  window.addEventListener('pointerup', release, true);
+  window.addEventListener('pointercancel', release, true);
+  document.addEventListener('change', () => { if (!store.dragging) controller.settle(); });
 }

@@ -1,5 +1,6 @@
-// The About panel's table of defaults, from the parameter table (built when the page
-// is idle: it is below the fold).
+// The About panel: its table of defaults, from the parameter table, and the model's
+// diagram, from the engine (both built when the page is idle or the panel opens: it
+// is below the fold).
 
 import { getParam } from '../params.js';
 
@@ -17,4 +18,27 @@ export function buildAbout(ctx, tbody) {
     tr.append(th, value, label);
     return tr;
   }));
+}
+
+/**
+ * Shows the model's diagram (the engine's `diagram`, drawn by Rust from the defaults)
+ * in `holder` as SVG elements, named by the figure's caption `captionId`; once.
+ */
+export async function buildDiagram(client, holder, captionId) {
+  if (holder.dataset.built) return;
+  holder.dataset.built = 'building';
+  try {
+    const text = await client.call('diagram');
+    // Parsed as SVG, never as HTML: the policy allows no inline script or style, and none is needed.
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const svg = doc.documentElement;
+    if (svg.localName !== 'svg') throw new Error('the diagram is not SVG');
+    svg.setAttribute('role', 'img');
+    svg.setAttribute('aria-labelledby', captionId);
+    holder.replaceChildren(document.importNode(svg, true));
+    holder.dataset.built = 'built';
+  } catch (e) {
+    delete holder.dataset.built;
+    throw e;
+  }
 }

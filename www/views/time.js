@@ -1,5 +1,5 @@
 // The time controls: the cursor's slider (a sample index) with the time it stands
-// for, and the Play button.
+// for and, for a screen reader, the charts' values there; and the Play button.
 
 const byId = (id) => document.getElementById(id);
 
@@ -15,6 +15,15 @@ export const timeControls = {
   showTime(seconds) {
     const text = `${seconds.toFixed(2)} s`;
     if (byId('time-value').textContent !== text) byId('time-value').textContent = text;
+  },
+  /**
+   * What the slider says to a screen reader: the values of the charts at the cursor
+   * (`readout`, once the time settles), else its time.
+   */
+  showReadout(readout) {
+    const text = readout || `t = ${byId('time-value').textContent}`;
+    const time = byId('time');
+    if (time.getAttribute('aria-valuetext') !== text) time.setAttribute('aria-valuetext', text);
   },
   /** The Play button as playing or paused. */
   showPlaying(on) {
