@@ -1,0 +1,533 @@
+//! Every chart readable without sight, on the page: each canvas described in
+//! Chromium's accessibility tree with the result's own figures, its table equal to
+//! the CSV export, the cursor's values read out, the words asked for only once a
+//! drag ends and announced once, no AudioContext before the listener acts, and the
+//! audio trace, the keyboard help, reduced motion and the About panel's diagram.
+
+use flexarm_e2e::{key, quantile, Page};
+use serde_json::{json, Value};
+use std::time::{Duration, Instant};
+
+/// Escape, as WebDriver spells it.
+const ESCAPE: &str = "\u{e00c}";
+
+/// A Chrome DevTools Protocol command through chromedriver (`goog/cdp/execute`).
+#[derive(Debug)]
+struct Cdp {
+    cmd: &'static str,
+    params: Value,
+}
+
+impl fantoccini::wd::WebDriverCompatibleCommand for Cdp {
+    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
+        base.join(&format!("session/{}/goog/cdp/execute", session.unwrap_or_default()))
+    }
+
+    fn method_and_body(&self, _: &url::Url) -> (http::Method, Option<String>) {
+        (http::Method::POST, Some(json!({ "cmd": self.cmd, "params": self.params }).to_string()))
+    }
+}
+
+async fn cdp(page: &Page, cmd: &'static str, params: Value) -> Value {
+    page.client.issue_cmd(Cdp { cmd, params }).await.unwrap_or_else(|e| panic!("{cmd}: {e}"))
+}
+
+/// Waits until the page is ready and its charts hold the words of the state shown.
+async fn described(page: &Page) {
+    page.wait_state("ready").await;
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while page.js("return window.flexarm.words.described === JSON.stringify(window.flexarm.state())").await != true {
+        assert!(Instant::now() < deadline, "the charts' words never came; errors: {:?}", page.errors().await);
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+async fn open(page: &Page, hash: &str) {
+    page.client.goto("about:blank").await.unwrap();
+    page.goto(&format!("{}#{hash}", page.url)).await;
+    described(page).await;
+}
+
+/// Each chart the view shows: [label, description] as the page holds them.
+async fn charts(page: &Page) -> Vec<(String, String)> {
+    let v = page
+        .js("return [...document.querySelectorAll('#plots figure.plot')].filter(f => !f.hidden).map(f => { const c = f.querySelector('canvas'); return [c.getAttribute('aria-label'), document.getElementById(c.getAttribute('aria-describedby')).textContent]; })")
+        .await;
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_str().unwrap().to_string(), p[1].as_str().unwrap().to_string()))
+        .collect()
+}
+
+/// The numbers in `text` after the first `key`, as a reader would take them.
+fn numbers_after(text: &str, key: &str) -> Vec<f64> {
+    let at = text.find(key).unwrap_or_else(|| panic!("`{key}` not in: {text}"));
+    text[at + key.len()..]
+        .split(|c: char| c.is_whitespace() || "(),;:=°|".contains(c))
+        .filter_map(|w| w.trim_end_matches('.').parse::<f64>().ok())
+        .collect()
+}
+
+/// `shown` is `exact` to three significant digits.
+fn close(shown: f64, exact: f64) -> bool {
+    (shown - exact).abs() <= 5.01e-3 * exact.abs() + 1e-300
+}
+
+/// The largest magnitude of a "lowest A ... highest B" sentence of `name`.
+fn peak_said(text: &str, name: &str) -> f64 {
+    let n = numbers_after(text, &format!("{name}: lowest"));
+    n[0].abs().max(n[2].abs())
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// The accessibility tree's node for an image named `label`: (description).
+fn ax_description(tree: &Value, label: &str) -> Option<String> {
+    tree["nodes"].as_array()?.iter().find_map(|n| {
+        let image = ["image", "img"].contains(&n["role"]["value"].as_str().unwrap_or(""));
+        (image && n["name"]["value"].as_str() == Some(label))
+            .then(|| n["description"]["value"].as_str().unwrap_or("").to_string())
+    })
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_chart_is_described_in_the_accessibility_tree_with_the_results_figures() {
+    let page = Page::load(1280, 900).await;
+    described(&page).await;
+    cdp(&page, "Accessibility.enable", json!({})).await;
+    let mut quoted = Vec::new();
+    for hash in ["view=paper", "view=paper&replay=flexible", "view=flexible", "view=compare", "view=sweep&n=5"] {
+        open(&page, hash).await;
+        let shown = charts(&page).await;
+        let tree = cdp(&page, "Accessibility.getFullAXTree", json!({})).await;
+        for (label, description) in &shown {
+            let words = description.split_whitespace().count();
+            assert!((20..=80).contains(&words), "{hash}: {words} words: {description}");
+            let ax =
+                ax_description(&tree, label).unwrap_or_else(|| panic!("{hash}: no image named {label:?} in the tree"));
+            assert_eq!(&ax, description, "{hash}: {label}");
+        }
+        let result = page.js("return window.flexarm.result()").await;
+        let text = |i: usize| shown[i].1.as_str();
+        match hash {
+            "view=paper" => {
+                assert_eq!(shown.len(), 4);
+                let row = &result["summary"]["row"];
+                assert!(close(peak_said(text(0), "tau1"), f(&row["peak_abs_tau1"])), "{}", text(0));
+                assert!(close(peak_said(text(0), "tau2"), f(&row["peak_abs_tau2"])), "{}", text(0));
+                assert!(close(numbers_after(text(1), "fn: lowest")[2], f(&row["peak_fn"])), "{}", text(1));
+                let w = f(&result["summary"]["diagnostics"]["max_abs_w"]) * 1e3;
+                assert!(close(numbers_after(text(2), "bends most:")[0], w), "{}", text(2));
+                quoted = shown.clone();
+            }
+            "view=paper&replay=flexible" => {
+                assert_eq!(shown.len(), 5, "the replay's chart is described too");
+                let tip = f(&result["summary"]["row"]["replay_tip_error"]) * 1e3;
+                assert!(close(numbers_after(text(4), "flexible torques: lowest")[2], tip), "{}", text(4));
+            }
+            "view=flexible" => {
+                let row = &result["summary"]["row"];
+                assert!(close(peak_said(text(0), "tau1 - tau1 rigid"), f(&row["peak_abs_flex_tau1"])), "{}", text(0));
+                assert!(close(peak_said(text(0), "tau2 - tau2 rigid"), f(&row["peak_abs_flex_tau2"])), "{}", text(0));
+            }
+            "view=compare" => {
+                let variants = result["variants"].as_array().unwrap();
+                let top =
+                    variants.iter().max_by(|a, b| f(&a["peak_abs_tau1"]).total_cmp(&f(&b["peak_abs_tau1"]))).unwrap();
+                let said = format!("Peak |tau1|: largest {}, ", top["option"].as_str().unwrap());
+                assert!(close(numbers_after(text(0), &said)[0], f(&top["peak_abs_tau1"])), "{}", text(0));
+            }
+            _ => {
+                let rows = result["sweep"]["rows"].as_array().unwrap();
+                let n = numbers_after(text(0), "peak |tau1|");
+                assert!(
+                    close(n[0], f(&rows[0]["peak_abs_tau1"])) && close(n[2], f(&rows[4]["peak_abs_tau1"])),
+                    "{}",
+                    text(0)
+                );
+            }
+        }
+    }
+    println!("The four default charts (Paper view, defaults), as a screen reader gets them:");
+    for (label, description) in &quoted {
+        println!("- {label}: {description}");
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+/// The CSV export as its header and its rows of text (its `#` lines, the figures, left out).
+fn csv_of(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let head = lines.next().unwrap().split(',').map(str::to_string).collect();
+    (head, lines.map(|l| l.split(',').map(str::to_string).collect()).collect())
+}
+
+/// The table under chart `i`: its header texts and its cells' exact values (data elements).
+async fn table_of(page: &Page, i: usize) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
+    let css = format!("#plots figure.plot:nth-of-type({}) .chart-table", i + 1);
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while page
+        .js(&format!("const b = document.querySelector('{css}'); return !b.hidden && !!b.querySelector('tbody tr')"))
+        .await
+        != true
+    {
+        assert!(Instant::now() < deadline, "chart {i}'s table never showed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let v = page
+        .js(&format!("const b = document.querySelector('{css}'); return [[...b.querySelectorAll('thead th')].map(t => t.textContent), [...b.querySelectorAll('tbody tr')].map(r => [...r.children].map(c => {{ const d = c.querySelector('data'); if (d && d.textContent !== String(Number(Number(d.value).toPrecision(4)))) throw new Error('shown ' + d.textContent + ' for ' + d.value); return d ? Number(d.value) : null; }}))]"))
+        .await;
+    let head = v[0].as_array().unwrap().iter().map(|h| h.as_str().unwrap().to_string()).collect();
+    let rows =
+        v[1].as_array().unwrap().iter().map(|r| r.as_array().unwrap().iter().map(Value::as_f64).collect()).collect();
+    (head, rows)
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at_the_cursor() {
+    let page = Page::load(1280, 900).await;
+    described(&page).await;
+    let (head, rows) = csv_of(page.js("return window.flexarm.export('csv')").await.as_str().unwrap());
+    let column = |name: &str| head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no CSV column {name}"));
+    let n = rows.len();
+    // At most 50 evenly spaced samples, first and last included: round(k (n - 1) / 49).
+    let samples: Vec<usize> = (0..50).map(|k| ((k * (n - 1)) as f64 / 49.0).round() as usize).collect();
+    page.click("#plots figure.plot:nth-of-type(1) .chart-table-switch").await;
+    let (shown_head, table) = table_of(&page, 0).await;
+    assert_eq!(shown_head, ["t (s)", "tau1 (N m)", "tau2 (N m)", "tau1_rigid (N m)", "tau2_rigid (N m)"]);
+    assert_eq!(table.len(), 50);
+    for (row, &i) in table.iter().zip(&samples) {
+        for (value, name) in row.iter().zip(["t", "tau1", "tau2", "tau1_rigid", "tau2_rigid"]) {
+            let csv: f64 = rows[i][column(name)].parse().unwrap();
+            assert_eq!(*value, Some(csv), "{name} at sample {i}");
+        }
+    }
+    let caption = page.text("#plots figure.plot:nth-of-type(1) caption").await;
+    assert!(caption.contains("50 of the 2001 samples"), "{caption}");
+    // The switch by keyboard: off, and on again.
+    let switch = "#plots figure.plot:nth-of-type(1) .chart-table-switch";
+    page.keys(switch, " ").await;
+    let off = page.js(&format!("return [document.querySelector('{switch}').getAttribute('aria-checked'), document.querySelector('#plot-0-table').hidden]")).await;
+    assert_eq!(off, json!(["false", true]));
+
+    // The cursor at the end, by keyboard: the slider reads out the values there, and
+    // the open scene table follows it.
+    page.click("#plots figure.plot:nth-of-type(4) .chart-table-switch").await;
+    table_of(&page, 3).await;
+    page.keys("#time", key::END).await;
+    described(&page).await;
+    let said = page.js("return document.getElementById('time').getAttribute('aria-valuetext')").await;
+    let said = said.as_str().unwrap();
+    assert!(said.starts_with("t = 5.00 s: tau1 ") && said.contains(" N m, tau2 ") && said.ends_with(" N."), "{said}");
+    let last = &rows[n - 1];
+    for (name, key) in [("tau1", "tau1"), ("tau2", "tau2"), ("fn", "fn")] {
+        let csv: f64 = last[column(key)].parse().unwrap();
+        assert!(close(numbers_after(said, &format!("{name} "))[0], csv), "{name} in {said}");
+    }
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        let (_, scene) = table_of(&page, 3).await;
+        if scene[0][0] == Some(rows[n - 1][column("t")].parse().unwrap()) {
+            let gap: f64 = rows[n - 1][column("gap")].parse().unwrap();
+            assert_eq!(scene[0][8], Some(gap), "the scene's gap at the cursor");
+            break;
+        }
+        assert!(Instant::now() < deadline, "the scene table did not follow the cursor");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+/// Counts every text the live region is given, from now.
+async fn watch_announcer(page: &Page) {
+    page.js("window.__said = []; new MutationObserver(() => { const t = document.getElementById('announcer').textContent; if (t) window.__said.push(t); }).observe(document.getElementById('announcer'), { childList: true, characterData: true, subtree: true }); return 0").await;
+}
+
+async fn said(page: &Page) -> Vec<String> {
+    let v = page.js("return window.__said").await;
+    v.as_array().unwrap().iter().map(|s| s.as_str().unwrap().to_string()).collect()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
+    let page = Page::load(1280, 900).await;
+    described(&page).await;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let mut times = Vec::new();
+    for view in ["paper", "flexible"] {
+        open(&page, &format!("view={view}")).await;
+        watch_announcer(&page).await;
+        let before = f(&page.js("return window.flexarm.words.results").await);
+        page.js("window.flexarm.inputTimes.length = 0; return 0").await;
+        page.drag("#ctl-ks", 40, 16).await;
+        described(&page).await;
+        tokio::time::sleep(Duration::from_millis(800)).await;
+        let inputs = page.input_times().await;
+        assert!(inputs.len() >= 20, "{} inputs", inputs.len());
+        times.extend(inputs);
+        let after = f(&page.js("return window.flexarm.words.results").await);
+        assert_eq!(after - before, 1.0, "{view}: the words of one state, the last of the drag");
+        let (label, description) = charts(&page).await.swap_remove(0);
+        assert_eq!(said(&page).await, [format!("{label}. {description}")], "{view}: one announcement");
+    }
+    println!(
+        "main thread per input event during a drag of ks ({} events): p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        times.len(),
+        quantile(&times, 0.5),
+        quantile(&times, 0.95),
+        quantile(&times, 1.0)
+    );
+    // The animation: no words while it plays; at the pause, the values at the cursor.
+    open(&page, "view=paper").await;
+    watch_announcer(&page).await;
+    let before = f(&page.js("return window.flexarm.words.results").await);
+    page.click("#play").await;
+    tokio::time::sleep(Duration::from_millis(700)).await;
+    page.click("#play").await;
+    described(&page).await;
+    tokio::time::sleep(Duration::from_millis(800)).await;
+    assert_eq!(f(&page.js("return window.flexarm.words.results").await) - before, 1.0);
+    let readout = page.js("return document.getElementById('time').getAttribute('aria-valuetext')").await;
+    assert!(readout.as_str().unwrap().contains(": tau1 "), "{readout}");
+    assert_eq!(said(&page).await, [readout.as_str().unwrap().to_string()]);
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+/// Counts the AudioContexts and oscillators the page makes, from before its scripts run.
+const AUDIO_SPY: &str = "window.__audio = { contexts: 0, oscillators: 0 }; const A = window.AudioContext; window.AudioContext = class extends A { constructor(...a) { super(...a); window.__audio.contexts += 1; } createOscillator() { window.__audio.oscillators += 1; return super.createOscillator(); } };";
+
+async fn listening(page: &Page, i: usize) -> String {
+    let v = page.js(&format!("return document.querySelector('#plots figure.plot:nth-of-type({}) .chart-listen').getAttribute('aria-pressed')", i + 1)).await;
+    v.as_str().unwrap().to_string()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
+    let page = Page::open(1280, 900).await;
+    cdp(&page, "Page.addScriptToEvaluateOnNewDocument", json!({ "source": AUDIO_SPY })).await;
+    page.goto(&page.url.clone()).await;
+    described(&page).await;
+    page.keys("#ctl-ks", key::END).await;
+    described(&page).await;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    assert_eq!(
+        page.js("return window.__audio").await,
+        json!({ "contexts": 0, "oscillators": 0 }),
+        "no audio before Listen"
+    );
+    watch_announcer(&page).await;
+    page.click("#plots figure.plot:nth-of-type(1) .chart-listen").await;
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while said(&page).await.is_empty() {
+        assert!(Instant::now() < deadline, "nothing was said");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let words = said(&page).await.remove(0);
+    assert!(
+        words.starts_with("Listening to Joint torques, 3 s a series")
+            && words.contains("tau1, N m, from ")
+            && words.contains("; then tau2, N m, from ")
+            && words.ends_with("Escape stops."),
+        "{words}"
+    );
+    let tau1_clicks: f64 = words
+        .split("tau1, N m, from ")
+        .nth(1)
+        .unwrap()
+        .split(", ")
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap_or(0.0);
+    let audio = page.js("return window.__audio").await;
+    assert_eq!(audio["contexts"], 1, "one AudioContext, made by the click");
+    assert!(f(&audio["oscillators"]) >= 2.0 + tau1_clicks, "a tone a series and a click a crossing: {audio}");
+    assert_eq!(listening(&page, 0).await, "true");
+    page.keys("#plots figure.plot:nth-of-type(1) .chart-listen", ESCAPE).await;
+    assert_eq!(listening(&page, 0).await, "false", "Escape stops it");
+    // The key `l` on the force chart, at the fastest speed: it plays and ends by itself.
+    page.choose("#listen-seconds", "2").await;
+    page.keys("#plots figure.plot:nth-of-type(2) .chart-table-switch", "l").await;
+    tokio::time::sleep(Duration::from_millis(700)).await;
+    assert_eq!(listening(&page, 1).await, "true");
+    assert!(
+        said(&page).await.iter().any(|s| s.starts_with("Listening to Contact force, 2 s a series")),
+        "{:?}",
+        said(&page).await
+    );
+    tokio::time::sleep(Duration::from_millis(2600)).await;
+    assert_eq!(listening(&page, 1).await, "false", "it ends after 2 s");
+    assert_eq!(page.js("return window.__audio.contexts").await, 1, "the same AudioContext again");
+    // The sweep's charts are not against time: no Listen there.
+    page.goto(&format!("{}#view=sweep&n=3", page.url)).await;
+    let shown = page.js("return [...document.querySelectorAll('.chart-listen')].filter(b => !b.hidden && !b.closest('figure').hidden).length").await;
+    assert_eq!(shown, 0);
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
+    let page = Page::load(1280, 900).await;
+    described(&page).await;
+    // `?` on a slider opens the list of keys with the focus in it; Escape closes it and
+    // the focus returns.
+    page.keys("#ctl-ks", "?").await;
+    let open = page.js("const d = document.getElementById('keys'); return [d.open, d.contains(document.activeElement), d.matches(':modal')]").await;
+    assert_eq!(open, json!([true, true, true]));
+    let text = page.text("#keys").await;
+    for what in [
+        "view tabs",
+        "a slider",
+        "the time slider",
+        "Play",
+        "Table switch",
+        "Listen button",
+        "Escape",
+        "Home",
+        "Page Up",
+    ] {
+        assert!(text.contains(what), "the keys list names {what}: {text}");
+    }
+    page.keys("#keys-close", ESCAPE).await;
+    let closed = page.js("return [document.getElementById('keys').open, document.activeElement.id]").await;
+    assert_eq!(closed, json!([false, "ctl-ks"]));
+    // The Keys button opens it too; its single-key shortcuts can be turned off.
+    page.click("#keys-open").await;
+    page.click("#keys-single").await;
+    page.click("#keys-close").await;
+    page.keys("#ctl-ks", "?").await;
+    assert_eq!(
+        page.js("return document.getElementById('keys').open").await,
+        false,
+        "shortcuts off: ? is the screen reader's"
+    );
+
+    // Reduced motion: no transition runs and the animation does not start by itself.
+    let animations = "const p = document.getElementById('plots'); p.classList.toggle('stale'); const n = document.getAnimations().length; p.classList.toggle('stale'); return n";
+    assert!(f(&page.js(animations).await) > 0.0, "without the preference the greying is a transition");
+    cdp(
+        &page,
+        "Emulation.setEmulatedMedia",
+        json!({ "features": [{ "name": "prefers-reduced-motion", "value": "reduce" }] }),
+    )
+    .await;
+    page.client.goto("about:blank").await.unwrap();
+    page.goto(&page.url.clone()).await;
+    described(&page).await;
+    assert_eq!(page.js("return matchMedia('(prefers-reduced-motion: reduce)').matches").await, true);
+    assert_eq!(page.js(animations).await, 0, "reduced motion: no transition");
+    tokio::time::sleep(Duration::from_millis(1000)).await;
+    assert_eq!(
+        page.js("return [window.flexarm.state().t, document.getElementById('play').getAttribute('aria-pressed')]")
+            .await,
+        json!([0, "false"])
+    );
+    cdp(&page, "Emulation.setEmulatedMedia", json!({ "features": [] })).await;
+
+    // The About panel: the model's diagram as SVG elements, named by its caption.
+    page.js("document.getElementById('about').open = true; return 0").await;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while page.js("return document.querySelector('#about-diagram-art svg') !== null").await != true {
+        assert!(Instant::now() < deadline, "no diagram");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let svg = page.js("const s = document.querySelector('#about-diagram-art svg'); return [s.getAttribute('role'), s.getAttribute('aria-labelledby'), s.querySelectorAll('text').length, s.querySelectorAll('polyline').length, s.getBoundingClientRect().width > 300]").await;
+    let file = std::fs::read_to_string(flexarm_e2e::repo_root().join("docs/diagram.svg")).unwrap();
+    assert_eq!(
+        svg,
+        json!(["img", "about-diagram-caption", file.matches("<text").count(), file.matches("<polyline").count(), true])
+    );
+    assert_eq!(page.errors().await, Vec::<String>::new(), "no CSP violation");
+    page.close().await;
+}
+
+/// Opens every new panel: the tables of the view's charts, the About panel, the more settings.
+async fn open_panels(page: &Page) {
+    page.js("document.getElementById('about').open = true; document.getElementById('more').open = true; for (const f of document.querySelectorAll('#plots figure.plot')) if (!f.hidden) f.querySelector('.chart-table-switch').click(); return 0").await;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while page.js("return [...document.querySelectorAll('#plots figure.plot')].every(f => f.hidden || !f.querySelector('.chart-table').hidden) && document.querySelector('#about-diagram-art svg') !== null").await != true {
+        assert!(Instant::now() < deadline, "the tables or the diagram never showed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn axe_and_the_nu_checker_find_nothing_in_any_view_with_every_panel_and_the_dialog_open() {
+    let root = flexarm_e2e::repo_root();
+    let axe = std::fs::read_to_string(root.join("node_modules/axe-core/axe.min.js"))
+        .expect("axe-core (cargo xtask installs it)");
+    let jar = root.join("node_modules/vnu-jar/build/dist/vnu.jar");
+    assert!(jar.exists(), "{} (npm ci installs vnu-jar)", jar.display());
+    let out = root.join("target/vnu-live");
+    std::fs::create_dir_all(&out).unwrap();
+    let page = Page::load(1280, 900).await;
+    let run_axe = "return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.map(n => n.target.join(' ')) })))";
+    let save = |name: String, html: &Value| {
+        let path = out.join(format!("{name}.html"));
+        std::fs::write(&path, format!("<!DOCTYPE html>\n{}", html.as_str().unwrap())).unwrap();
+        path
+    };
+    let mut files = Vec::new();
+    for view in ["paper", "flexible", "compare", "sweep"] {
+        open(&page, &format!("view={view}&replay=flexible&n=5")).await;
+        files.push(save(format!("{view}-ready"), &page.js("return document.documentElement.outerHTML").await));
+        open_panels(&page).await;
+        page.js(&format!("{axe}\nreturn 0")).await;
+        assert_eq!(page.js(run_axe).await, json!([]), "{view} with its tables and the About panel open");
+        page.js("document.getElementById('keys-open').click(); return 0").await;
+        assert_eq!(page.js(run_axe).await, json!([]), "{view} with the keys dialog open");
+        files.push(save(format!("{view}-panels"), &page.js("return document.documentElement.outerHTML").await));
+        page.js("document.getElementById('keys').close(); return 0").await;
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+    let mut args =
+        vec!["-jar".to_string(), jar.display().to_string(), "--format".into(), "json".into(), "--stdout".into()];
+    args.extend(files.iter().map(|f| f.display().to_string()));
+    let output = std::process::Command::new("java").args(&args).output().expect("java (Debian's default-jre-headless)");
+    let report: Value = serde_json::from_slice(&output.stdout)
+        .unwrap_or_else(|e| panic!("vnu's report: {e}; {}", String::from_utf8_lossy(&output.stderr)));
+    let errors: Vec<String> = report["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["type"] == "error" || m["subType"] == "fatal")
+        .map(|m| {
+            format!("{}:{}: {}", m["url"].as_str().unwrap_or(""), m["lastLine"], m["message"].as_str().unwrap_or(""))
+        })
+        .collect();
+    assert_eq!(errors, Vec::<String>::new(), "the Nu checker on the live DOM of each view");
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_offline_file_describes_its_charts_and_shows_the_diagram_within_its_policy() {
+    let file = flexarm_e2e::repo_root().join("dist/flexarm-offline.html");
+    assert!(file.exists(), "run `cargo xtask dist` (cargo xtask test does)");
+    let page = Page::open(1280, 900).await;
+    page.goto(&format!("file://{}", file.display())).await;
+    described(&page).await;
+    for (label, description) in charts(&page).await {
+        assert!(label.contains(" at ") || label.contains(" to "), "{label}");
+        assert!(description.split_whitespace().count() >= 20, "{label}: {description}");
+    }
+    page.js("document.getElementById('about').open = true; return 0").await;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while page.js("return document.querySelector('#about-diagram-art svg') !== null").await != true {
+        assert!(Instant::now() < deadline, "no diagram offline; errors: {:?}", page.errors().await);
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    page.click("#plots figure.plot:nth-of-type(2) .chart-table-switch").await;
+    table_of(&page, 1).await;
+    assert_eq!(page.errors().await, Vec::<String>::new(), "no CSP violation offline");
+    page.close().await;
+}
