@@ -259,7 +259,8 @@ fn every_test_docs_model_md_cites_exists_where_it_says() {
                     missing.push(format!("tests/{part}"));
                 }
             } else if let Some(f) = &file {
-                if part.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && part.contains('_') {
+                if part.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && part.contains('_')
+                {
                     cited += 1;
                     let body = std::fs::read_to_string(root().join("tests").join(f)).unwrap_or_default();
                     if !body.contains(&format!("fn {part}(")) {

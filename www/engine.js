@@ -92,7 +92,7 @@ export function createEngine(flexarm, contexts, post) {
     try {
       for (let msg = mailbox.take(); msg; msg = mailbox.take()) {
         runs.resume();
-        // eslint-disable-next-line no-await-in-loop -- one state after the other, newest first
+        // One state after the other, the newest first.
         await handleState(msg);
       }
     } finally {

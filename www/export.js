@@ -35,7 +35,7 @@ export function wireExport(client, panels) {
   document.getElementById('export-png').addEventListener('click', async () => {
     const names = panels();
     for (let i = 0; i < names.length; i += 1) {
-      // eslint-disable-next-line no-await-in-loop -- one download after the other
+      // One download after the other.
       const blob = await client.call('export', { kind: 'png', index: i });
       if (blob) download(`flexarm-${names[i]}.png`, blob);
     }

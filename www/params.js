@@ -16,7 +16,7 @@ export function keyPath(key) {
 
 /** The value of `key` in `params`. */
 export function getParam(params, key) {
-  return keyPath(key).reduce((o, k) => (o == null ? undefined : o[k]), params);
+  return keyPath(key).reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), params);
 }
 
 /** Sets the value of `key` in `params` (which must hold the key's parents). */

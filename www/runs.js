@@ -70,7 +70,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         if (!isRefusal(e)) throw e;
         value.pushRefused(variants[i].option, message(e));
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled || !stillWanted()) {
         value.free();
@@ -100,7 +100,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         post({ type: 'progress', id: mailbox.progressId(id, stillWanted), done: sweep.table.done, total: sweep.table.total, what: 'sweep' });
         draw();
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled) {
         sweep.stopped = true;

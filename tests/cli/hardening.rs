@@ -203,11 +203,16 @@ fn control_characters_and_extreme_numbers_are_shown_safely_in_messages() {
     refused(&flexarm(&["simulate", "--set", "ks=-2"], b""), "ks = -2 is out of range", 120);
 }
 
-#[test]
-fn the_budget_message_counts_the_replays_series() {
-    let args =
-        ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
-    refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
-    let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
-    assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+/// The largest run the budget allows, run to its end: for the full suite only.
+mod slow {
+    use super::*;
+
+    #[test]
+    fn the_budget_message_counts_the_replays_series() {
+        let args =
+            ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
+        refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
+        let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
+        assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+    }
 }

@@ -228,24 +228,29 @@ fn every_chart_of_every_preset_is_described_within_80_words() {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
-    /// Random accepted params (the refused ones are skipped): no panic, nothing non-finite.
-    #[test]
-    fn any_accepted_params_are_described(
-        steps in 4usize..300, modes in 1usize..6, dwell in prop_oneof![Just(0.0), 0.0f64..3.0],
-        ks in 0.0f64..500.0, depth in -0.05f64..0.05, a in -2.0f64..2.0, duration in 0.05f64..10.0,
-        unilateral in any::<bool>(), replay in 0usize..3, profile in 0usize..5, beam_points in 2usize..80,
-    ) {
-        let p = params_with(|p| {
-            (p.steps, p.modes, p.dwell, p.ks, p.path.preload_depth, p.surface.a) = (steps, modes, dwell, ks, depth, a);
-            (p.duration, p.beam_points) = (duration, beam_points);
-            p.contact = if unilateral { Contact::Unilateral } else { Contact::Bilateral };
-            p.replay = Replay::ALL[replay].0;
-            p.surface.profile = SurfaceProfile::ALL[profile].0;
-        });
-        if let Ok(r) = simulate(&p) {
-            check_run(&r, "random");
+/// Every chart of 24 random runs: for the full suite only.
+mod slow {
+    use super::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+        /// Random accepted params (the refused ones are skipped): no panic, nothing non-finite.
+        #[test]
+        fn any_accepted_params_are_described(
+            steps in 4usize..300, modes in 1usize..6, dwell in prop_oneof![Just(0.0), 0.0f64..3.0],
+            ks in 0.0f64..500.0, depth in -0.05f64..0.05, a in -2.0f64..2.0, duration in 0.05f64..10.0,
+            unilateral in any::<bool>(), replay in 0usize..3, profile in 0usize..5, beam_points in 2usize..80,
+        ) {
+            let p = params_with(|p| {
+                (p.steps, p.modes, p.dwell, p.ks, p.path.preload_depth, p.surface.a) = (steps, modes, dwell, ks, depth, a);
+                (p.duration, p.beam_points) = (duration, beam_points);
+                p.contact = if unilateral { Contact::Unilateral } else { Contact::Bilateral };
+                p.replay = Replay::ALL[replay].0;
+                p.surface.profile = SurfaceProfile::ALL[profile].0;
+            });
+            if let Ok(r) = simulate(&p) {
+                check_run(&r, "random");
+            }
         }
     }
 }

@@ -196,34 +196,67 @@ fn in_the_rigid_limit_the_rigid_torques_follow_the_plan() {
     assert!(stiff < 1e-3 * nominal, "{stiff} m against {nominal} m");
 }
 
-/// Check 5: the integrator's own error, by halving its tolerance and, separately, its
-/// largest step, is below docs/model.md §11's bound: 1 % of the tip error or
-/// 1e-7 m, whichever is larger; at the defaults, at 10 modes and at EI x 1e4 (stiff:
-/// the highest sine's omega is 4.7e4 rad/s there, omega dt = 120), consistent and rigid.
-#[test]
-fn integrator_error_is_below_the_bound_of_section_11() {
-    let cases = [
-        ("defaults", Params::default(), Torques::Flexible),
-        ("defaults, rigid torques", Params::default(), Torques::Rigid),
-        ("10 modes", params_with(|p| p.modes = 10), Torques::Flexible),
-        ("EI x 1e4", params_with(|p| p.ei2 *= 1e4), Torques::Flexible),
-    ];
-    for (name, p, torques) in cases {
-        let case = Case::new(p.clone(), torques);
-        let input = case.input();
-        let base = Settings::default();
-        let out = replay_with(&input, &base).unwrap();
-        let half_tol = replay_with(&input, &Settings { tolerance_m: base.tolerance_m / 2.0, ..base }).unwrap();
-        let dt = p.duration / p.steps as f64;
-        let half_step = replay_with(&input, &Settings { max_step_s: Some(dt / 2.0), ..base }).unwrap();
-        let bound = (0.01 * out.tip_error).max(1e-7);
-        let (by_tol, by_step) = (tip_distance(&out, &half_tol), tip_distance(&out, &half_step));
-        eprintln!(
-            "{name}: tip error {:.3e} m; halving the tolerance moves the tip by {by_tol:.2e} m, halving the step by {by_step:.2e} m (bound {bound:.1e} m); {:?}",
-            out.tip_error, out.stats
-        );
-        assert!(by_tol < bound && by_step < bound, "{name}");
-        assert_eq!(out.t.len(), half_tol.t.len());
+/// Replays at tight tolerances and of random parameters: for the full suite only.
+mod slow {
+    use super::*;
+
+    /// Check 5: the integrator's own error, by halving its tolerance and, separately, its
+    /// largest step, is below docs/model.md §11's bound: 1 % of the tip error or
+    /// 1e-7 m, whichever is larger; at the defaults, at 10 modes and at EI x 1e4 (stiff:
+    /// the highest sine's omega is 4.7e4 rad/s there, omega dt = 120), consistent and rigid.
+    #[test]
+    fn integrator_error_is_below_the_bound_of_section_11() {
+        let cases = [
+            ("defaults", Params::default(), Torques::Flexible),
+            ("defaults, rigid torques", Params::default(), Torques::Rigid),
+            ("10 modes", params_with(|p| p.modes = 10), Torques::Flexible),
+            ("EI x 1e4", params_with(|p| p.ei2 *= 1e4), Torques::Flexible),
+        ];
+        for (name, p, torques) in cases {
+            let case = Case::new(p.clone(), torques);
+            let input = case.input();
+            let base = Settings::default();
+            let out = replay_with(&input, &base).unwrap();
+            let half_tol = replay_with(&input, &Settings { tolerance_m: base.tolerance_m / 2.0, ..base }).unwrap();
+            let dt = p.duration / p.steps as f64;
+            let half_step = replay_with(&input, &Settings { max_step_s: Some(dt / 2.0), ..base }).unwrap();
+            let bound = (0.01 * out.tip_error).max(1e-7);
+            let (by_tol, by_step) = (tip_distance(&out, &half_tol), tip_distance(&out, &half_step));
+            eprintln!(
+                "{name}: tip error {:.3e} m; halving the tolerance moves the tip by {by_tol:.2e} m, halving the step by {by_step:.2e} m (bound {bound:.1e} m); {:?}",
+                out.tip_error, out.stats
+            );
+            assert!(by_tol < bound && by_step < bound, "{name}");
+            assert_eq!(out.t.len(), half_tol.t.len());
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(16))]
+
+        /// Check 7: random parameters give a replay of finite numbers or a refusal that
+        /// names a parameter, never a panic or a NaN.
+        #[test]
+        fn random_params_replay_or_refuse_never_panic(p in replay_params()) {
+            let Ok(r) = simulate(&p) else { return Ok(()) };
+            for torques in [Torques::Flexible, Torques::Rigid] {
+                let case = Case::of(p.clone(), r.clone(), torques);
+                let result = replay(&case.input());
+                match result {
+                    Ok(out) => {
+                        let series = [&out.theta1, &out.theta2, &out.tip_x, &out.tip_y, &out.f_normal, &out.rate1, &out.rate2];
+                        prop_assert!(series.iter().all(|s| s.len() == out.t.len() && s.iter().all(|v| v.is_finite())));
+                        prop_assert!(out.eta.iter().flatten().all(|v| v.is_finite()));
+                        prop_assert!(out.tip_error.is_finite() && out.force_error.is_none_or(f64::is_finite));
+                        prop_assert!(out.stopped_at.is_some() || out.t.len() == p.steps + 1);
+                    }
+                    Err(e) => {
+                        eprintln!("refused: {e}");
+                        prop_assert!(!e.param().is_empty() && !e.to_string().is_empty());
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -387,34 +420,6 @@ prop_compose! {
             gyration_radius: k, ks, duration, steps, modes, formulation, contact,
             path: flexarm::model::params::PathParams { u_start: 0.0, u_end, preload_depth: depth },
             ..Params::default()
-        }
-    }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(16))]
-
-    /// Check 7: random parameters give a replay of finite numbers or a refusal that
-    /// names a parameter, never a panic or a NaN.
-    #[test]
-    fn random_params_replay_or_refuse_never_panic(p in replay_params()) {
-        let Ok(r) = simulate(&p) else { return Ok(()) };
-        for torques in [Torques::Flexible, Torques::Rigid] {
-            let case = Case::of(p.clone(), r.clone(), torques);
-            let result = replay(&case.input());
-            match result {
-                Ok(out) => {
-                    let series = [&out.theta1, &out.theta2, &out.tip_x, &out.tip_y, &out.f_normal, &out.rate1, &out.rate2];
-                    prop_assert!(series.iter().all(|s| s.len() == out.t.len() && s.iter().all(|v| v.is_finite())));
-                    prop_assert!(out.eta.iter().flatten().all(|v| v.is_finite()));
-                    prop_assert!(out.tip_error.is_finite() && out.force_error.is_none_or(f64::is_finite));
-                    prop_assert!(out.stopped_at.is_some() || out.t.len() == p.steps + 1);
-                }
-                Err(e) => {
-                    eprintln!("refused: {e}");
-                    prop_assert!(!e.param().is_empty() && !e.to_string().is_empty());
-                }
-            }
         }
     }
 }

@@ -10,13 +10,15 @@
 //!   cargo xtask vnu     the W3C Nu HTML checker on index.html and dist/docs/
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
+//!   cargo xtask test --fast
+//!                       the edit loop: formatting, lints, the native and node tests
+//!                       but the slowest, and one page smoke test
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 mod page;
 
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::{Command, ExitCode};
 
 mod about;
 mod bench_memory;
@@ -25,21 +27,26 @@ mod lint;
 mod markdown;
 mod math;
 mod static_site;
+mod tiers;
 mod vnu;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
         "serve" => serve(),
-        "web" => build_web(),
+        "web" => build_web(WasmBuild::Release),
         "dist" => dist(),
         "about" => about(),
         "vnu" => vnu::check(&root()),
-        "test" => test(),
+        "test" => match std::env::args().nth(2).as_deref() {
+            None => tiers::full(),
+            Some("--fast") => tiers::fast(),
+            Some(other) => Err(format!("unknown option {other}: `cargo xtask test` or `cargo xtask test --fast`")),
+        },
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -63,41 +70,6 @@ fn cargo(args: &[&str]) -> Result<(), String> {
     run(env!("CARGO"), args)
 }
 
-/// Runs a `cargo test` command, passing its output through, and adds up its
-/// "test result" lines into `totals` (passed, failed).
-fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), String> {
-    eprintln!("+ cargo {}", args.join(" "));
-    let mut child = Command::new(env!("CARGO"))
-        .args(args)
-        .current_dir(root())
-        .stdout(Stdio::piped())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let stdout = child.stdout.take().expect("piped stdout");
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| e.to_string())?;
-        println!("{line}");
-        if let Some(rest) = line.strip_prefix("test result: ") {
-            let count = |word: &str| {
-                rest.split(';')
-                    .find_map(|part| {
-                        part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
-                    })
-                    .and_then(|n| n.trim().parse::<usize>().ok())
-                    .unwrap_or(0)
-            };
-            totals.0 += count(" passed");
-            totals.1 += count(" failed");
-        }
-    }
-    let status = child.wait().map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
-    }
-}
-
 /// Debian's Chromium and its WebDriver, for the browser tests.
 fn ensure_browser() -> Result<(), String> {
     ensure_apt(&[("chromium", "chromium"), ("chromedriver", "chromium-driver")])
@@ -109,66 +81,6 @@ fn ensure_components() -> Result<(), String> {
         let present = Command::new(env!("CARGO")).args(probe).output().is_ok_and(|o| o.status.success());
         if !present {
             run("rustup", &["component", "add", component])?;
-        }
-    }
-    Ok(())
-}
-
-fn test() -> Result<(), String> {
-    ensure_components()?;
-    cargo(&["fmt", "--all", "--check"])?;
-    cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
-    lint::actionlint(&root())?;
-    dist()?;
-    vnu::check(&root())?;
-    // After dist: it installs the wasm32 target the bindings' documentation needs.
-    rustdoc()?;
-    cargo(&[
-        "clippy",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--lib",
-        "--test",
-        "web",
-        "--no-default-features",
-        "--",
-        "-D",
-        "warnings",
-    ])?;
-    ensure_browser()?;
-    std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
-    let mut totals = (0, 0);
-    let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
-        // The page's pure modules (hash codec, state) under node's own test runner.
-        .and_then(|()| page::node_tests(&mut totals))
-        // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
-        .and_then(|()| {
-            cargo_test(
-                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "bindings"],
-                &mut totals,
-            )
-        })
-        // The served page, end to end, two browsers at a time on two cores.
-        .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
-    println!("\ntests: {} passed, {} failed", totals.0, totals.1);
-    outcome
-}
-
-/// The documentation of every crate, native and the wasm bindings, with warnings as errors.
-fn rustdoc() -> Result<(), String> {
-    for args in [
-        &["doc", "--no-deps", "--workspace"][..],
-        &["doc", "--no-deps", "--lib", "--target", "wasm32-unknown-unknown", "--no-default-features"][..],
-    ] {
-        eprintln!("+ RUSTDOCFLAGS='-D warnings' cargo {}", args.join(" "));
-        let status = Command::new(env!("CARGO"))
-            .args(args)
-            .env("RUSTDOCFLAGS", "-D warnings")
-            .current_dir(root())
-            .status()
-            .map_err(|e| format!("cannot run cargo doc: {e}"))?;
-        if !status.success() {
-            return Err(format!("`cargo {}` found documentation warnings", args.join(" ")));
         }
     }
     Ok(())
@@ -282,21 +194,36 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
 /// the four views' charts and the sweep and compare bindings took it past 500 KB).
 const WASM_LIMIT_BYTES: u64 = 720 * 1024;
 
-/// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
-/// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
-fn build_web() -> Result<(), String> {
+/// How the page's wasm is built.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum WasmBuild {
+    /// What the page ships: the release profile (link-time optimisation, one codegen
+    /// unit), then binaryen's `wasm-opt -O3`, within [`WASM_LIMIT_BYTES`].
+    Release,
+    /// For the edit loop's tests: the `wasm-fast` profile (no link-time optimisation,
+    /// parallel codegen) and no wasm-opt; its size is not checked.
+    Fast,
+}
+
+/// Builds the wasm, generates the bindings into www/pkg/ (the release build
+/// optimised by wasm-opt and checked against the size limit).
+fn build_web(build: WasmBuild) -> Result<(), String> {
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
+    let profile = if build == WasmBuild::Release { "release" } else { "wasm-fast" };
+    cargo(&["build", "--profile", profile, "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
+    let built = root().join(format!("target/wasm32-unknown-unknown/{profile}/flexarm.wasm"));
+    let pkg = root().join("www/pkg");
+    if build == WasmBuild::Fast {
+        return run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&built)?]);
+    }
     ensure_apt(&[("wasm-opt", "binaryen")])?;
-    cargo(&["build", "--release", "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
     // wasm-opt runs before wasm-bindgen: binaryen 108 (Debian's) mixes up the two
     // tables of a module that wasm-bindgen has already given an externref table.
-    let wasm = root().join("target/wasm32-unknown-unknown/release/flexarm.wasm");
     let optimised_dir = root().join("target/wasm-opt");
     std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
     let optimised = optimised_dir.join("flexarm.wasm");
-    run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
-    let pkg = root().join("www/pkg");
+    run("wasm-opt", &["-O3", "--all-features", path_str(&built)?, "-o", path_str(&optimised)?])?;
     run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&optimised)?])?;
     let bg = pkg.join("flexarm_bg.wasm");
     let bg = path_str(&bg)?;
@@ -337,7 +264,7 @@ fn about() -> Result<(), String> {
 fn dist() -> Result<(), String> {
     // index.html is copied as it is: its About panel must be docs/about.md's rendering.
     about::check_fresh(&root())?;
-    build_web()?;
+    build_web(WasmBuild::Release)?;
     let root = root();
     let dist = root.join("dist");
     if dist.exists() {

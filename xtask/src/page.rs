@@ -102,6 +102,13 @@ fn js_string(text: &str) -> String {
     out
 }
 
+/// eslint over the page's modules (eslint.config.js), with no warning allowed.
+pub fn eslint() -> Result<(), String> {
+    ensure_npm()?;
+    let bin = root().join("node_modules/.bin/eslint");
+    run(path_str(&bin)?, &["--max-warnings", "0", "."])
+}
+
 /// Runs node's test runner on the page's pure modules (www/tests/); adds its counts
 /// to `totals` (passed, failed).
 pub fn node_tests(totals: &mut (usize, usize)) -> Result<(), String> {
