@@ -2,12 +2,10 @@
 //! test): every failure is a short message and exit code 2 (input) or 1 (output),
 //! never a panic, an abort, unbounded memory or an echo of the whole input.
 
-mod common;
-
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 
-use common::flexarm;
+use crate::common::flexarm;
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
@@ -205,11 +203,16 @@ fn control_characters_and_extreme_numbers_are_shown_safely_in_messages() {
     refused(&flexarm(&["simulate", "--set", "ks=-2"], b""), "ks = -2 is out of range", 120);
 }
 
-#[test]
-fn the_budget_message_counts_the_replays_series() {
-    let args =
-        ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
-    refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
-    let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
-    assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+/// The largest run the budget allows, run to its end: for the full suite only.
+mod slow {
+    use super::*;
+
+    #[test]
+    fn the_budget_message_counts_the_replays_series() {
+        let args =
+            ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
+        refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
+        let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
+        assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+    }
 }

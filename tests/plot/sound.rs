@@ -3,6 +3,7 @@
 //! magnification), the extremes and the ends are kept, the sign changes are those of
 //! the series, the names are the readout's, and a comparison plays one series a variant.
 
+use crate::common::params_with;
 use flexarm::model::{Choice, Params, Replay, SurfaceProfile};
 use flexarm::plot::describe::{self, Sound, SoundSeries, SOUND_BUCKETS};
 use flexarm::plot::{ComparePanel, RunPanel, View};
@@ -100,11 +101,7 @@ fn the_names_are_the_readouts_and_the_sign_changes_are_the_series() {
 fn a_comparison_sounds_one_series_a_variant() {
     let runs: Vec<(&str, Results)> = SurfaceProfile::ALL
         .iter()
-        .map(|(profile, name)| {
-            let mut p = Params { steps: 400, ..Params::default() };
-            p.surface.profile = *profile;
-            (*name, run(&p))
-        })
+        .map(|(profile, name)| (*name, run(&params_with(|p| (p.steps, p.surface.profile) = (400, *profile)))))
         .collect();
     let variants: Vec<(&str, &Results)> = runs.iter().map(|(n, r)| (*n, r)).collect();
     let view = View::default();
