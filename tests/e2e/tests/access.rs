@@ -248,6 +248,17 @@ async fn watch_announcer(page: &Page) {
     page.js("window.__said = []; new MutationObserver(() => { const t = document.getElementById('announcer').textContent; if (t) window.__said.push(t); }).observe(document.getElementById('announcer'), { childList: true, characterData: true, subtree: true }); return 0").await;
 }
 
+/// What the live region was given once it spoke (and half a second more, for a second message).
+async fn spoken(page: &Page) -> Vec<String> {
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while said(page).await.is_empty() {
+        assert!(Instant::now() < deadline, "the live region said nothing");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    said(page).await
+}
+
 async fn said(page: &Page) -> Vec<String> {
     let v = page.js("return window.__said").await;
     v.as_array().unwrap().iter().map(|s| s.as_str().unwrap().to_string()).collect()
@@ -266,14 +277,14 @@ async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
         page.js("window.flexarm.inputTimes.length = 0; return 0").await;
         page.drag("#ctl-ks", 40, 16).await;
         described(&page).await;
-        tokio::time::sleep(Duration::from_millis(800)).await;
+        let spoken = spoken(&page).await;
         let inputs = page.input_times().await;
         assert!(inputs.len() >= 20, "{} inputs", inputs.len());
         times.extend(inputs);
         let after = f(&page.js("return window.flexarm.words.results").await);
         assert_eq!(after - before, 1.0, "{view}: the words of one state, the last of the drag");
         let (label, description) = charts(&page).await.swap_remove(0);
-        assert_eq!(said(&page).await, [format!("{label}. {description}")], "{view}: one announcement");
+        assert_eq!(spoken, [format!("{label}. {description}")], "{view}: one announcement");
     }
     println!(
         "main thread per input event during a drag of ks ({} events): p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
@@ -290,11 +301,11 @@ async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
     tokio::time::sleep(Duration::from_millis(700)).await;
     page.click("#play").await;
     described(&page).await;
-    tokio::time::sleep(Duration::from_millis(800)).await;
+    let spoken = spoken(&page).await;
     assert_eq!(f(&page.js("return window.flexarm.words.results").await) - before, 1.0);
     let readout = page.js("return document.getElementById('time').getAttribute('aria-valuetext')").await;
     assert!(readout.as_str().unwrap().contains(": tau1 "), "{readout}");
-    assert_eq!(said(&page).await, [readout.as_str().unwrap().to_string()]);
+    assert_eq!(spoken, [readout.as_str().unwrap().to_string()]);
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -357,15 +368,17 @@ async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
     // The key `l` on the force chart, at the fastest speed: it plays and ends by itself.
     page.choose("#listen-seconds", "2").await;
     page.keys("#plots figure.plot:nth-of-type(2) .chart-table-switch", "l").await;
-    tokio::time::sleep(Duration::from_millis(700)).await;
+    let started = Instant::now();
     assert_eq!(listening(&page, 1).await, "true");
-    assert!(
-        said(&page).await.iter().any(|s| s.starts_with("Listening to Contact force, 2 s a series")),
-        "{:?}",
-        said(&page).await
-    );
-    tokio::time::sleep(Duration::from_millis(2600)).await;
-    assert_eq!(listening(&page, 1).await, "false", "it ends after 2 s");
+    while !said(&page).await.iter().any(|s| s.starts_with("Listening to Contact force, 2 s a series")) {
+        assert!(started.elapsed() < Duration::from_secs(5), "{:?}", said(&page).await);
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    while listening(&page, 1).await == "true" {
+        assert!(started.elapsed() < Duration::from_secs(8), "it does not end by itself");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    assert!(started.elapsed() > Duration::from_millis(1900), "it played its 2 s");
     assert_eq!(page.js("return window.__audio.contexts").await, 1, "the same AudioContext again");
     // The sweep's charts are not against time: no Listen there.
     page.goto(&format!("{}#view=sweep&n=3", page.url)).await;
