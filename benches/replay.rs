@@ -1,4 +1,4 @@
-//! Speed of the replay (docs/model.md §11, issue 10): at the defaults (2000 steps,
+//! Speed of the replay (docs/model.md §11): at the defaults (2000 steps,
 //! 3 modes, consistent torques) it must take at most 10 ms in a release build; also
 //! reported: 10 modes x 20000 steps. The inverse dynamics runs once, outside the
 //! timing; only the replay is measured.

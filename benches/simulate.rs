@@ -1,4 +1,4 @@
-//! Speed of the solver (issue 8's targets, on a 2-core machine): the default run with
+//! Speed of the solver (its targets, on a 2-core machine): the default run with
 //! its second run for mode_change at most 1.5 ms; `dwell = 5` (4000 samples) at most
 //! 3 ms; a 101-point ks sweep at most 100 ms; the whole `flexarm simulate --format csv`
 //! process at the defaults (formatting 1 MB of numbers); and the steps x modes

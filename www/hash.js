@@ -7,10 +7,10 @@
 //   numbers in the unit of their control (degrees for angles) and in JSON's number
 //   grammar only (`12`, `-0.5`, `1e-3`; no `0x10`, `0b11`, ` 5 `), whole numbers for
 //   counts, option names for choices. A number outside the allowed range is set to
-//   its nearest end (and listed). The old `surface.pivot=0.9,0.2` is read too.
+//   its nearest end (and listed). An array may also be written whole: `surface.pivot=0.9,0.2`.
 // - `view=` one of the views (paper, flexible, compare, sweep); `motor`, `wrist`, `log` are booleans,
 //   written 1 or 0 (true and false are read too); `t` is a sample number;
-//   `compare` names the compared choice (the old `compare=1` opens the compare view);
+//   `compare` names the compared choice (`compare=1` opens the compare view);
 //   `sweep`, `from`, `to` (shown units), `n` set the sweep.
 // - A key given twice: the last entry wins, the earlier one is listed as dropped.
 
@@ -131,7 +131,7 @@ export function decodeHash(hash, ctx) {
     }
     const elements = ctx.table.filter((s) => s.key.startsWith(`${key}[`));
     if (elements.length > 0) {
-      // The old form of an array: surface.pivot=0.9,0.2.
+      // An array written whole: surface.pivot=0.9,0.2.
       const parts = value.split(',');
       if (parts.length !== elements.length) return fail(`\`${cut(value)}\` is not ${elements.length} numbers`);
       const read = elements.map((s, i) => readNumber(s, parts[i]));

@@ -1,5 +1,5 @@
-//! Running out of file descriptors: the probe of issue 7 (the old server exited with
-//! status 0). The server runs in a child process whose open-file limit is 64; the test
+//! Running out of file descriptors never ends the server (a server that exits with
+//! status 0 there would stop serving the class silently). The server runs in a child process whose open-file limit is 64; the test
 //! opens connections until the server reports that accept fails, checks that it waits
 //! rather than spins, frees them, and checks that it answers again and never exited.
 

@@ -1,6 +1,7 @@
 //! What the server sends, request by request: only the page's files, never a link out
 //! of its folder, only to its own host names, with the page's headers, and the
-//! precompressed file the client accepts. Each probe of issue 7 is a test here.
+//! precompressed file the client accepts: each request a careless or hostile client
+//! might send is a test here.
 
 mod common;
 

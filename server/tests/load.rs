@@ -1,4 +1,4 @@
-//! One stalled client never delays another: the probe of issue 7 (100 pipelined wasm
+//! One stalled client never delays another (100 pipelined wasm
 //! requests on a connection that reads nothing) while other clients are served, and a
 //! bounded load test of 200 parallel clients plus that stalled one. The two tests take
 //! turns (a lock), so one's clients do not slow the other's.

@@ -224,9 +224,8 @@ pub fn sweep_csv(rows: &[SweepRow]) -> String {
 mod tests {
     use super::{batches, output_numbers, spec, Params, OUTPUT_BUDGET};
 
-    /// The second probe of the command line: eight parallel runs of the largest size
-    /// each held about 0.94 GB and the process aborted. The runs held at once now stay
-    /// within one run's budget together.
+    /// Eight parallel runs of the largest size would hold about 0.94 GB each (and
+    /// abort the process): the runs held at once stay within one run's budget together.
     #[test]
     fn the_runs_held_at_once_stay_within_the_output_budget() {
         let large = Params { steps: 200_000, modes: 20, dwell: 5.0, ..Params::default() };

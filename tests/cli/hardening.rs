@@ -1,5 +1,4 @@
-//! The command line under careless and hostile input (issue 7's reproductions, each a
-//! test): every failure is a short message and exit code 2 (input) or 1 (output),
+//! The command line under careless and hostile input (each case a test): every failure is a short message and exit code 2 (input) or 1 (output),
 //! never a panic, an abort, unbounded memory or an echo of the whole input.
 
 use std::io::Read;
@@ -148,7 +147,7 @@ fn a_bad_sweep_request_is_refused_before_anything_runs() {
     }
 }
 
-// The second probe of the command line (3,261 runs), each finding a test.
+// Sweep ends, output targets, help and version, and the text of messages.
 
 #[test]
 fn out_to_a_device_or_a_dash_writes_there_and_succeeds() {

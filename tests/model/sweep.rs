@@ -67,8 +67,8 @@ fn values_are_spaced_linearly_or_logarithmically_and_counts_are_rounded() {
     assert_eq!((rows[0].mode_change, rows[1].mode_change.is_some()), (None, true));
 }
 
-/// The second probe of the command line: ends whose difference or ratio leaves the
-/// finite normal numbers gave `inf` values (and an underflowed ratio ran ks = 0). Each
+/// Ends whose difference or ratio leaves the finite normal numbers must not give `inf`
+/// values (or, from an underflowed ratio, run ks = 0). Each
 /// value is checked against the closed form in logarithms (or halves), computed here
 /// independently.
 #[test]

@@ -94,8 +94,8 @@ test('t is a whole number from 0 to the largest sample index', () => {
   assert.equal(decodeHash(`#t=${ctx.maxTimeIndex}`, ctx).state.t, 400000);
 });
 
-// Issue 7's page reproductions, as written there.
-test('issue 7: bad entries pass only with a notice', () => {
+// Links a careless or hostile user writes: each entry is used or listed with its reason.
+test('bad entries pass only with a notice', () => {
   const cases = {
     'motor=2': /motor: `2` is not 1 or 0/,
     'compare=yes': /compare: `yes` is not one of/,
@@ -129,7 +129,7 @@ test('old links still open: compare=1, surface.pivot=x,y and clamped values', ()
   assert.equal(problems.length, 1);
   assert.match(problems[0].message, /ks: 2e6 is outside 0 to 1000000 N\/m, set to 1000000/);
   const view = decodeHash('#view=sweep&compare=1', ctx).state;
-  assert.equal(view.view, 'sweep', 'an explicit view wins over the old compare flag');
+  assert.equal(view.view, 'sweep', 'an explicit view wins over compare=1');
 });
 
 test('any text decodes, and every entry is used or listed', () => {

@@ -1,4 +1,4 @@
-//! The peak memory of the largest run the size budget allows (issue 7): the release
+//! The peak memory of the largest run the size budget allows: the release
 //! command line at steps = 200000, a hold of 10 s over T = 10 s (400001 samples),
 //! 20 modes and 78 beam points: 400001 x (78 + 20 + 26) = 49.6 million numbers, just
 //! under the 5e7 budget, written as JSON to a file.

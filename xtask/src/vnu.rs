@@ -7,11 +7,6 @@ use std::process::Command;
 
 use super::{ensure_apt, path_str};
 
-/// Errors of the page's own markup that its owner is to fix, allowed until then: the
-/// file (relative to the repository root) and vnu's exact message. Each entry must
-/// still be reported (a fixed one is to be removed from here). Empty: none is allowed.
-pub const PAGE_ERRORS_FOR_THE_LEAD: [(&str, &str); 0] = [];
-
 /// One message of the checker.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Finding {
@@ -43,8 +38,7 @@ pub fn files(root: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(files)
 }
 
-/// Runs vnu on [`files`]; prints every finding; fails on any error not in
-/// [`PAGE_ERRORS_FOR_THE_LEAD`], and on an entry there that vnu no longer reports.
+/// Runs vnu on [`files`]; prints every finding; fails on any error.
 pub fn check(root: &Path) -> Result<(), String> {
     ensure_apt(&[("java", "default-jre-headless")])?;
     crate::page::ensure_npm()?;
@@ -61,37 +55,13 @@ pub fn check(root: &Path) -> Result<(), String> {
         Command::new("java").args(&args).current_dir(root).output().map_err(|e| format!("cannot run java: {e}"))?;
     let findings = parse(&String::from_utf8_lossy(&output.stdout), root)
         .map_err(|e| format!("{e}; vnu's stderr: {}", String::from_utf8_lossy(&output.stderr)))?;
-    let (errors, allowed, warnings) = sort(&findings, &PAGE_ERRORS_FOR_THE_LEAD);
     for f in &findings {
-        let kind = if !f.error {
-            "warning"
-        } else if allowed.contains(&f) {
-            "error (left to the page's owner, PAGE_ERRORS_FOR_THE_LEAD)"
-        } else {
-            "error"
-        };
-        println!("vnu: {}:{}: {kind}: {}", f.file, f.line, f.message);
+        println!("vnu: {}:{}: {}: {}", f.file, f.line, if f.error { "error" } else { "warning" }, f.message);
     }
-    println!(
-        "vnu: {} files, {} errors, {} allowed for now, {} warnings",
-        files.len(),
-        errors.len(),
-        allowed.len(),
-        warnings
-    );
-    let stale: Vec<String> = PAGE_ERRORS_FOR_THE_LEAD
-        .iter()
-        .filter(|(file, message)| !findings.iter().any(|f| f.error && f.file == *file && f.message == *message))
-        .map(|(file, message)| format!("{file}: {message}"))
-        .collect();
-    if !errors.is_empty() {
-        return Err(format!("the Nu HTML checker found {} errors (listed above)", errors.len()));
-    }
-    if !stale.is_empty() {
-        return Err(format!(
-            "no longer reported, so remove from PAGE_ERRORS_FOR_THE_LEAD (xtask/src/vnu.rs): {}",
-            stale.join("; ")
-        ));
+    let errors = findings.iter().filter(|f| f.error).count();
+    println!("vnu: {} files, {errors} errors, {} warnings", files.len(), findings.len() - errors);
+    if errors > 0 {
+        return Err(format!("the Nu HTML checker found {errors} errors (listed above)"));
     }
     Ok(())
 }
@@ -117,45 +87,25 @@ fn parse(json: &str, root: &Path) -> Result<Vec<Finding>, String> {
         .collect())
 }
 
-/// The errors not in `allow` (file, exact message), the allowed ones, and the number of
-/// warnings.
-fn sort<'a>(findings: &'a [Finding], allow: &[(&str, &str)]) -> (Vec<&'a Finding>, Vec<&'a Finding>, usize) {
-    let is_allowed = |f: &Finding| allow.iter().any(|(file, message)| f.file == *file && f.message == *message);
-    let errors = findings.iter().filter(|f| f.error && !is_allowed(f)).collect();
-    let allowed = findings.iter().filter(|f| f.error && is_allowed(f)).collect();
-    (errors, allowed, findings.iter().filter(|f| !f.error).count())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn the_report_is_read_and_only_the_listed_page_error_is_allowed() {
+    fn the_report_is_read_with_every_error_and_warning() {
         let root = Path::new("/repo");
-        let listed = "Stray start tag \u{201c}div\u{201d}.";
-        let json = format!(
-            r#"{{"messages":[
-                {{"type":"error","url":"file:/repo/index.html","lastLine":63,"message":"{}"}},
-                {{"type":"error","url":"file:/repo/dist/docs/model.html","lastLine":9,"message":"{}"}},
-                {{"type":"error","url":"file:/repo/dist/docs/model.html","lastLine":5,"message":"Stray end tag “p”."}},
-                {{"type":"info","subType":"warning","url":"file:/repo/index.html","lastLine":11,"message":"w"}},
-                {{"type":"non-document-error","url":"file:/repo/dist/docs/gone.html","message":"File not found."}}
-            ]}}"#,
-            listed, listed
-        );
-        let findings = parse(&json, root).unwrap();
+        let json = r#"{"messages":[
+                {"type":"error","url":"file:/repo/index.html","lastLine":63,"message":"Stray start tag div."},
+                {"type":"error","url":"file:/repo/dist/docs/model.html","lastLine":5,"message":"Stray end tag p."},
+                {"type":"info","subType":"warning","url":"file:/repo/index.html","lastLine":11,"message":"w"},
+                {"type":"non-document-error","url":"file:/repo/dist/docs/gone.html","message":"File not found."}
+            ]}"#;
+        let findings = parse(json, root).unwrap();
         assert_eq!(findings[0].file, "index.html");
         assert_eq!(findings[0].line, 63);
-        let (errors, allowed, warnings) = sort(&findings, &[("index.html", listed)]);
-        // The same message in another file is not allowed.
-        assert_eq!(
-            errors.iter().map(|f| f.file.as_str()).collect::<Vec<_>>(),
-            ["dist/docs/model.html", "dist/docs/model.html", "dist/docs/gone.html"]
-        );
-        assert_eq!(allowed.len(), 1);
-        assert_eq!(warnings, 1);
-        assert_eq!(sort(&findings, &PAGE_ERRORS_FOR_THE_LEAD).0.len(), 4);
+        let errors: Vec<&str> = findings.iter().filter(|f| f.error).map(|f| f.file.as_str()).collect();
+        assert_eq!(errors, ["index.html", "dist/docs/model.html", "dist/docs/gone.html"]);
+        assert_eq!(findings.iter().filter(|f| !f.error).count(), 1);
         assert!(parse("not json", root).is_err());
     }
 }
