@@ -273,3 +273,23 @@ fn every_test_docs_model_md_cites_exists_where_it_says() {
     assert!(cited > 30, "only {cited} tests cited: the scan no longer reads the table");
     assert!(missing.is_empty(), "docs/model.md §12 cites what does not exist:\n{}", missing.join("\n"));
 }
+
+#[test]
+fn architecture_md_is_short_with_one_sentence_a_line() {
+    let text = std::fs::read_to_string(root().join("ARCHITECTURE.md")).unwrap();
+    assert!(text.len() <= 15 * 1024, "ARCHITECTURE.md is {} bytes, over 15 KB", text.len());
+    let mut in_code = false;
+    let mut long = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+        }
+        // A sentence ends with ". " (or "; " does not count) and another starts with a capital.
+        let prose = !in_code && !line.starts_with('#');
+        let breaks = line.as_bytes().windows(3).filter(|w| w[0] == b'.' && w[1] == b' ' && w[2].is_ascii_uppercase());
+        if prose && breaks.count() > 0 {
+            long.push(format!("{}: {line}", n + 1));
+        }
+    }
+    assert!(long.is_empty(), "lines of ARCHITECTURE.md with two sentences:\n{}", long.join("\n"));
+}
