@@ -5,6 +5,7 @@
 //! [`Results`] or a [`FlexError`].
 
 pub mod input;
+pub mod lesson;
 pub mod model;
 pub mod plot;
 

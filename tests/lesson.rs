@@ -1,0 +1,153 @@
+//! The lessons (src/lesson/): every figure the experiments and the paper's table quote,
+//! recomputed with the solver; the links' form; docs/teaching.md and the table of
+//! docs/model.md §9 equal to a fresh rendering; the worksheet's QR code read back by an
+//! independent decoder.
+
+use std::path::Path;
+
+use flexarm::lesson::{self, qr, Quote, EXPERIMENTS, PAPER_FIGURES};
+use flexarm::model::spec;
+use flexarm::Params;
+
+const TEACHING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/teaching.md");
+const MODEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/model.md");
+
+/// Every quote whose recomputed text differs from the quoted one, as messages.
+fn stale(what: &str, base: &Params, quotes: &[Quote]) -> Vec<String> {
+    quotes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, q)| match q.recompute(base) {
+            Ok(text) if text == q.quoted => None,
+            Ok(text) => Some(format!(
+                "{what}, figure {i} ({:?} with {:?}): quoted {}, computed {text}",
+                q.measure, q.with, q.quoted
+            )),
+            Err(e) => Some(format!("{what}, figure {i}: {e}")),
+        })
+        .collect()
+}
+
+#[test]
+fn every_quoted_figure_is_what_the_solver_computes() {
+    let mut problems = Vec::new();
+    for e in &EXPERIMENTS {
+        let base = e.params().unwrap_or_else(|err| panic!("{}: {err}", e.id));
+        problems.extend(stale(e.id, &base, e.figures));
+        assert_eq!(e.see.matches("{}").count(), e.figures.len(), "{}: placeholders and figures", e.id);
+    }
+    for f in &PAPER_FIGURES {
+        problems.extend(stale(&format!("Fig. {}", f.figure), &f.base(), f.figures));
+        assert_eq!(f.see.matches("{}").count(), f.figures.len(), "Fig. {}: placeholders and figures", f.figure);
+    }
+    assert!(problems.is_empty(), "stale figures:\n{}", problems.join("\n"));
+}
+
+#[test]
+fn there_are_at_least_eight_experiments_with_unique_ids_and_every_part() {
+    assert!(EXPERIMENTS.len() >= 8);
+    for (i, e) in EXPERIMENTS.iter().enumerate() {
+        assert!(EXPERIMENTS[..i].iter().all(|o| o.id != e.id), "{} twice", e.id);
+        for (part, text) in [("title", e.title), ("question", e.question), ("predict", e.predict), ("run", e.run)] {
+            assert!(text.len() > 10, "{}: no {part}", e.id);
+        }
+        assert!(e.explain.len() > 10 && e.see.len() > 10 && !e.figures.is_empty(), "{}", e.id);
+    }
+    assert_eq!(EXPERIMENTS.iter().filter(|e| e.mystery.is_some()).count(), 1, "one mystery experiment");
+}
+
+#[test]
+fn each_link_names_parameters_the_table_knows_within_their_limits() {
+    use flexarm::model::spec::Domain;
+    for e in &EXPERIMENTS {
+        let link = e.link();
+        assert!(
+            link.chars().all(|c| c.is_ascii_alphanumeric() || "=&._,-[]".contains(c)),
+            "{}: {link} needs no percent escape",
+            e.id
+        );
+        let p = e.params().unwrap();
+        flexarm::model::validate::validate(&p).unwrap_or_else(|err| panic!("{}: {err}", e.id));
+        for key in e.lock.iter().chain(e.hide) {
+            assert!(spec::find(key).is_some(), "{}: {key}", e.id);
+        }
+        for (key, from, to) in e.ranges {
+            let s = spec::find(key).unwrap_or_else(|| panic!("{}: {key}", e.id));
+            let scale = s.control.map_or(1.0, |c| c.scale);
+            let (a, b) = (from.parse::<f64>().unwrap() * scale, to.parse::<f64>().unwrap() * scale);
+            let (min, max) = match s.domain {
+                Domain::Real { min, max } => (min, max),
+                Domain::Count { min, max } => (min as f64, max as f64),
+                Domain::Choice { .. } => panic!("{}: a range on the choice {key}", e.id),
+            };
+            assert!(min <= a && a < b && b <= max, "{}: range of {key}", e.id);
+            let v = s.number(&p).unwrap();
+            assert!(a <= v && v <= b, "{}: {key} = {v} outside its range", e.id);
+        }
+        if let Some((key, _)) = e.mystery {
+            assert!(matches!(spec::find(key).unwrap().domain, Domain::Real { .. }), "{}: a mystery must be real", e.id);
+            assert!(!link.contains(&format!("{key}=")), "{}: the mystery key shows in {link}", e.id);
+        }
+        assert!(flexarm::plot::views::VIEWS.iter().any(|v| v.id == e.view), "{}: view {}", e.id, e.view);
+    }
+}
+
+/// The table of the paper's figures in a markdown text: from its header line to the
+/// first line that is not a table row.
+fn table_in(text: &str) -> Option<String> {
+    let header = lesson::paper_table().lines().next().unwrap().to_string();
+    let start = text.find(&header)?;
+    let rows: Vec<&str> = text[start..].lines().take_while(|l| l.starts_with('|')).collect();
+    Some(rows.iter().map(|l| format!("{l}\n")).collect())
+}
+
+#[test]
+fn the_teaching_notes_are_a_fresh_rendering() {
+    let checked_in = std::fs::read_to_string(TEACHING).unwrap_or_default();
+    assert!(
+        checked_in == lesson::teaching_markdown(),
+        "docs/teaching.md differs from a fresh rendering: write it again with \
+         `cargo test --test lesson -- --ignored write_teaching`"
+    );
+}
+
+#[test]
+#[ignore = "writes docs/teaching.md and the table of docs/model.md §9"]
+fn write_teaching() {
+    std::fs::write(TEACHING, lesson::teaching_markdown()).unwrap();
+    let model = std::fs::read_to_string(MODEL).unwrap();
+    if let Some(old) = table_in(&model) {
+        std::fs::write(MODEL, model.replacen(&old, &lesson::paper_table(), 1)).unwrap();
+    }
+    assert!(Path::new(TEACHING).is_file());
+}
+
+#[test]
+fn the_qr_code_reads_back_as_the_link() {
+    for e in &EXPERIMENTS {
+        let text = format!("https://example.org/flexarm/index.html#{}", e.link());
+        let (width, dark) = qr::modules(&text).unwrap();
+        // A bitmap of 4 pixels a module with the quiet zone, for an independent decoder.
+        let side = (width + 2 * qr::QUIET_ZONE) * 4;
+        let mut img = rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| {
+            let (mx, my) = ((x / 4).wrapping_sub(qr::QUIET_ZONE), (y / 4).wrapping_sub(qr::QUIET_ZONE));
+            if mx < width && my < width && dark[my * width + mx] {
+                0
+            } else {
+                255
+            }
+        });
+        let grids = img.detect_grids();
+        assert_eq!(grids.len(), 1, "{}", e.id);
+        let (_, content) = grids[0].decode().unwrap();
+        assert_eq!(content, text);
+        let svg = qr::qr_svg(&text, 160, "QR code").unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        assert_eq!(doc.root_element().attribute("role"), Some("img"));
+        // Each row's runs of dark modules are the path's rectangles.
+        let runs: usize =
+            dark.chunks(width).map(|row| row.windows(2).filter(|w| w[1] && !w[0]).count() + usize::from(row[0])).sum();
+        assert_eq!(svg.matches('M').count(), runs, "{}", e.id);
+    }
+    assert!(qr::qr_svg(&"x".repeat(5000), 100, "").is_err());
+}
