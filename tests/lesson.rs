@@ -5,11 +5,12 @@
 
 use std::path::Path;
 
-use flexarm::lesson::{self, qr, Quote, EXPERIMENTS, PAPER_FIGURES};
+use flexarm::lesson::{self, Quote, EXPERIMENTS, PAPER_FIGURES};
 use flexarm::model::spec;
 use flexarm::Params;
 
 const TEACHING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/teaching.md");
+const PAGE_TABLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/lesson/table.js");
 const MODEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/model.md");
 
 /// Every quote whose recomputed text differs from the quoted one, as messages.
@@ -102,52 +103,29 @@ fn table_in(text: &str) -> Option<String> {
 }
 
 #[test]
-fn the_teaching_notes_are_a_fresh_rendering() {
+fn the_teaching_notes_and_the_page_table_are_fresh_renderings() {
     let checked_in = std::fs::read_to_string(TEACHING).unwrap_or_default();
     assert!(
         checked_in == lesson::teaching_markdown(),
         "docs/teaching.md differs from a fresh rendering: write it again with \
          `cargo test --test lesson -- --ignored write_teaching`"
     );
+    assert!(
+        std::fs::read_to_string(PAGE_TABLE).unwrap_or_default() == lesson::page_module(),
+        "www/lesson/table.js differs from a fresh rendering: write it again with \
+         `cargo test --test lesson -- --ignored write_teaching`"
+    );
 }
 
 #[test]
-#[ignore = "writes docs/teaching.md and the table of docs/model.md §9"]
+#[ignore = "writes docs/teaching.md, www/lesson/table.js and the table of docs/model.md §9"]
 fn write_teaching() {
     std::fs::write(TEACHING, lesson::teaching_markdown()).unwrap();
+    std::fs::create_dir_all(Path::new(PAGE_TABLE).parent().unwrap()).unwrap();
+    std::fs::write(PAGE_TABLE, lesson::page_module()).unwrap();
     let model = std::fs::read_to_string(MODEL).unwrap();
     if let Some(old) = table_in(&model) {
         std::fs::write(MODEL, model.replacen(&old, &lesson::paper_table(), 1)).unwrap();
     }
     assert!(Path::new(TEACHING).is_file());
-}
-
-#[test]
-fn the_qr_code_reads_back_as_the_link() {
-    for e in &EXPERIMENTS {
-        let text = format!("https://example.org/flexarm/index.html#{}", e.link());
-        let (width, dark) = qr::modules(&text).unwrap();
-        // A bitmap of 4 pixels a module with the quiet zone, for an independent decoder.
-        let side = (width + 2 * qr::QUIET_ZONE) * 4;
-        let mut img = rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| {
-            let (mx, my) = ((x / 4).wrapping_sub(qr::QUIET_ZONE), (y / 4).wrapping_sub(qr::QUIET_ZONE));
-            if mx < width && my < width && dark[my * width + mx] {
-                0
-            } else {
-                255
-            }
-        });
-        let grids = img.detect_grids();
-        assert_eq!(grids.len(), 1, "{}", e.id);
-        let (_, content) = grids[0].decode().unwrap();
-        assert_eq!(content, text);
-        let svg = qr::qr_svg(&text, 160, "QR code").unwrap();
-        let doc = roxmltree::Document::parse(&svg).unwrap();
-        assert_eq!(doc.root_element().attribute("role"), Some("img"));
-        // Each row's runs of dark modules are the path's rectangles.
-        let runs: usize =
-            dark.chunks(width).map(|row| row.windows(2).filter(|w| w[1] && !w[0]).count() + usize::from(row[0])).sum();
-        assert_eq!(svg.matches('M').count(), runs, "{}", e.id);
-    }
-    assert!(qr::qr_svg(&"x".repeat(5000), 100, "").is_err());
 }

@@ -78,7 +78,7 @@ pub fn simulate(params: JsValue) -> Result<Simulation, JsValue> {
 /// The view choices as the page sends them.
 #[derive(Debug, Default, Deserialize)]
 #[serde(default, rename_all = "camelCase")]
-struct ViewOptions {
+pub(crate) struct ViewOptions {
     motor: bool,
     wrist: bool,
     time_index: usize,
@@ -89,6 +89,8 @@ struct ViewOptions {
     record: bool,
     /// The charts the view shows, for the readout (`torque` and `force` when absent).
     panels: Option<Vec<String>>,
+    /// The page's theme (`src/plot/views.rs` THEMES), if not the default.
+    theme: Option<String>,
 }
 
 fn view_options(value: JsValue) -> Result<ViewOptions, JsValue> {
@@ -98,24 +100,32 @@ fn view_options(value: JsValue) -> Result<ViewOptions, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(|e| Error::new(&format!("view options: {e}")).into())
 }
 
-fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
-    view_of(&view_options(value)?)
+/// The view and the options it came with.
+fn view_from_js(value: JsValue) -> Result<(View, ViewOptions), JsValue> {
+    let options = view_options(value)?;
+    let (view, _) = view_of(&options)?;
+    Ok((view, options))
 }
 
 fn view_of(o: &ViewOptions) -> Result<(View, bool), JsValue> {
+    let ratio = o.ratio.filter(|r| r.is_finite() && *r > 0.0).unwrap_or(1.0);
+    let theme = match o.theme.as_deref() {
+        None => None,
+        Some(id) => Some(plot::views::theme(id).ok_or_else(|| Error::new(&format!("view options: no theme `{id}`")))?),
+    };
     let view = View {
         motor: o.motor,
         wrist: o.wrist,
         time_index: o.time_index,
         exaggeration: o.exaggeration.filter(|g| g.is_finite() && *g > 0.0),
-        font_px: font_px(o.ratio),
+        font_px: font_px(ratio * theme.map_or(1.0, |t| t.text_scale)),
+        line_px: theme.map_or(0, |t| libm::round(f64::from(t.line_px) * ratio).clamp(1.0, 32.0) as u32),
     };
     Ok((view, o.record))
 }
 
 /// The font size in device pixels for a pixel ratio (8 to 64 px, whatever the ratio).
-fn font_px(ratio: Option<f64>) -> u32 {
-    let ratio = ratio.filter(|r| r.is_finite() && *r > 0.0).unwrap_or(1.0);
+fn font_px(ratio: f64) -> u32 {
     libm::round(f64::from(plot::DEFAULT_FONT_PX) * ratio).clamp(8.0, 64.0) as u32
 }
 
@@ -140,8 +150,8 @@ fn on_context(
     view: JsValue,
     draw: impl FnOnce(&DrawingArea<ContextBackend, Shift>, &View, usize) -> Result<Drawn, PlotError>,
 ) -> Result<JsValue, JsValue> {
-    let (view, record) = view_from_js(view)?;
-    let texts = record.then(|| Rc::new(RefCell::new(Vec::new())));
+    let (view, options) = view_from_js(view)?;
+    let texts = options.record.then(|| Rc::new(RefCell::new(Vec::new())));
     let backend = ContextBackend::new(context, texts.clone());
     let (width, height) = backend.get_size();
     let area = backend.into_drawing_area();
@@ -152,7 +162,7 @@ fn on_context(
         height,
         plots: drawn.plots,
         legends: drawn.legends,
-        curves: record.then_some(drawn.curves),
+        curves: options.record.then_some(drawn.curves),
         texts: texts.map(|t| t.take()),
     };
     to_js(&layout)

@@ -13,7 +13,7 @@ use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::spec::{ParamSpec, PARAMS};
 use crate::model::sweep::{Figure, SWEEP_FIGURES};
 use crate::model::{Params, WarningKind};
-use crate::plot::views::{MAX_CANVASES, VIEWS};
+use crate::plot::views::{MAX_CANVASES, THEMES, VIEWS};
 
 /// The figures of the compare view's table, in its column order (keys of [`SWEEP_FIGURES`]).
 pub const COMPARE_FIGURES: [&str; 8] = [
@@ -169,4 +169,10 @@ pub fn compare_keys() -> Vec<String> {
 #[wasm_bindgen(js_name = maxTimeIndex)]
 pub fn max_time_index() -> u32 {
     crate::model::spec::MAX_SAMPLES_INTERVALS as u32
+}
+
+/// The page's themes besides the default: [{id, label, linePx, textScale}].
+#[wasm_bindgen]
+pub fn themes() -> Result<JsValue, JsValue> {
+    to_js(&THEMES)
 }

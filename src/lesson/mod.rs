@@ -10,12 +10,13 @@
 
 mod experiments;
 mod measure;
+mod page;
 mod paper;
-pub mod qr;
 mod teaching;
 
 pub use experiments::EXPERIMENTS;
 pub use measure::{quote, Measure, Quote, Round, Setting};
+pub use page::page_module;
 pub use paper::{PaperFigure, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
 pub use teaching::{paper_table, teaching_markdown};
 
@@ -117,31 +118,38 @@ impl Experiment {
         Ok(p)
     }
 
-    /// Its link as a URL hash without the `#`, in the order the page writes a hash.
+    /// Its link as a URL hash without the `#`, in the order the page writes a hash:
+    /// the view, the parameters in the order of the table, the view entries, then the
+    /// lesson's entries.
     pub fn link(&self) -> String {
         let mut parts = Vec::new();
         if self.view != crate::plot::views::VIEWS[0].id {
             parts.push(format!("view={}", self.view));
         }
-        let mut settings = self.settings.to_vec();
-        settings.sort_by_key(|(key, _)| spec::PARAMS.iter().position(|s| s.key == *key));
-        parts.extend(settings.iter().map(|(k, v)| format!("{k}={v}")));
+        // In the table's order, found by key (no sort: the page's wasm stays small).
+        let in_order = |keys: &[&str]| -> Vec<&'static str> {
+            spec::PARAMS.iter().map(|s| s.key).filter(|k| keys.contains(k)).collect()
+        };
+        let keys: Vec<&str> = self.settings.iter().map(|(k, _)| *k).collect();
+        for key in in_order(&keys) {
+            for (k, v) in self.settings.iter().filter(|(k, _)| *k == key) {
+                parts.push(format!("{k}={v}"));
+            }
+        }
         parts.extend(self.entries.iter().map(|(k, v)| format!("{k}={v}")));
         parts.push(format!("exp={}", self.id));
-        let list = |keys: &[&str]| {
-            let mut keys = keys.to_vec();
-            keys.sort_by_key(|key| spec::PARAMS.iter().position(|s| s.key == *key));
-            keys.join(",")
-        };
         if !self.lock.is_empty() {
-            parts.push(format!("lock={}", list(self.lock)));
+            parts.push(format!("lock={}", in_order(self.lock).join(",")));
         }
         if !self.hide.is_empty() {
-            parts.push(format!("hide={}", list(self.hide)));
+            parts.push(format!("hide={}", in_order(self.hide).join(",")));
         }
-        let mut ranges = self.ranges.to_vec();
-        ranges.sort_by_key(|(key, ..)| spec::PARAMS.iter().position(|s| s.key == *key));
-        parts.extend(ranges.iter().map(|(k, a, b)| format!("range.{k}={a},{b}")));
+        let keys: Vec<&str> = self.ranges.iter().map(|(k, ..)| *k).collect();
+        for key in in_order(&keys) {
+            for (k, a, b) in self.ranges.iter().filter(|(k, ..)| *k == key) {
+                parts.push(format!("range.{k}={a},{b}"));
+            }
+        }
         if let Some((key, value)) = self.mystery {
             parts.push(format!("mystery={}", mystery_code(key, value)));
         }

@@ -147,25 +147,26 @@ fn y_range(lines: &[Line]) -> (f64, f64) {
     (lo - 0.08 * span, hi + 0.08 * span)
 }
 
-/// The legend of a set of lines: one entry per distinct label.
-fn line_entries(lines: &[Line]) -> Vec<LegendEntry> {
+/// The legend of a set of lines drawn at least `line_px` wide: one entry per distinct label.
+fn line_entries(lines: &[Line], line_px: u32) -> Vec<LegendEntry> {
     let mut out: Vec<LegendEntry> = Vec::new();
     for l in lines.iter().filter(|l| !l.label.is_empty()) {
         if !out.iter().any(|e| e.label == l.label) {
-            out.push(LegendEntry::line(&l.label, l.color, l.dashed, l.width));
+            out.push(LegendEntry::line(&l.label, l.color, l.dashed, l.width.max(line_px)));
         }
     }
     out
 }
 
-/// Draws the lines (split at gaps) and records their pixels.
+/// Draws the lines (split at gaps), each at least `line_px` wide, and records their pixels.
 fn draw_lines<DB: DrawingBackend>(
     chart: &mut layout::Chart<DB>,
     lines: &[Line],
+    line_px: u32,
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     for line in lines {
-        let style = line.color.stroke_width(line.width);
+        let style = line.color.stroke_width(line.width.max(line_px));
         for segment in line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
             if segment.is_empty() {
                 continue;
@@ -181,19 +182,19 @@ fn draw_lines<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draws a time chart on the whole drawing area.
+/// Draws a time chart on the whole drawing area, its lines at least `line_px` wide.
 pub(crate) fn draw_time<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     c: &TimeChart,
-    font_px: u32,
+    (font_px, line_px): (u32, u32),
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
     let (y0, y1) = y_range(&c.lines);
     let t1 = if c.t_end > 0.0 { c.t_end } else { 1.0 };
-    let mut entries = if c.legend_per_line { line_entries(&c.lines) } else { Vec::new() };
+    let mut entries = if c.legend_per_line { line_entries(&c.lines, line_px) } else { Vec::new() };
     for (label, dashed) in &c.extra_legend {
-        entries.push(LegendEntry::line(label, palette::INK, *dashed, 2));
+        entries.push(LegendEntry::line(label, palette::INK, *dashed, 2u32.max(line_px)));
     }
     for b in &c.bands {
         if !entries.iter().any(|e| e.label == b.label) {
@@ -217,24 +218,24 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
             .draw_series(std::iter::once(Rectangle::new([(band.from, y0), (b, y1)], band.color.mix(0.55).filled())))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, drawn)?;
+    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
     if let Some(t) = c.cursor {
-        chart
-            .draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], palette::GREY.stroke_width(1))))
-            .map_err(fail)?;
+        let style = palette::GREY.stroke_width(1u32.max(line_px));
+        chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
     }
     Ok(())
 }
 
-/// Draws an x-y chart on the whole drawing area (which it does not fill).
+/// Draws an x-y chart on the whole drawing area (which it does not fill), its lines at
+/// least `line_px` wide.
 pub(crate) fn draw_xy<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     c: &XyChart,
-    font_px: u32,
+    (font_px, line_px): (u32, u32),
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     let (y0, y1) = y_range(&c.lines);
-    let entries = line_entries(&c.lines);
+    let entries = line_entries(&c.lines, line_px);
     let frame = Frame {
         title: &c.title,
         x_label: &c.x_label,
@@ -247,10 +248,13 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
     let mut chart = layout::chart(area, &frame, &entries, drawn)?;
     if let Some(x) = c.marker.filter(|x| x.is_finite() && *x >= c.x_range.0.min(c.x_range.1)) {
         chart
-            .draw_series(std::iter::once(PathElement::new(vec![(x, y0), (x, y1)], palette::GREY.stroke_width(2))))
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(x, y0), (x, y1)],
+                palette::GREY.stroke_width(2u32.max(line_px)),
+            )))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, drawn)?;
+    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
     if c.dots {
         for line in &c.lines {
             let dots = line.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite());

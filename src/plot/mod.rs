@@ -78,6 +78,8 @@ pub struct View {
     pub exaggeration: Option<f64>,
     /// Font size of every text, px.
     pub font_px: u32,
+    /// The thinnest line of a chart or the scene, px (0: every line as drawn).
+    pub line_px: u32,
 }
 
 /// The charts' font size at one device pixel per CSS pixel, px.
@@ -85,7 +87,7 @@ pub const DEFAULT_FONT_PX: u32 = 15;
 
 impl Default for View {
     fn default() -> Self {
-        View { motor: false, wrist: false, time_index: 0, exaggeration: None, font_px: DEFAULT_FONT_PX }
+        View { motor: false, wrist: false, time_index: 0, exaggeration: None, font_px: DEFAULT_FONT_PX, line_px: 0 }
     }
 }
 
@@ -316,7 +318,7 @@ pub fn draw_time_chart<DB: DrawingBackend>(
     view: &View,
 ) -> Result<Drawn, PlotError> {
     let mut drawn = Drawn::default();
-    chart::draw_time(area, chart, view.font_px, &mut drawn)?;
+    chart::draw_time(area, chart, (view.font_px, view.line_px), &mut drawn)?;
     Ok(drawn)
 }
 
@@ -375,7 +377,7 @@ fn draw_xy_chart<DB: DrawingBackend>(
 ) -> Result<Drawn, PlotError> {
     let mut drawn = Drawn::default();
     area.fill(&WHITE).map_err(fail)?;
-    chart::draw_xy(area, chart, view.font_px, &mut drawn)?;
+    chart::draw_xy(area, chart, (view.font_px, view.line_px), &mut drawn)?;
     Ok(drawn)
 }
 

@@ -94,13 +94,13 @@ pub fn draw_scene<DB: DrawingBackend>(
     );
     top += layout::caption(area, &title, px + 2, top)?;
     let mut entries = vec![
-        LegendEntry::line("surface at start", palette::GREY, true, 2),
+        LegendEntry::line("surface at start", palette::GREY, true, 2u32.max(view.line_px)),
         LegendEntry::line("surface now", palette::GREEN, false, 3),
         LegendEntry::line("link 2", palette::BLUE, false, 4),
     ];
     if let Some(o) = &replayed {
         entries.push(LegendEntry::line("planned tip path", palette::ORANGE, false, 4));
-        entries.push(LegendEntry::line(&o.label, palette::PURPLE, false, 2));
+        entries.push(LegendEntry::line(&o.label, palette::PURPLE, false, 2u32.max(view.line_px)));
     }
     top += layout::legend_strip(area, &entries, top, px, &mut drawn)?;
 
@@ -138,22 +138,33 @@ pub fn draw_scene<DB: DrawingBackend>(
     let inside = |q: &(f64, f64)| (q.0 - cx).abs() <= hw && (q.1 - cy).abs() <= hh;
     let start: Vec<(f64, f64)> = start.into_iter().filter(inside).collect();
     let now: Vec<(f64, f64)> = now.into_iter().filter(inside).collect();
-    let grey = palette::GREY.stroke_width(2);
+    let grey = palette::GREY.stroke_width(2u32.max(view.line_px));
     chart.draw_series(DashedLineSeries::new(start.iter().copied(), 6, 5, grey)).map_err(fail)?;
-    chart.draw_series(LineSeries::new(now.iter().copied(), palette::GREEN.stroke_width(3))).map_err(fail)?;
+    chart
+        .draw_series(LineSeries::new(now.iter().copied(), palette::GREEN.stroke_width(3u32.max(view.line_px))))
+        .map_err(fail)?;
     if let Some(o) = &replayed {
         // The planned path under the replayed one, wider, so both show where they meet.
         let planned: Vec<(f64, f64)> = o.planned.iter().copied().filter(inside).collect();
         let path: Vec<(f64, f64)> = o.replayed.iter().copied().filter(inside).collect();
-        chart.draw_series(LineSeries::new(planned.iter().copied(), palette::ORANGE.stroke_width(4))).map_err(fail)?;
-        chart.draw_series(LineSeries::new(path.iter().copied(), palette::PURPLE.stroke_width(2))).map_err(fail)?;
+        chart
+            .draw_series(LineSeries::new(planned.iter().copied(), palette::ORANGE.stroke_width(4u32.max(view.line_px))))
+            .map_err(fail)?;
+        chart
+            .draw_series(LineSeries::new(path.iter().copied(), palette::PURPLE.stroke_width(2u32.max(view.line_px))))
+            .map_err(fail)?;
         layout::record_curve(&chart, &planned, &mut drawn);
         layout::record_curve(&chart, &path, &mut drawn);
     }
     chart
-        .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), joint], palette::INK.stroke_width(6))))
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), joint],
+            palette::INK.stroke_width(6u32.max(view.line_px)),
+        )))
         .map_err(fail)?;
-    chart.draw_series(LineSeries::new(link2.iter().copied(), palette::BLUE.stroke_width(4))).map_err(fail)?;
+    chart
+        .draw_series(LineSeries::new(link2.iter().copied(), palette::BLUE.stroke_width(4u32.max(view.line_px))))
+        .map_err(fail)?;
     chart
         .draw_series([
             Circle::new((0.0, 0.0), 9, palette::INK.filled()),
@@ -169,7 +180,7 @@ pub fn draw_scene<DB: DrawingBackend>(
         layout::record_curve(&chart, curve, &mut drawn);
     }
     if let Some(o) = &replayed {
-        let arm = palette::PURPLE.stroke_width(2);
+        let arm = palette::PURPLE.stroke_width(2u32.max(view.line_px));
         chart.draw_series(DashedLineSeries::new(o.arm.iter().copied(), 7, 4, arm)).map_err(fail)?;
         chart.draw_series(std::iter::once(Circle::new(o.tip, 11, arm))).map_err(fail)?;
         layout::record_curve(&chart, &o.arm, &mut drawn);

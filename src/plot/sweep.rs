@@ -161,7 +161,7 @@ pub fn draw_sweep<DB: DrawingBackend>(
     let parts = area.split_evenly((charts.len().max(1), 1));
     let mut drawn = Drawn::default();
     for (part, c) in parts.iter().zip(&charts) {
-        chart::draw_xy(part, c, view.font_px, &mut drawn)?;
+        chart::draw_xy(part, c, (view.font_px, view.line_px), &mut drawn)?;
     }
     Ok(drawn)
 }

@@ -87,6 +87,33 @@ pub const VIEWS: [ViewSpec; 4] = [
 /// The most canvases a view draws on: its charts and the replay's.
 pub const MAX_CANVASES: usize = 5;
 
+/// A theme of the page (`theme=...` in its link) and what it asks of the charts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Theme {
+    /// Its id, as the link writes it.
+    pub id: &'static str,
+    /// What it is for, as a label.
+    pub label: &'static str,
+    /// The thinnest chart line, CSS px.
+    pub line_px: u32,
+    /// The charts' text size against the default.
+    pub text_scale: f64,
+}
+
+/// The page's themes besides its default one.
+pub const THEMES: [Theme; 1] = [Theme {
+    id: "projector",
+    label: "Projector: high contrast, thick lines, large text",
+    line_px: 3,
+    text_scale: 1.25,
+}];
+
+/// The theme of an id, if there is one.
+pub fn theme(id: &str) -> Option<&'static Theme> {
+    THEMES.iter().find(|t| t.id == id)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::sweep::SweepPanel;

@@ -1,0 +1,181 @@
+// The experiments of the page's menu and the mystery entry's mask, written from
+// src/lesson/ by `cargo test --test lesson -- --ignored write_teaching`: edit them there.
+
+/** The bytes (as text) a link's `mystery` entry is XOR-ed with before base64url. */
+export const MYSTERY_MASK = "flexarm lesson";
+
+/** Every experiment, in the order of the menu. */
+export const EXPERIMENTS = Object.freeze([
+  {
+    "id": "flexible-effect",
+    "title": "The flexible effect and where it grows",
+    "question": "How much does the flexibility of link 2 change the joint torques, and how does the change grow as the beam gets softer?",
+    "view": "flexible",
+    "link": "view=flexible&exp=flexible-effect&lock=ks,duration&range.ei2=0.5,10",
+    "settings": [],
+    "mystery": null,
+    "predict": "If the flexural rigidity EI is halved, does the largest deflection double, grow less than that, or grow more? And the flexible part of the torque τ2?",
+    "run": "Move \"Link 2 flexural rigidity EI\" from 10 down to 0.5 N m². At a few values write down \"Largest deflection\" and \"Peak |tau2 - tau2 rigid|\", and look at when in the motion the flexible part of the torques is largest.",
+    "explain": "Why does the deflection grow about as 1/EI? What loads the beam, and why is the flexible part of τ2 largest where it is?",
+    "lock": [
+      "ks",
+      "duration"
+    ],
+    "hide": []
+  },
+  {
+    "id": "stop-vibration",
+    "title": "How long must the motion take?",
+    "question": "When the arm stops, the beam keeps vibrating. How long must the motion take for this residual vibration to stay small?",
+    "view": "flexible",
+    "link": "view=flexible&dwell=1&exp=stop-vibration&lock=ei2,dwell,joint_profile&range.duration=0.5,10",
+    "settings": [
+      [
+        "dwell",
+        "1"
+      ]
+    ],
+    "mystery": null,
+    "predict": "The beam's first mode vibrates several times a second. If the motion takes 1 s instead of 5 s, how much larger do you expect the vibration after the stop to be: five times, a hundred times, more?",
+    "run": "The shaded part of the time plots is a 1 s hold after the motion. Set \"Duration T\" to 0.5, 1, 2 and 5 s and read \"Residual vibration\" each time; watch the deflection at mid-span in the hold.",
+    "explain": "Why does a slower motion leave so much less vibration? Compare the duration with the period of the first mode.",
+    "lock": [
+      "dwell",
+      "ei2",
+      "joint_profile"
+    ],
+    "hide": []
+  },
+  {
+    "id": "joint-profile",
+    "title": "Which joint profile excites the beam least?",
+    "question": "The arm can follow a sine (cycloidal), a polynomial (quintic) or a Gaussian velocity profile between the same two points in the same time. Which one leaves the beam vibrating least?",
+    "view": "compare",
+    "link": "view=compare&duration=1&dwell=1&compare=joint_profile&exp=joint-profile&lock=dwell&range.duration=0.5,5",
+    "settings": [
+      [
+        "duration",
+        "1"
+      ],
+      [
+        "dwell",
+        "1"
+      ]
+    ],
+    "mystery": null,
+    "predict": "Sketch the three velocity profiles. Which has the gentlest start and stop, and which do you expect to leave the least vibration after the stop?",
+    "run": "The compare view runs the three joint profiles of a 1 s motion with a 1 s hold. Read the \"residual vibration\" column and the peak torques, and look at the deflection in the hold. Then set \"Duration T\" to 2 s and read them again.",
+    "explain": "What feature of a profile decides how much vibration it leaves: its peak acceleration, or how abruptly its acceleration starts and stops?",
+    "lock": [
+      "dwell"
+    ],
+    "hide": []
+  },
+  {
+    "id": "paper-torques",
+    "title": "Do the paper's printed torques hold the arm on the surface?",
+    "question": "The paper prints equations for the torques. If a motor applied exactly those torques, would the tip follow the planned path along the surface?",
+    "view": "paper",
+    "link": "formulation=paper&replay=flexible&exp=paper-torques&lock=replay",
+    "settings": [
+      [
+        "formulation",
+        "paper"
+      ],
+      [
+        "replay",
+        "flexible"
+      ]
+    ],
+    "mystery": null,
+    "predict": "The replay drives an independent model of the arm with the computed torques and shows how far the tip strays from the plan. What do you expect for the paper's printed equations, and for the consistent ones?",
+    "run": "Read the replay's sentence and its tip-error chart with formulation \"paper\", then switch \"Formulation\" to \"consistent\" and read them again. Press Play and watch the replayed arm in the scene.",
+    "explain": "The printed contact torque gives the surface spring the wrong sign and counts the payload's inertia twice (docs/model.md §7). Why does a wrong sign of the spring push the tip away from the surface instead of pressing it on?",
+    "lock": [
+      "replay"
+    ],
+    "hide": []
+  },
+  {
+    "id": "rigid-miss",
+    "title": "How far do the rigid torques miss?",
+    "question": "A controller designer who treats link 2 as rigid computes simpler torques. How far off the path would those torques drive the real, flexible arm?",
+    "view": "paper",
+    "link": "replay=rigid&exp=rigid-miss&lock=formulation,replay&range.ei2=1,10",
+    "settings": [
+      [
+        "replay",
+        "rigid"
+      ]
+    ],
+    "mystery": null,
+    "predict": "The rigid torques differ from the flexible ones by a few per cent. Do you expect the tip to miss the path by micrometres, millimetres or centimetres?",
+    "run": "Read the replay's sentence with the rigid torques replayed. Then set EI to 1 N m² and read it again.",
+    "explain": "Why does a small error in the torques become a large error at the tip? Think of what the beam's deflection does when the torques do not account for it.",
+    "lock": [
+      "replay",
+      "formulation"
+    ],
+    "hide": []
+  },
+  {
+    "id": "contact-force",
+    "title": "The contact spring and the force at the end of the rotation",
+    "question": "The surface turns from 120° to 150° while the arm moves (the paper's Figs 5a to 5d). What does the rotation do to the contact force, and does it matter how the surface turns?",
+    "view": "compare",
+    "link": "view=compare&compare=surface.profile&exp=contact-force&lock=joint_profile,surface.alpha_start,surface.alpha_end&range.ks=5,40",
+    "settings": [],
+    "mystery": null,
+    "predict": "The arm's path is planned on the surface at rest. When the surface turns into that path, does the contact force rise, fall or stay? Which of the four rotation profiles do you expect to end with the largest force?",
+    "run": "The compare view overlays the five surface profiles with the sine joint motion (stationary is the paper's Fig. 4, the others Figs 5a to 5d). Read the peak forces, then move \"Contact stiffness ks\" to 20 N/m.",
+    "explain": "Why do all four rotating profiles end at the same force, and why does the force scale with ks? What does that say about the spring model of the contact?",
+    "lock": [
+      "joint_profile",
+      "surface.alpha_start",
+      "surface.alpha_end"
+    ],
+    "hide": []
+  },
+  {
+    "id": "modes",
+    "title": "How many modes are enough?",
+    "question": "The beam's motion is a sum of mode shapes; the page computes a few of them. How many are needed before the torques stop changing?",
+    "view": "flexible",
+    "link": "view=flexible&modes=1&exp=modes&lock=ei2,duration&range.modes=1,8",
+    "settings": [
+      [
+        "modes",
+        "1"
+      ]
+    ],
+    "mystery": null,
+    "predict": "Each mode added is stiffer and faster than the last. Do you expect the flexible part of the torques to change much from 1 to 2 modes? From 3 to 6?",
+    "run": "Step \"Number of modes\" from 1 to 8. Each time read \"Peak |tau2 - tau2 rigid|\" and \"Mode change\", the change of the torques when the highest mode is dropped.",
+    "explain": "Why do the higher modes matter so little here? Which part of the deflection do the modes carry at all (look at the modal part of the mid-span deflection)?",
+    "lock": [
+      "ei2",
+      "duration"
+    ],
+    "hide": []
+  },
+  {
+    "id": "mystery-stiffness",
+    "title": "A mystery stiffness",
+    "question": "The contact stiffness ks of this surface is hidden. Find it from the force plot.",
+    "view": "paper",
+    "link": "exp=mystery-stiffness&lock=ei2,path.preload_depth&mystery=DR9YSlQ",
+    "settings": [],
+    "mystery": [
+      "ks",
+      "25"
+    ],
+    "predict": "The planned tip lies d = 2 cm inside the surface at rest, and the contact is a spring F = ks × (penetration). What force do you expect at t = 0 if ks were 10 N/m? How would you read ks off the force plot?",
+    "run": "Read the normal force fn at t = 0 on the contact force chart (move the time cursor to the start, or read the chart's table). Compare it with \"Peak penetration\" and with the preload depth d.",
+    "explain": "The link bends under the contact force. Why does the estimate fn(0) / d still give ks exactly? (Think of how the model places the tip: θ2 is the angle of the chord from joint 2 to the tip.)",
+    "lock": [
+      "path.preload_depth",
+      "ei2"
+    ],
+    "hide": []
+  }
+]);
