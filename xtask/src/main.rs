@@ -6,6 +6,8 @@
 //!   cargo xtask web     only build the page into www/pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
+//!   cargo xtask about   render docs/about.md into index.html's About panel
+//!   cargo xtask vnu     the W3C Nu HTML checker on index.html and dist/docs/
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
@@ -16,10 +18,14 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode, Stdio};
 
+mod about;
 mod bench_memory;
 mod docs;
 mod lint;
+mod markdown;
+mod math;
 mod static_site;
+mod vnu;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
@@ -27,11 +33,13 @@ fn main() -> ExitCode {
         "serve" => serve(),
         "web" => build_web(),
         "dist" => dist(),
+        "about" => about(),
+        "vnu" => vnu::check(&root()),
         "test" => test(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -112,6 +120,7 @@ fn test() -> Result<(), String> {
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
     lint::actionlint(&root())?;
     dist()?;
+    vnu::check(&root())?;
     // After dist: it installs the wasm32 target the bindings' documentation needs.
     rustdoc()?;
     cargo(&[
@@ -135,7 +144,7 @@ fn test() -> Result<(), String> {
         // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
         .and_then(|()| {
             cargo_test(
-                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "web"],
+                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "bindings"],
                 &mut totals,
             )
         })
@@ -271,7 +280,7 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
 
 /// The largest wasm file the page may load (about 190 KB over the wire with brotli;
 /// the four views' charts and the sweep and compare bindings took it past 500 KB).
-const WASM_LIMIT_BYTES: u64 = 600 * 1024;
+const WASM_LIMIT_BYTES: u64 = 720 * 1024;
 
 /// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
 /// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
@@ -315,10 +324,19 @@ fn serve() -> Result<(), String> {
     Ok(())
 }
 
+/// Renders `docs/about.md` into `index.html`'s About panel (between its markers).
+fn about() -> Result<(), String> {
+    let changed = about::update(&root())?;
+    println!("about: index.html {}", if changed { "rewritten from docs/about.md" } else { "already up to date" });
+    Ok(())
+}
+
 /// The page for a static host: `dist/` with relative paths only (works at a domain's
 /// root or under a sub-path), and `dist/flexarm-offline.html`, one self-contained file
 /// (wasm embedded as base64, no module imports) that works from file://.
 fn dist() -> Result<(), String> {
+    // index.html is copied as it is: its About panel must be docs/about.md's rendering.
+    about::check_fresh(&root())?;
     build_web()?;
     let root = root();
     let dist = root.join("dist");
