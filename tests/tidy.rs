@@ -80,6 +80,12 @@ fn the_core_knows_nothing_of_the_web_the_command_line_files_or_plotting() {
 }
 
 #[test]
+fn the_lessons_know_nothing_of_the_web_the_command_line_files_or_drawing() {
+    let hits = find(&["src/lesson"], &["plotters", "wasm_bindgen", "web_sys", "js_sys", "clap", "std::fs", "File::"]);
+    assert!(hits.is_empty(), "src/lesson names what it must not know:\n{}", hits.join("\n"));
+}
+
+#[test]
 fn only_the_command_line_knows_clap_and_the_file_system() {
     let hits =
         find(&["src/model", "src/plot", "src/bindings", "src/input.rs", "src/lib.rs"], &["clap", "std::fs", "File::"]);
@@ -138,7 +144,7 @@ const PLATFORM_MATH: [&str; 22] = [
 fn every_transcendental_function_in_the_core_and_the_plots_is_libms() {
     let mut needles = PLATFORM_MATH.to_vec();
     needles.push(".cbrt()");
-    let hits = find(&["src/model", "src/plot", "src/input.rs"], &needles);
+    let hits = find(&["src/model", "src/plot", "src/lesson", "src/input.rs"], &needles);
     assert!(hits.is_empty(), "use libm:: instead:\n{}", hits.join("\n"));
 }
 
@@ -259,7 +265,8 @@ fn every_test_docs_model_md_cites_exists_where_it_says() {
                     missing.push(format!("tests/{part}"));
                 }
             } else if let Some(f) = &file {
-                if part.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && part.contains('_') {
+                if part.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_') && part.contains('_')
+                {
                     cited += 1;
                     let body = std::fs::read_to_string(root().join("tests").join(f)).unwrap_or_default();
                     if !body.contains(&format!("fn {part}(")) {

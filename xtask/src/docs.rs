@@ -38,13 +38,22 @@ pub struct DocPage {
 }
 
 /// Every document rendered into `dist/docs/`.
-pub const PAGES: [DocPage; 1] = [DocPage {
-    source: "docs/model.md",
-    description: "What flexarm computes: the rigid-flexible two-link arm on a rotating surface after Ata and \
+pub const PAGES: [DocPage; 2] = [
+    DocPage {
+        source: "docs/model.md",
+        description: "What flexarm computes: the rigid-flexible two-link arm on a rotating surface after Ata and \
 Johar, every equation with its symbols and units, every choice and fix made to the paper, the defaults and limits, \
 and how each part is checked.",
-    sections: &SECTIONS,
-}];
+        sections: &SECTIONS,
+    },
+    DocPage {
+        source: "docs/teaching.md",
+        description: "Teaching with flexarm: lessons in one link (locked and hidden controls, a mystery \
+parameter, the projector theme, embedding), eight experiments with their questions, prompts and what to see, and \
+the paper's figures as presets.",
+        sections: &[],
+    },
+];
 
 /// The stylesheets and fonts the pages use, copied into `dist/`: (from, relative to the
 /// repository root; to, relative to `dist/`). Noto Sans Math (OFL) is a font with an
@@ -226,6 +235,15 @@ mod tests {
     fn a_formula_that_does_not_convert_fails_the_page_with_its_text() {
         let err = render("# T\n\nGood $x$, bad $\\notacommand_2$.\n", "d").unwrap_err();
         assert!(err.contains("`\\notacommand_2` does not convert"), "{err}");
+    }
+
+    #[test]
+    fn every_page_renders_and_passes_its_check() {
+        for page in PAGES {
+            let markdown = std::fs::read_to_string(crate::root().join(page.source)).unwrap();
+            let html = render(&markdown, page.description).unwrap();
+            check(&markdown, &html, page.sections).unwrap_or_else(|e| panic!("{}: {e}", page.source));
+        }
     }
 
     #[test]
