@@ -129,3 +129,61 @@ fn write_teaching() {
     }
     assert!(Path::new(TEACHING).is_file());
 }
+
+/// The dark modules of each text's QR code as www/lesson/qr.js draws them (through
+/// node), rows of '#' and '.'; None where the text is too long.
+fn js_qr_modules(texts: &[String]) -> Vec<Option<Vec<String>>> {
+    use std::io::Write;
+    let module = Path::new(env!("CARGO_MANIFEST_DIR")).join("www/lesson/qr.js");
+    let script = format!(
+        "import {{ readFileSync }} from 'node:fs'; import {{ qrModules }} from '{}';\n\
+         const texts = JSON.parse(readFileSync(0, 'utf8'));\n\
+         console.log(JSON.stringify(texts.map((t) => {{ const m = qrModules(t); \
+         return m && m.map((row) => row.map((d) => (d ? '#' : '.')).join('')); }})));",
+        module.display()
+    );
+    let mut child = std::process::Command::new("node")
+        .args(["--input-type=module", "-e", &script])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("node runs (cargo xtask test installs it)");
+    child.stdin.take().unwrap().write_all(serde_json::to_string(texts).unwrap().as_bytes()).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn the_worksheets_qr_code_reads_back_with_an_independent_decoder() {
+    let mut texts: Vec<String> =
+        EXPERIMENTS.iter().map(|e| format!("https://example.org/flexarm/index.html#{}", e.link())).collect();
+    // Byte lengths at the edges of versions 1, 2, 10 and 40 of level M (14, 26, 213 and
+    // 2331 bytes), and between, some with characters of several bytes.
+    for n in [1, 14, 15, 26, 27, 100, 213, 214, 412, 700, 1200, 2331] {
+        texts.push((0..n).map(|i| char::from(b'!' + (i * 7 % 90) as u8)).collect());
+    }
+    texts.push("θ₂ = 2π/3 · ks = 10 N/m · ä".repeat(9));
+    let codes = js_qr_modules(&texts);
+    for (text, rows) in texts.iter().zip(&codes) {
+        let rows = rows.as_ref().unwrap_or_else(|| panic!("no code for {} bytes", text.len()));
+        let width = rows.len();
+        assert!(rows.iter().all(|r| r.len() == width) && (width - 17) % 4 == 0, "{width} modules");
+        let quiet = 4;
+        let side = (width + 2 * quiet) * 3;
+        let mut img = rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| {
+            let (mx, my) = ((x / 3).wrapping_sub(quiet), (y / 3).wrapping_sub(quiet));
+            if mx < width && my < width && rows[my].as_bytes()[mx] == b'#' {
+                0
+            } else {
+                255
+            }
+        });
+        let grids = img.detect_grids();
+        assert_eq!(grids.len(), 1, "{} bytes: {} grids", text.len(), grids.len());
+        let (meta, content) = grids[0].decode().unwrap_or_else(|e| panic!("{} bytes: {e:?}", text.len()));
+        assert_eq!(&content, text);
+        assert_eq!(meta.ecc_level, 0, "level M");
+    }
+    assert_eq!(js_qr_modules(&["x".repeat(2332)]), vec![None], "2332 bytes are too many for level M");
+}

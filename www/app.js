@@ -3,17 +3,19 @@
 // from the tables Rust exports, and the controller that wires them (controller.js,
 // wire.js); the state lives in the URL hash (url.js, hash.js).
 
+import { wireClassroom } from './classroom.js';
 import { buildControls } from './controls.js';
 import { createController } from './controller.js';
 import { startEngine } from './client.js';
 import { collectErrors, showBanner } from './errors.js';
-import { dataUrl, wireExport } from './export.js';
+import { createExports, dataUrl, wireExport } from './export.js';
 import { attach, installHooks, mark } from './hooks.js';
 import { watchSizes } from './sizes.js';
 import { panelsOf } from './state.js';
 import { createStore } from './store.js';
 import { buildAbout } from './views/about.js';
 import { buildCompare } from './views/compare.js';
+import { createLessonView } from './views/lesson.js';
 import { createPresets } from './views/presets.js';
 import { createReadouts } from './views/readouts.js';
 import { status } from './views/status.js';
@@ -49,14 +51,20 @@ async function main(hooks) {
   views.compare = buildCompare(ctx, (key) => page.controller.choose('compare', key));
   views.sweep = buildSweep(ctx, (sweep) => page.controller.choose('sweep', sweep));
   views.presets = createPresets(ctx, byId('preset'), (params) => page.controller.setParams(params));
+  views.lesson = createLessonView(ctx, views);
+  views.panels = {};
   const controller = createController({ store, client, views, hooks });
   page.controller = controller;
-  wire({ store, controller, client });
+  const playback = wire({ store, controller, client });
+  const classroom = wireClassroom({ store, client, controller });
+  Object.assign(views.panels, classroom.panels);
   const panels = () => panelsOf(ctx, store.state).map((p) => p.id);
-  wireExport(client, () => panels().map((p) => `${store.state.view}-${p}`));
-  attach(hooks, { store, client, panels, dataUrl });
+  const exports = createExports({ client, store, flushUrl: controller.flushUrl });
+  wireExport(exports, () => panels().map((p) => `${store.state.view}-${p}`));
+  attach(hooks, { store, panels, dataUrl, exports, client, worksheet: classroom.worksheet });
   await nextTask();
   controller.loadFromHash();
+  if (store.state.lesson.play) playback.toggle();
   page.sizes = watchSizes(store, () => client.canvases, () => controller.send());
   // Below the fold: built when the page is idle.
   (window.requestIdleCallback || setTimeout)(() => buildAbout(ctx, document.querySelector('#about-defaults tbody')));

@@ -4,6 +4,7 @@
 
 import { hideBanner, showBanner } from './errors.js';
 import { decodeHash } from './hash.js';
+import { hiddenKeys, isLesson, relock, restricts } from './lesson/rules.js';
 import { afterCrash, isCurrent, restartsOnNewState } from './protocol.js';
 import { createUrlSync } from './url.js';
 import { defaultState } from './state.js';
@@ -17,7 +18,8 @@ const byId = (id) => document.getElementById(id);
 
 /**
  * The controller of `store` and the engine `client`; `views` holds the views built
- * from the tables ({tabs, readouts, controls, compare, sweep, presets}); `hooks` is
+ * from the tables ({tabs, readouts, controls, compare, sweep, presets, lesson}, and
+ * `panels`, those built when first needed: customise, experiment); `hooks` is
  * window.flexarm.
  */
 export function createController({ store, client, views, hooks }) {
@@ -39,14 +41,16 @@ export function createController({ store, client, views, hooks }) {
   /** Shows the state in the controls and views. */
   function showState() {
     const { state } = store;
+    views.lesson.show(state);
     views.tabs.show(state);
-    views.controls.show(state.params);
+    views.controls.show(state.params, hiddenKeys(state.lesson));
     views.compare.show(state);
     views.sweep.show(state);
     views.presets.show(state.params);
     byId('view-motor').checked = state.motor;
     byId('view-wrist').checked = state.wrist;
     timeControls.show(state.t, store.samples);
+    for (const panel of Object.values(views.panels)) panel.show(state);
   }
 
   /** The state changed: compute it, show it, keep it in the URL. */
@@ -69,10 +73,11 @@ export function createController({ store, client, views, hooks }) {
     const { state } = store;
     timeControls.show(state.t, store.samples);
     if (msg.time !== undefined) timeControls.showTime(msg.time);
-    views.readouts.show(state.view, msg);
+    views.readouts.show(state.view, msg, state.lesson);
     if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
     status.shown(msg, { mode: client.mode, playing: store.playing });
+    for (const panel of Object.values(views.panels)) if (panel.afterResult) panel.afterResult(state);
     if (hooks.firstReady === undefined) hooks.firstReady = performance.now();
   }
 
@@ -100,9 +105,22 @@ export function createController({ store, client, views, hooks }) {
     crash: onCrash,
   };
 
-  /** Opens the state of the URL's hash, listing what could not be used. */
+  /**
+   * Opens the state of the URL's hash, listing what could not be used. A lesson that
+   * restricts the page stays for its life: a later link keeps it and its fixed values
+   * (lesson/rules.js `relock`); otherwise the link's lesson starts, and Reset returns
+   * to its state (to the defaults when it has none).
+   */
   function loadFromHash() {
-    const { state, problems } = decodeHash(location.hash, store.ctx);
+    const decoded = decodeHash(location.hash, store.ctx);
+    let { state, problems } = decoded;
+    if (restricts(store.base.lesson)) {
+      const kept = relock(decoded, store.base, store.ctx);
+      state = kept.state;
+      problems = [...problems, ...kept.problems].sort((a, b) => a.index - b.index);
+    } else {
+      store.startLesson(isLesson(state.lesson) ? state : defaultState(store.ctx));
+    }
     store.replaceState(state);
     showNotice(problems);
     showState();
@@ -124,23 +142,24 @@ export function createController({ store, client, views, hooks }) {
     loadFromHash,
     moveTime,
     flushUrl: url.flush,
-    /** A parameter changed on its control. */
+    /** A parameter changed on its control (or a sweep's click); one the lesson fixes stays. */
     setParam(key, value) {
-      store.setParam(key, value);
-      commit();
+      if (store.setParam(key, value)) commit();
+      else showState();
     },
-    /** A view choice changed (view, motor, wrist, compare, sweep). */
+    /** A view choice changed (view, motor, wrist, compare, sweep), among those the lesson leaves. */
     choose(what, value) {
-      store.choose(what, value);
-      commit();
+      if (store.choose(what, value)) commit();
+      else showState();
     },
     /** Every parameter at once (a paper case, Reset). */
     setParams(params) {
       store.setParams(params);
       commit();
     },
+    /** Back to the lesson's start: its link's state, or the defaults. */
     reset() {
-      store.replaceState(defaultState(store.ctx));
+      store.replaceState(structuredClone(store.base));
       commit();
     },
     /** Cancel: a long run is ended here; a sweep or comparison answers as stopped. */

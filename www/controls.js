@@ -1,12 +1,13 @@
 // The parameter controls, generated from the parameter table Rust exports: one
-// slider or menu per parameter, in its group, with its label, unit and range.
+// slider or menu per parameter, in its group, with its label, unit and range; a
+// lesson locks some (disabled, marked "locked"), hides others and narrows ranges.
 
 import { formatShown, getParam, scaleOf } from './params.js';
 
 /**
  * Builds every control into its group's fieldset (`#motion-controls`, `#arm-controls`,
  * `#surface-controls`, `#more-controls`); `onInput(key, value)` gets each change as
- * the value the solver takes. Returns {show(params)} to display a params object.
+ * the value the solver takes. Returns {show(params, masked), restrict(lesson)}.
  */
 export function buildControls(ctx, onInput) {
   const specs = ctx.table;
@@ -58,10 +59,13 @@ export function buildControls(ctx, onInput) {
   const outputs = new Map(specs.map((spec) => [spec.key, document.getElementById(`${spec.id}-value`)]));
   const shown = new Map();
   return {
-    /** Shows a params object; only the controls whose value changed are touched. */
-    show(params) {
+    /**
+     * Shows a params object; only the controls whose value changed are touched. The
+     * keys of `masked` (a lesson's hidden ones) show the default, never their value.
+     */
+    show(params, masked = new Set()) {
       for (const spec of specs) {
-        const raw = getParam(params, spec.key);
+        const raw = getParam(masked.has(spec.key) ? ctx.defaults : params, spec.key);
         if (shown.has(spec.key) && Object.is(shown.get(spec.key), raw)) continue;
         shown.set(spec.key, raw);
         const input = inputs.get(spec.key);
@@ -72,6 +76,32 @@ export function buildControls(ctx, onInput) {
           const text = formatShown(spec, raw);
           outputs.get(spec.key).textContent = text;
           input.setAttribute('aria-valuetext', text);
+        }
+      }
+    },
+    /** A lesson's restrictions: `lock` (shown, fixed), `hidden` (a Set), `ranges` (shown units). */
+    restrict({ lock, hidden, ranges }) {
+      for (const spec of specs) {
+        const input = inputs.get(spec.key);
+        const row = input.closest('.control');
+        const locked = lock.includes(spec.key) && !hidden.has(spec.key);
+        row.hidden = hidden.has(spec.key);
+        input.disabled = locked || hidden.has(spec.key);
+        row.classList.toggle('locked', locked);
+        let note = row.querySelector('.lock-note');
+        if (locked && !note) {
+          note = document.createElement('span');
+          note.className = 'lock-note';
+          note.textContent = 'locked';
+          row.querySelector('.control-head').append(note);
+        } else if (!locked && note) {
+          note.remove();
+        }
+        if (spec.control) {
+          const [min, max] = ranges[spec.key] ?? [spec.control.min, spec.control.max];
+          if (input.min !== String(min)) input.min = String(min);
+          if (input.max !== String(max)) input.max = String(max);
+          shown.delete(spec.key); // the value is shown again against the new range
         }
       }
     },

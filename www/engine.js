@@ -3,6 +3,7 @@
 // where no worker can start (on the canvases' own contexts): the same code either
 // way. It handles exactly the requests of protocol.js (REQUESTS) and sends its events.
 
+import { drawFigure } from './figure.js';
 import { createMailbox } from './protocol.js';
 import { createRuns } from './runs.js';
 import { makeContext, panelsOf } from './state.js';
@@ -27,6 +28,7 @@ export function tablesOf(flexarm) {
     maxTimeIndex: flexarm.maxTimeIndex(),
     views: flexarm.views(),
     facts: flexarm.pageFacts(),
+    themes: flexarm.themes(),
   };
 }
 
@@ -52,10 +54,15 @@ export function createEngine(flexarm, contexts, post) {
     });
   }
 
+  /** The bindings' view options of a state (its lesson's theme included). */
+  const viewOf = (state, ratio, record = false) => ({
+    motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record, theme: state.lesson.theme ?? undefined,
+  });
+
   function drawView(state, ratio, record = false) {
     const source = runs.sourceOf(state.view);
     if (!source) return;
-    const view = { motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record };
+    const view = viewOf(state, ratio, record);
     const panels = panelsOf(ctx, state);
     panels.forEach((panel, i) => {
       layouts[i] = source.draw(panel.id, contexts[i], view);
@@ -116,10 +123,19 @@ export function createEngine(flexarm, contexts, post) {
     });
   }
 
-  function png(i) {
-    const { canvas } = contexts[i];
-    if (canvas.convertToBlob) return canvas.convertToBlob({ type: 'image/png' });
-    return new Promise((resolve) => { canvas.toBlob(resolve, 'image/png'); });
+  /**
+   * Chart `index` of `state` as a figure (a PNG blob or SVG text) with its caption,
+   * the size of its canvas unless `width` and `height` are given; null when nothing
+   * is drawn for it.
+   */
+  async function figure({ kind, index, state, ratio = 1, caption = '', width, height }) {
+    const source = runs.sourceOf(state.view);
+    const panel = panelsOf(ctx, state)[index];
+    if (!source || !panel) return null;
+    const { canvas } = contexts[index];
+    const size = { width: width ?? canvas.width, height: height ?? canvas.height, caption, title: panel.name, fontPx: Math.round(13 * ratio) };
+    const drawn = await drawFigure(kind, source, panel.id, viewOf(state, ratio), size);
+    return drawn.kind === 'svg' ? drawn.text : drawn.blob;
   }
 
   /** Runs of `params` without and with each replay, ms: the replay's cost, timed here. */
@@ -153,7 +169,7 @@ export function createEngine(flexarm, contexts, post) {
     cancel() {
       runs.cancel();
     },
-    export: answer((msg) => (msg.kind === 'png' ? png(msg.index) : runs.exportText(msg.kind))),
+    export: answer((msg) => (msg.kind === 'png' || msg.kind === 'svg' ? figure(msg) : runs.exportText(msg.kind, msg.mask))),
     prints: answer(prints),
     resources: answer(() => performance.getEntriesByType('resource').map((e) => e.name)),
     layout: answer((msg) => {

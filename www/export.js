@@ -1,5 +1,10 @@
-// Downloads: CSV and JSON of the run, the sweep's CSV, a PNG of each chart, all
-// from blob URLs (nothing leaves the page).
+// Downloads: CSV and JSON of the run, the sweep's CSV, each chart as PNG and as SVG
+// with its caption (the parameters that differ from the defaults and the link), all
+// from blob URLs (nothing leaves the page). A lesson's mystery parameter is left out
+// of every one of them.
+
+import { captionOf } from './lesson/caption.js';
+import { panelsOf } from './state.js';
 
 /** Saves a blob under a file name. */
 export function download(name, blob) {
@@ -23,21 +28,42 @@ export function dataUrl(blob) {
   });
 }
 
-/** Wires the download buttons to the engine `client`; `panels()` names the charts. */
-export function wireExport(client, panels) {
+/**
+ * The exports of the page: {text(kind), figure(kind, index)}, where `kind` is 'csv',
+ * 'json' or 'sweep-csv' for text, 'png' or 'svg' for chart `index` of the state shown.
+ * `flushUrl()` writes the link first, so the captions hold the current one.
+ */
+export function createExports({ client, store, flushUrl }) {
+  const mask = () => (store.state.lesson.mystery ? store.state.lesson.mystery.key : undefined);
+  return {
+    text: (kind) => client.call('export', { kind, mask: mask() }),
+    figure(kind, index) {
+      flushUrl();
+      const { state, ratio } = store;
+      const panel = panelsOf(store.ctx, state)[index];
+      const caption = captionOf(store.ctx, state, panel.name, location.href);
+      return client.call('export', { kind, index, state, ratio, caption });
+    },
+  };
+}
+
+/** Wires the download buttons to `exports`; `names()` gives each chart's file name. */
+export function wireExport(exports, names) {
   const text = async (kind, name, type) => {
-    const value = await client.call('export', { kind });
+    const value = await exports.text(kind);
     if (value !== null) download(name, new Blob([value], { type }));
   };
   document.getElementById('export-csv').addEventListener('click', () => text('csv', 'flexarm.csv', 'text/csv'));
   document.getElementById('export-json').addEventListener('click', () => text('json', 'flexarm.json', 'application/json'));
   document.getElementById('export-sweep').addEventListener('click', () => text('sweep-csv', 'flexarm-sweep.csv', 'text/csv'));
-  document.getElementById('export-png').addEventListener('click', async () => {
-    const names = panels();
-    for (let i = 0; i < names.length; i += 1) {
-      // eslint-disable-next-line no-await-in-loop -- one download after the other
-      const blob = await client.call('export', { kind: 'png', index: i });
-      if (blob) download(`flexarm-${names[i]}.png`, blob);
+  const figures = async (kind) => {
+    const list = names();
+    for (let i = 0; i < list.length; i += 1) {
+      // One download after the other.
+      const value = await exports.figure(kind, i);
+      if (value) download(`flexarm-${list[i]}.${kind}`, kind === 'svg' ? new Blob([value], { type: 'image/svg+xml' }) : value);
     }
-  });
+  };
+  document.getElementById('export-png').addEventListener('click', () => figures('png'));
+  document.getElementById('export-svg').addEventListener('click', () => figures('svg'));
 }

@@ -12,77 +12,25 @@
 //   written 1 or 0 (true and false are read too); `t` is a sample number;
 //   `compare` names the compared choice (the old `compare=1` opens the compare view);
 //   `sweep`, `from`, `to` (shown units), `n` set the sweep.
+// - A lesson's entries (`exp`, `views`, `lock`, `hide`, `range.KEY`, `mystery`, `play`,
+//   `theme`, `embed`): see lesson/grammar.js. The state then obeys its lesson
+//   (lesson/rules.js): an entry the lesson overrides (a value outside its range, a
+//   view it does not show, the mystery parameter's own entry) is listed.
 // - A key given twice: the last entry wins, the earlier one is listed as dropped.
 
-import { getParam, setParam, scaleOf, shownText, shownUnit } from './params.js';
+import { getParam, setParam, shownText } from './params.js';
 import { MAX_SWEEP_POINTS, defaultState, sweepRange } from './state.js';
+import { cut, decode, parseBoolean, parseNumber, readNumber } from './values.js';
+import { isLessonKey, lessonEntries, readLessonEntry } from './lesson/grammar.js';
+import { compareKeysOf, defaultSweepKey, settle } from './lesson/rules.js';
 
-/** Longest quoted input a notice repeats. */
-export const QUOTE_LIMIT = 80;
-
-/** `text` cut to QUOTE_LIMIT characters, with an ellipsis when cut. */
-export function cut(text) {
-  const chars = Array.from(text);
-  return chars.length > QUOTE_LIMIT ? `${chars.slice(0, QUOTE_LIMIT).join('')}...` : text;
-}
-
-const JSON_NUMBER = /^-?(0|[1-9]\d*)(\.\d+)?([eE][+-]?\d+)?$/;
-
-/** Reads a number in JSON's number grammar: {value} or {error}. */
-export function parseNumber(text) {
-  if (!JSON_NUMBER.test(text)) {
-    return { error: `\`${cut(text)}\` is not a number (numbers are written as in JSON: 12, -0.5, 1e-3)` };
-  }
-  const value = Number(text);
-  if (!Number.isFinite(value)) return { error: `${cut(text)} overflows: it is beyond the largest number` };
-  const mantissa = text.replace(/[eE].*$/, '');
-  if (value === 0 && /[1-9]/.test(mantissa)) return { error: `${cut(text)} underflows: it is too small to hold and would be 0` };
-  return { value };
-}
-
-/** Reads a boolean: 1 or true, 0 or false. */
-export function parseBoolean(text) {
-  if (text === '1' || text === 'true') return { value: true };
-  if (text === '0' || text === 'false') return { value: false };
-  return { error: `\`${cut(text)}\` is not 1 or 0` };
-}
-
-function decode(text) {
-  try {
-    return { text: decodeURIComponent(text) };
-  } catch {
-    return { error: 'a broken percent escape' };
-  }
-}
-
-/** Range text of a numeric spec in its shown unit. */
-function rangeText(spec) {
-  const { min, max } = spec.domain;
-  const unit = shownUnit(spec);
-  return `${shownText(spec, min)} to ${shownText(spec, max)}${unit ? ` ${unit}` : ''}`;
-}
-
-/**
- * Reads a numeric parameter's hash value: {value} (raw units, inside the allowed
- * range), {value, note} when it was moved into the range, or {error}.
- */
-export function readNumber(spec, text) {
-  const n = parseNumber(text);
-  if (n.error) return n;
-  if (spec.domain.type === 'count' && !Number.isInteger(n.value)) return { error: `${cut(text)} is not a whole number` };
-  let value = spec.domain.type === 'count' ? n.value : n.value * scaleOf(spec);
-  const { min, max } = spec.domain;
-  if (value < min || value > max) {
-    value = Math.min(max, Math.max(min, value));
-    return { value, note: `${cut(text)} is outside ${rangeText(spec)}, set to ${shownText(spec, value)}` };
-  }
-  return { value };
-}
+export { QUOTE_LIMIT, cut, parseBoolean, parseNumber, readNumber } from './values.js';
 
 /**
  * The state a hash describes, and the entries that could not be used as written:
- * {state, problems: [{index, entry, message}], used: [index]}. Every entry that is
- * not empty is either used or listed. Never throws.
+ * {state, problems: [{index, entry, message}], used: [index], entryOf: Map(key ->
+ * index of the entry used), entries: the entries as written}. Every entry that is not empty is either used or listed.
+ * Never throws.
  */
 export function decodeHash(hash, ctx) {
   const state = defaultState(ctx);
@@ -195,15 +143,28 @@ export function decodeHash(hash, ctx) {
         state.sweep.n = n.value;
         break;
       }
-      default:
-        return fail('not a setting of this page');
+      default: {
+        if (!isLessonKey(key)) return fail('not a setting of this page');
+        const r = readLessonEntry(key, value, state.lesson, state, ctx);
+        if (r.error) return fail(r.error);
+        if (r.note) {
+          use(key, index);
+          used.delete(key);
+          return list(index, `${cut(key)}: ${r.note}`);
+        }
+      }
     }
     return use(key, index);
   });
   if (legacyCompare && !explicitView) state.view = 'compare';
   for (const k of ['from', 'to', 'log']) if (k in range) state.sweep[k] = range[k];
+  // The lesson overrides what it fixes: the entries behind what moved are listed.
+  for (const p of settle(state, ctx, used)) {
+    for (const [key, at] of used) if (at === p.index) used.delete(key);
+    list(p.index, p.message);
+  }
   problems.sort((a, b) => a.index - b.index);
-  return { state, problems, used: [...used.values()].sort((a, b) => a - b) };
+  return { state, problems, used: [...used.values()].sort((a, b) => a - b), entryOf: new Map(used), entries };
 }
 
 /** The hash of a state: only what differs from the defaults, without the `#`. */
@@ -211,7 +172,9 @@ export function encodeHash(state, ctx) {
   const parts = [];
   const put = (key, value) => parts.push(`${key}=${encodeURIComponent(value)}`);
   if (state.view !== ctx.viewIds[0]) put('view', state.view);
+  const mystery = state.lesson.mystery && state.lesson.mystery.key;
   for (const spec of ctx.table) {
+    if (spec.key === mystery) continue; // written scrambled, in its own entry
     const now = getParam(state.params, spec.key);
     if (Object.is(now, getParam(ctx.defaults, spec.key))) continue;
     put(spec.key, spec.domain.type === 'choice' ? now : shownText(spec, now));
@@ -219,14 +182,16 @@ export function encodeHash(state, ctx) {
   if (state.motor) put('motor', '1');
   if (state.wrist) put('wrist', '1');
   if (state.t > 0) put('t', String(state.t));
-  if (state.compare !== ctx.compareKeys[0]) put('compare', state.compare);
+  if (state.compare !== (compareKeysOf(state.lesson, ctx)[0] ?? ctx.compareKeys[0])) put('compare', state.compare);
   const fresh = defaultState(ctx).sweep;
   const sweep = state.sweep;
-  if (sweep.key !== fresh.key) put('sweep', sweep.key);
+  if (sweep.key !== defaultSweepKey(state.lesson, ctx)) put('sweep', sweep.key);
   const range = sweepRange(ctx.byKey.get(sweep.key));
   if (!Object.is(sweep.from, range.from)) put('from', String(sweep.from));
   if (!Object.is(sweep.to, range.to)) put('to', String(sweep.to));
   if (sweep.n !== fresh.n) put('n', String(sweep.n));
   if (sweep.log) put('log', '1');
+  // Commas stay as they are: they separate a list's elements.
+  for (const [key, value] of lessonEntries(state.lesson, ctx)) parts.push(`${key}=${encodeURIComponent(value).replaceAll('%2C', ',')}`);
   return parts.join('&');
 }

@@ -33,9 +33,9 @@ export const mark = (hooks, what) => { hooks.startup[what] = Math.round(performa
 
 /**
  * Adds the page's methods: state(), result(), mode, prints(), layout(), panic(),
- * timeReplay(runs), resources(), export(kind).
+ * timeReplay(runs), resources(), export(kind), worksheet().
  */
-export function attach(hooks, { store, client, panels, dataUrl }) {
+export function attach(hooks, { store, client, panels, dataUrl, exports, worksheet }) {
   Object.assign(hooks, {
     mode: client.mode,
     /** A copy of the state shown. */
@@ -55,11 +55,18 @@ export function attach(hooks, { store, client, panels, dataUrl }) {
       ...performance.getEntriesByType('resource').map((e) => e.name),
       ...(client.mode === 'worker' ? await client.call('resources') : []),
     ],
-    /** The text of an export ('csv', 'json', 'sweep-csv'), or a chart as a PNG data URL. */
+    /**
+     * The text of an export ('csv', 'json', 'sweep-csv'), a chart by name as a PNG data
+     * URL with its caption, or as SVG text ('svg:torque'), as the buttons download them.
+     */
     export: async (kind) => {
-      const index = panels().indexOf(kind);
-      if (index >= 0) return dataUrl(await client.call('export', { kind: 'png', index }));
-      return client.call('export', { kind });
+      const [what, name] = kind.startsWith('svg:') ? ['svg', kind.slice(4)] : ['png', kind];
+      const index = panels().indexOf(name);
+      if (index < 0) return exports.text(kind);
+      const figure = await exports.figure(what, index);
+      return what === 'svg' ? figure : dataUrl(figure);
     },
+    /** Makes the print worksheet of the state shown (as Print worksheet does before printing). */
+    worksheet: () => worksheet.prepare(),
   });
 }

@@ -19,7 +19,7 @@
 export const REQUESTS = Object.freeze({
   state: '{id, state, sizes, ratio}: compute and draw; a newer state replaces one not yet started',
   cancel: '{}: stop the sweep or comparison in progress; it answers with its result, marked stopped',
-  export: '{call, kind, index?}: the CSV, JSON or sweep CSV text, or a canvas as a PNG blob',
+  export: '{call, kind, mask?, index?, state?, ratio?, caption?, width?, height?}: the CSV, JSON or sweep CSV text (a lesson\'s mystery parameter, `mask`, left out), or chart `index` of `state` as a PNG blob or SVG text with its caption',
   prints: '{call}: a fingerprint of each canvas the last drawing used',
   layout: '{call, state, ratio}: draw again recording every text box and curve',
   resources: '{call}: every URL the engine fetched',

@@ -2,6 +2,8 @@
 // and the sweep, each kept while its inputs stay the same, so a state that changes
 // only the time or a view choice draws again without computing.
 
+import { maskCsv, maskJson } from './lesson/mask.js';
+
 /** Lets queued messages run (a message to ourselves queues behind them). */
 function yieldToMessages() {
   return new Promise((resolve) => {
@@ -168,10 +170,13 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       }
       return out;
     },
-    /** The text of an export: 'csv', 'json' (the run) or 'sweep-csv'; null when there is none. */
-    exportText(kind) {
-      if (kind === 'csv') return sim && sim.value ? sim.value.toCsv() : null;
-      if (kind === 'json') return sim && sim.value ? sim.value.toJson() : null;
+    /**
+     * The text of an export: 'csv', 'json' (the run) or 'sweep-csv'; null when there
+     * is none. `mask` (a lesson's mystery parameter) is left out, and the export says so.
+     */
+    exportText(kind, mask) {
+      if (kind === 'csv') return sim && sim.value ? maskCsv(sim.value.toCsv(), mask) : null;
+      if (kind === 'json') return sim && sim.value ? maskJson(sim.value.toJson(), mask) : null;
       if (kind === 'sweep-csv') return sweep && sweep.finished ? sweep.table.csv() : null;
       throw new Error(`no export named ${kind}`);
     },

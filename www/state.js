@@ -1,6 +1,7 @@
 // The page's state: the solver's params plus the view choices. Pure: the views, the
 // defaults and the limits come from the tables Rust exports (the context).
 
+import { defaultLesson } from './lesson/grammar.js';
 import { cloneParams, numericSpecs } from './params.js';
 
 /** Most points of a sweep on the page (the core allows more). */
@@ -14,7 +15,7 @@ export const DEFAULT_SWEEP_KEY = 'ks';
  * The context every pure module reads, from the tables of the bindings (engine.js
  * `tablesOf`): `table` (parameters), `defaults`, `compareKeys`, `maxTimeIndex`,
  * `views` (each view's tab and charts), `facts` (figures the page's text quotes),
- * `presets`, `warningKinds`.
+ * `presets`, `warningKinds`, `themes`.
  */
 export function makeContext(tables) {
   const { table, views } = tables;
@@ -54,5 +55,6 @@ export function defaultState(ctx) {
     t: 0,
     compare: ctx.compareKeys[0],
     sweep: sweepOf(ctx, DEFAULT_SWEEP_KEY),
+    lesson: defaultLesson(),
   };
 }

@@ -1,9 +1,11 @@
 // The page's store: the one mutable object of the page. It holds what is shown (the
-// state: params and view choices, kept in the URL), what the engine last answered,
-// and the bookkeeping of sending (the id of the newest state, the canvases' sizes,
-// the crashes in a row). Views read it; only the controller changes it, through
-// these methods.
+// state: params and view choices, kept in the URL), the state its lesson started from
+// (what Reset returns to, and the values the lesson fixes), what the engine last
+// answered, and the bookkeeping of sending (the id of the newest state, the canvases'
+// sizes, the crashes in a row). Views read it; only the controller changes it,
+// through these methods, and every change obeys the lesson (lesson/rules.js).
 
+import { compareKeysOf, enforce, fixedKeys, inRange, shownViews, sweepKeysOf } from './lesson/rules.js';
 import { getParam, setParam } from './params.js';
 import { defaultState, makeContext } from './state.js';
 
@@ -12,6 +14,8 @@ export function createStore(tables) {
   const ctx = makeContext(tables);
   const data = {
     state: defaultState(ctx),
+    /** The state the lesson started from: a lesson link's, or a fresh page's. */
+    base: defaultState(ctx),
     /** The last result shown (figures, variants, sweep rows), as the engine sent it. */
     result: null,
     /** Samples of the run shown (the time slider's range). */
@@ -27,6 +31,9 @@ export function createStore(tables) {
     ctx,
     get state() {
       return data.state;
+    },
+    get base() {
+      return data.base;
     },
     get result() {
       return data.result;
@@ -50,22 +57,41 @@ export function createStore(tables) {
       return data.playing;
     },
 
-    /** A whole new state (a link, Reset). */
+    /** A state whose lesson starts here (a link opened without a lesson in force). */
+    startLesson(state) {
+      data.base = structuredClone(state);
+    },
+    /** A whole new state (a link, Reset), made to obey the lesson. */
     replaceState(state) {
+      enforce(state, data.base, ctx);
       data.state = state;
     },
-    /** One parameter, as the solver takes it. */
+    /** One parameter, as the solver takes it: not one the lesson fixes, and inside its
+     * range. Returns whether it was set. */
     setParam(key, value) {
-      setParam(data.state.params, key, value);
+      const { lesson } = data.state;
+      if (fixedKeys(lesson).has(key)) return false;
+      setParam(data.state.params, key, inRange(lesson, ctx.byKey.get(key), value));
+      return true;
     },
-    /** Every parameter at once (a paper case). */
+    /** Every parameter at once (a paper case), but those the lesson fixes. */
     setParams(params) {
       data.state.params = params;
+      enforce(data.state, data.base, ctx);
     },
-    /** A view choice: `view`, `motor`, `wrist`, `compare` or `sweep`. */
+    /** A view choice: `view`, `motor`, `wrist`, `compare` or `sweep`, among those the
+     * lesson leaves. Returns whether it was made. */
     choose(what, value) {
       if (!['view', 'motor', 'wrist', 'compare', 'sweep'].includes(what)) throw new Error(`not a view choice: ${what}`);
+      const { lesson } = data.state;
+      const allowed = {
+        view: () => shownViews(lesson, ctx).includes(value),
+        compare: () => compareKeysOf(lesson, ctx).includes(value),
+        sweep: () => sweepKeysOf(lesson, ctx).includes(value.key),
+      }[what];
+      if (allowed && !allowed()) return false;
       data.state[what] = value;
+      return true;
     },
     /** The time cursor, a sample index. */
     setTime(t) {

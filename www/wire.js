@@ -2,19 +2,21 @@
 // the view choices, the time slider and Play, Reset, Cancel, Copy link, the notice,
 // a click on a sweep chart, and the link changed by hand.
 
+import { shownViews } from './lesson/rules.js';
 import { pickValue } from './views/sweep.js';
 import { createPlayback } from './playback.js';
 
 const byId = (id) => document.getElementById(id);
 
-/** Wires the page's inputs to `controller`, reading `store`; `client.canvases` are the plots. */
+/** Wires the page's inputs to `controller`, reading `store`; `client.canvases` are the
+ * plots. Returns the playback ({toggle()}), which a lesson's `play=1` starts. */
 export function wire({ store, controller, client }) {
   const { ctx } = store;
   for (const view of ctx.viewIds) byId(`tab-${view}`).addEventListener('click', () => controller.choose('view', view));
   byId('tabs').addEventListener('keydown', (e) => {
     const step = { ArrowRight: 1, ArrowLeft: -1 }[e.key];
     if (!step) return;
-    const ids = ctx.viewIds;
+    const ids = shownViews(store.state.lesson, ctx);
     const next = ids[(ids.indexOf(store.state.view) + step + ids.length) % ids.length];
     controller.choose('view', next);
     byId(`tab-${next}`).focus();
@@ -29,6 +31,7 @@ export function wire({ store, controller, client }) {
   byId('reset').addEventListener('click', () => controller.reset());
   byId('cancel').addEventListener('click', () => { controller.cancel(); });
   byId('copy-link').addEventListener('click', async () => {
+    controller.flushUrl();
     const out = byId('link-output');
     const href = location.href;
     out.textContent = href;
@@ -54,4 +57,5 @@ export function wire({ store, controller, client }) {
     if (value !== null) controller.setParam(spec.key, value);
   });
   window.addEventListener('hashchange', controller.loadFromHash);
+  return playback;
 }

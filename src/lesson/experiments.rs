@@ -128,7 +128,7 @@ pub const EXPERIMENTS: [Experiment; 8] = [
         question: "The surface turns from 120° to 150° while the arm moves (the paper's Figs 5a to 5d). What does the rotation do to the contact force, and does it matter how the surface turns?",
         view: "compare",
         settings: &[],
-        entries: &[("compare", "surface.profile")],
+        entries: &[],
         lock: &["joint_profile", "surface.alpha_start", "surface.alpha_end"],
         hide: &[],
         ranges: &[("ks", "5", "40")],

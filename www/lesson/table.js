@@ -123,7 +123,7 @@ export const EXPERIMENTS = Object.freeze([
     "title": "The contact spring and the force at the end of the rotation",
     "question": "The surface turns from 120° to 150° while the arm moves (the paper's Figs 5a to 5d). What does the rotation do to the contact force, and does it matter how the surface turns?",
     "view": "compare",
-    "link": "view=compare&compare=surface.profile&exp=contact-force&lock=joint_profile,surface.alpha_start,surface.alpha_end&range.ks=5,40",
+    "link": "view=compare&exp=contact-force&lock=joint_profile,surface.alpha_start,surface.alpha_end&range.ks=5,40",
     "settings": [],
     "mystery": null,
     "predict": "The arm's path is planned on the surface at rest. When the surface turns into that path, does the contact force rise, fall or stay? Which of the four rotation profiles do you expect to end with the largest force?",

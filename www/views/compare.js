@@ -8,12 +8,17 @@ const number = (v) => (v === null || v === undefined ? '–' : Number(v.toPrecis
 /** Builds the compare controls; `onChoose(key)` gets the chosen choice. */
 export function buildCompare(ctx, onChoose) {
   const select = document.getElementById('compare-key');
-  for (const key of ctx.compareKeys) {
+  const option = (key) => {
     const spec = ctx.byKey.get(key);
-    select.add(new Option(`${spec.label} (${spec.domain.options.length})`, key));
-  }
+    return new Option(`${spec.label} (${spec.domain.options.length})`, key);
+  };
+  select.append(...ctx.compareKeys.map(option));
   select.addEventListener('input', () => onChoose(select.value));
   return {
+    /** The choices a lesson leaves to compare, in the menu's order. */
+    restrict(keys) {
+      select.replaceChildren(...ctx.compareKeys.filter((k) => keys.includes(k)).map(option));
+    },
     show(state) {
       if (select.value !== state.compare) select.value = state.compare;
     },

@@ -11,6 +11,18 @@ function figuresOf(ctx, view, summary) {
   return [];
 }
 
+/**
+ * The rows a lesson with a mystery parameter may show: none that is a closed form of
+ * the inputs (the natural frequencies), and no ratio to l2 when l2 is the mystery.
+ */
+export function withoutMystery(rows, lesson) {
+  const mystery = lesson && lesson.mystery;
+  if (!mystery) return rows;
+  const kept = rows.filter(([term]) => !term.startsWith('Natural frequency'));
+  if (mystery.key !== 'l2') return kept;
+  return kept.map(([term, text]) => [term, text.replace(/ = -?[\d.]+ % of l2/g, '')]);
+}
+
 /** The readouts of `ctx` in the elements `figures` (a dl) and `warnings` (a ul). */
 export function createReadouts(ctx, { figures, warnings }) {
   const byKind = new Map(ctx.warningKinds.map((k) => [k.kind, k]));
@@ -55,10 +67,10 @@ export function createReadouts(ctx, { figures, warnings }) {
   }
 
   return {
-    /** Shows the figures and warnings of a result of `view`. */
-    show(view, result) {
+    /** Shows the figures and warnings of a result of `view` under `lesson`. */
+    show(view, result, lesson) {
       const s = result.summary;
-      renderFigures(figuresOf(ctx, view, s));
+      renderFigures(withoutMystery(figuresOf(ctx, view, s), lesson));
       if (s) renderWarnings(s.diagnostics.warnings || []);
     },
   };

@@ -36,6 +36,11 @@ export function buildSweep(ctx, onChange) {
     if (s) onChange(s);
   });
   return {
+    /** The parameters a lesson leaves to sweep, in the menu's order. */
+    restrict(keys) {
+      key.replaceChildren(...ctx.numeric.filter((spec) => keys.includes(spec.key)).map((spec) => new Option(spec.label, spec.key)));
+      current = null;
+    },
     show(state) {
       if (current === state.sweep) return;
       current = state.sweep;

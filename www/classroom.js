@@ -1,0 +1,50 @@
+// The lesson's parts of the page, wired: the Experiments menu (filled when the page is
+// idle), the experiment's panel and its worksheet (Print worksheet, and the browser's
+// print), Customise for class (built when first opened), and the offline file's
+// Open a link field. Returns the panels the controller shows each state in.
+
+import { createCustomise } from './views/customise.js';
+import { createExperimentPanel, fillExperimentMenu } from './views/experiment.js';
+import { createWorksheet } from './views/worksheet.js';
+
+const byId = (id) => document.getElementById(id);
+
+/** Copies `text`, saying so in `out` (or offering it to copy by hand). */
+export async function copyText(text, out) {
+  try {
+    await navigator.clipboard.writeText(text);
+    out.textContent = 'copied';
+  } catch {
+    out.textContent = 'select the text above and copy it';
+  }
+}
+
+/** The hash of a pasted link or hash: the part after `#`, or the text itself. */
+export const hashOfPasted = (text) => {
+  const t = text.trim();
+  const at = t.indexOf('#');
+  if (at >= 0) return t.slice(at + 1);
+  return /^[a-z][a-z0-9+.-]*:/i.test(t) ? '' : t;
+};
+
+/** Wires the lesson's parts of the page; returns {panels, worksheet}. */
+export function wireClassroom({ store, client, controller }) {
+  const worksheet = createWorksheet({ store, client, flushUrl: controller.flushUrl });
+  const experiment = createExperimentPanel(() => { worksheet.print().catch(() => {}); });
+  const customise = createCustomise(store.ctx, store, copyText);
+  (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiment'), (e) => {
+    if (location.hash === `#${e.link}`) controller.loadFromHash();
+    else location.hash = e.link;
+  }));
+  const open = byId('customise-open');
+  open.addEventListener('click', () => open.setAttribute('aria-expanded', String(customise.toggle())));
+  const pasted = byId('open-link');
+  const go = () => {
+    location.hash = hashOfPasted(pasted.value);
+    controller.loadFromHash();
+  };
+  byId('open-link-go').addEventListener('click', go);
+  pasted.addEventListener('keydown', (e) => { if (e.key === 'Enter') go(); });
+  window.addEventListener('beforeprint', () => { worksheet.prepare().catch(() => {}); });
+  return { panels: { experiment, customise, worksheet }, worksheet };
+}
