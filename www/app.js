@@ -64,7 +64,9 @@ async function main(hooks) {
   attach(hooks, { store, panels, dataUrl, exports, client, worksheet: classroom.worksheet });
   await nextTask();
   controller.loadFromHash();
-  if (store.state.lesson.play) playback.toggle();
+  // A lesson's play=1: playing starts with the first plots.
+  const play = () => (store.result ? playback.toggle() : setTimeout(play, 100));
+  if (store.state.lesson.play) play();
   page.sizes = watchSizes(store, () => client.canvases, () => controller.send());
   // Below the fold: built when the page is idle.
   (window.requestIdleCallback || setTimeout)(() => buildAbout(ctx, document.querySelector('#about-defaults tbody')));

@@ -40,8 +40,10 @@ export function wireClassroom({ store, client, controller }) {
   open.addEventListener('click', () => open.setAttribute('aria-expanded', String(customise.toggle())));
   const pasted = byId('open-link');
   const go = () => {
-    location.hash = hashOfPasted(pasted.value);
-    controller.loadFromHash();
+    const hash = hashOfPasted(pasted.value);
+    // A new hash comes back as a hashchange; the same one is opened again here.
+    if (location.hash.slice(1) === hash) controller.loadFromHash();
+    else location.hash = hash;
   };
   byId('open-link-go').addEventListener('click', go);
   pasted.addEventListener('keydown', (e) => { if (e.key === 'Enter') go(); });

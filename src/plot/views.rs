@@ -101,12 +101,14 @@ pub struct Theme {
     pub text_scale: f64,
 }
 
-/// The page's themes besides its default one.
+/// The page's themes besides its default one. The projector's text is 1.3 times the
+/// default, so that with the titles' fixed 2 px more every text of a chart stays at
+/// least 1.25 times its default size.
 pub const THEMES: [Theme; 1] = [Theme {
     id: "projector",
     label: "Projector: high contrast, thick lines, large text",
     line_px: 3,
-    text_scale: 1.25,
+    text_scale: 1.3,
 }];
 
 /// The theme of an id, if there is one.

@@ -339,3 +339,27 @@ fn sweeps_over_the_whole_range_of_doubles_draw() {
         assert!(!svg.contains("NaN") && !svg.contains("inf"), "{from} {to}");
     }
 }
+
+#[test]
+fn the_projector_theme_draws_every_line_at_least_its_width() {
+    let r = simulate(&Params::default()).unwrap();
+    let widths = |view: &View| {
+        let svg = svg_of(|root| plot::draw_dashboard(root, &r, view).unwrap());
+        let mut out: Vec<u32> = svg
+            .split("stroke-width=\"")
+            .skip(1)
+            .filter_map(|rest| rest.split('"').next().and_then(|w| w.parse().ok()))
+            .collect();
+        out.sort_unstable();
+        out
+    };
+    let projector = flexarm::plot::views::theme("projector").unwrap();
+    let plain = widths(&View::default());
+    assert!(plain.contains(&2), "the default draws its data lines 2 px wide: {plain:?}");
+    let thick = widths(&View { line_px: projector.line_px, ..View::default() });
+    // Every stroke but the frames and grid lines plotters draws (width 1, its own).
+    let lines: Vec<u32> = thick.iter().copied().filter(|w| *w > 1).collect();
+    assert!(!lines.is_empty() && lines.iter().all(|w| *w >= projector.line_px), "{thick:?}");
+    assert!(thick.iter().filter(|w| **w == 1).count() <= plain.iter().filter(|w| **w == 1).count() - 1);
+    assert!(projector.text_scale >= 1.25);
+}

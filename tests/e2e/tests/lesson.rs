@@ -1,0 +1,320 @@
+//! A lesson in one link: locked controls that no drag, key or edited link moves; a
+//! mystery parameter in no DOM text, export or readout; the Experiments menu and the
+//! worksheet printed to two A4 pages; the projector theme under axe; the embedded mode
+//! in an 800 x 500 iframe; and the offline file's Open a link field.
+
+use std::time::{Duration, Instant};
+
+use fantoccini::wd::PrintConfiguration;
+use fantoccini::Locator;
+use flexarm::lesson::{mystery_code, EXPERIMENTS};
+use flexarm_e2e::{key, repo_root, Page};
+use flexarm_server::StaticServer;
+use serde_json::Value;
+
+/// Waits (up to 20 s) until `script` returns true.
+async fn wait_for(page: &Page, script: &str) {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while page.js(script).await != Value::Bool(true) {
+        assert!(Instant::now() < deadline, "still false: {script}");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+/// Sets the hash as a person editing the address would, and waits for the plots.
+async fn edit_link(page: &Page, hash: &str) {
+    page.js(&format!("document.body.dataset.state = 'editing'; location.hash = '{hash}'; return 0")).await;
+    page.wait_state("ready").await;
+}
+
+async fn param(page: &Page, key: &str) -> Value {
+    page.js(&format!("return window.flexarm.state().params['{key}']")).await
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_locked_control_cannot_be_changed_by_drag_keyboard_or_an_edited_link() {
+    let page = Page::open(1280, 1000).await;
+    page.goto(&format!("{}#ks=20&lock=ks", page.url)).await;
+    assert_eq!(page.js("return document.getElementById('ctl-ks').disabled").await, true);
+    assert!(page.text("#ctl-ks-value").await.contains("20.0"), "the locked value shows");
+    assert!(page.text(".control.locked .lock-note").await.contains("locked"));
+    page.drag("#ctl-ks", 8, 20).await;
+    // A disabled control takes no keys: WebDriver may refuse them, the value stays.
+    let ks = page.client.find(Locator::Css("#ctl-ks")).await.unwrap();
+    let _ = ks.send_keys(key::END).await;
+    page.js("document.getElementById('ctl-ks').focus(); return 0").await;
+    assert_eq!(page.js("return document.activeElement.id").await, "", "a locked control takes no focus");
+    assert_eq!(param(&page, "ks").await, 20.0);
+    // Every other path: a preset, the sweep's menu and click, Reset, edited links.
+    page.choose("#preset", "fig8").await;
+    page.wait_state("ready").await;
+    assert_eq!(param(&page, "ks").await, 20.0, "a preset keeps the locked value");
+    assert_eq!(param(&page, "joint_profile").await, "gaussian", "and sets the rest");
+    let sweepable = page.js("return [...document.querySelectorAll('#sweep-key option')].map(o => o.value)").await;
+    assert!(!sweepable.as_array().unwrap().iter().any(|v| v == "ks"), "ks cannot be swept: {sweepable}");
+    page.js("window.flexarm.errors.length = 0; return 0").await;
+    edit_link(&page, "#ks=80&lock=ks").await;
+    assert_eq!(param(&page, "ks").await, 20.0);
+    assert!(page.text("#notice").await.contains("ks is fixed by this lesson"), "{}", page.text("#notice").await);
+    edit_link(&page, "#ks=80").await;
+    assert_eq!(param(&page, "ks").await, 20.0, "dropping lock= does not unlock");
+    assert!(page.href().await.contains("lock=ks"), "the link keeps the lock: {}", page.href().await);
+    page.click("#reset").await;
+    page.wait_state("ready").await;
+    assert_eq!(page.text("#reset").await, "Reset to the lesson's start");
+    assert_eq!(param(&page, "ks").await, 20.0);
+    assert_eq!(param(&page, "joint_profile").await, "sine", "Reset returns to the lesson's state");
+    page.click("#copy-link").await;
+    assert!(page.text("#link-output").await.contains("lock=ks"), "a student's copied link carries the lock");
+    // While a lesson restricts the page, nothing offers another setup but leaving it.
+    for id in ["experiment-choice", "customise-open"] {
+        assert_eq!(page.js(&format!("return document.getElementById('{id}').hidden")).await, true, "{id}");
+    }
+    assert_eq!(page.js("return document.getElementById('leave-lesson').hidden").await, false);
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+/// Every place of the DOM a value could show: text, attributes (but SVG geometry),
+/// form values.
+const DOM_TEXTS: &str = "const geometry = new Set(['d', 'x', 'y', 'width', 'height', 'viewBox', 'transform', 'points', 'r', 'cx', 'cy', 'stroke-width', 'font-size']);
+    const out = [document.title, document.body.innerText, document.body.textContent];
+    for (const el of document.querySelectorAll('*')) {
+        for (const a of el.attributes) if (!geometry.has(a.name)) out.push(`${el.tagName}@${a.name}=${a.value}`);
+        if (typeof el.value === 'string') out.push(`${el.tagName}#${el.id}.value=${el.value}`);
+    }
+    return out;";
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_mystery_value_appears_in_no_dom_text_no_export_and_no_readout() {
+    let page = Page::open(1280, 1000).await;
+    let code = mystery_code("ks", "37.3");
+    page.goto(&format!("{}#mystery={code}&exp=mystery-stiffness", page.url)).await;
+    assert_eq!(param(&page, "ks").await, 37.3, "the solver gets the value");
+    assert!(!page.href().await.contains("ks="), "{}", page.href().await);
+    assert_eq!(page.js("return document.getElementById('ctl-ks').closest('.control').hidden").await, true);
+    let force = page.text("#figures").await;
+    assert!(force.contains("Peak normal force"), "{force}");
+    for view in ["flexible", "compare", "sweep", "paper"] {
+        page.click(&format!("#tab-{view}")).await;
+        page.wait_state("ready").await;
+        page.js("window.flexarm.worksheet && window.flexarm.worksheet(); return 0").await;
+        for text in page.js(DOM_TEXTS).await.as_array().unwrap() {
+            let text = text.as_str().unwrap();
+            assert!(!text.contains("37.3"), "{view}: the mystery value shows in {}", &text[..text.len().min(300)]);
+        }
+        assert!(!page.text("#figures").await.contains("Natural frequency"), "{view}");
+    }
+    let sweepable = page.js("return [...document.querySelectorAll('#sweep-key option')].map(o => o.value)").await;
+    assert!(!sweepable.as_array().unwrap().iter().any(|v| v == "ks"), "the mystery cannot be swept");
+    let json: Value =
+        serde_json::from_str(page.js("return window.flexarm.export('json')").await.as_str().unwrap()).unwrap();
+    assert!(json["params"].get("ks").is_none() && json["mystery"].as_str().unwrap().contains("ks is left out"));
+    let csv = page.js("return window.flexarm.export('csv')").await;
+    let csv = csv.as_str().unwrap();
+    assert!(csv.starts_with("# ks is left out"), "{}", &csv[..80]);
+    assert!(csv.lines().filter(|l| l.starts_with('#')).all(|l| !l.contains("37.3")));
+    for plot in ["torque", "force"] {
+        let svg = page.js(&format!("return window.flexarm.export('svg:{plot}')")).await;
+        let svg = svg.as_str().unwrap();
+        let texts: Vec<&str> = svg.split('>').filter_map(|p| p.split('<').next()).filter(|t| !t.is_empty()).collect();
+        assert!(texts.iter().any(|t| t.contains("Link:")), "{plot}: a caption with the link: {texts:?}");
+        assert!(texts.iter().all(|t| !t.contains("37.3") && !t.contains("Contact stiffness")), "{plot}: {texts:?}");
+    }
+    // A link edited by hand cannot read or move it.
+    edit_link(&page, &format!("#mystery={code}&exp=mystery-stiffness&ks=10")).await;
+    assert_eq!(param(&page, "ks").await, 37.3);
+    let notice = page.text("#notice").await;
+    assert!(notice.contains("mystery parameter") && !notice.contains("37.3"), "{notice}");
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
+    let page = Page::load(1280, 1000).await;
+    wait_for(
+        &page,
+        &format!("return document.querySelectorAll('#experiment option').length === {}", EXPERIMENTS.len() + 1),
+    )
+    .await;
+    for (i, e) in EXPERIMENTS.iter().enumerate() {
+        if i > 0 {
+            // The lesson before restricts the page: it is left for the next.
+            page.js("location.href = document.getElementById('leave-lesson').href; return 0").await;
+            page.wait_state("ready").await;
+            wait_for(&page, "return document.querySelectorAll('#experiment option').length > 1").await;
+        }
+        page.choose("#experiment", e.id).await;
+        wait_for(
+            &page,
+            &format!("return location.hash === '#{}' && document.body.dataset.state === 'ready'", e.link()),
+        )
+        .await;
+        assert_eq!(
+            page.js("return document.getElementById('notice').hidden").await,
+            true,
+            "{}: {}",
+            e.id,
+            page.text("#notice").await
+        );
+        assert!(page.text("#experiment-title").await.contains(e.title), "{}", e.id);
+        assert!(page.text("#experiment-panel").await.contains(e.question), "{}", e.id);
+    }
+    // The last one's worksheet, printed as Print worksheet prints it.
+    let e = EXPERIMENTS.last().unwrap();
+    page.js("return window.flexarm.worksheet()").await;
+    let pdf = page.client.print(PrintConfiguration::default()).await.expect("the W3C print command");
+    let doc = lopdf::Document::load_mem(&pdf).unwrap();
+    let pages = doc.get_pages().len();
+    assert!((1..=2).contains(&pages), "{pages} pages");
+    let text = pdf_extract::extract_text_from_mem(&pdf).unwrap();
+    // The text as the PDF holds it: its words may be cut by spaces and ligatures.
+    let flat = |t: &str| {
+        t.replace('\u{fb00}', "ff")
+            .replace('\u{fb01}', "fi")
+            .replace('\u{fb02}', "fl")
+            .split_whitespace()
+            .collect::<String>()
+    };
+    let pdf_text = flat(&text);
+    for part in [e.title, e.question, "Predict", "Run", "Explain", "Open this page:", "Contact force against time"] {
+        assert!(pdf_text.contains(&flat(part)), "{part} is not in the worksheet: {text}");
+    }
+    for control in ["Customise for class", "Paper case", "Download:", "Reset to"] {
+        assert!(!pdf_text.contains(&flat(control)), "the worksheet shows the control {control}");
+    }
+    let href = page.href().await;
+    assert!(pdf_text.contains(&flat(&href)), "the link as text: {href}");
+    assert_eq!(
+        page.js("return document.querySelectorAll('#worksheet .ws-link svg path').length").await,
+        1,
+        "the QR code"
+    );
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_projector_theme_has_thick_lines_large_text_and_no_axe_violation() {
+    let axe = repo_root().join("node_modules/axe-core/axe.min.js");
+    let source = std::fs::read_to_string(&axe).unwrap_or_else(|e| panic!("{}: {e}", axe.display()));
+    let page = Page::open(1280, 900).await;
+    // The heights of the first chart's texts (not the turned ones), smallest and largest.
+    let text_height = "return window.flexarm.layout().then(l => { const h = l[0].texts.map(t => [t.rect[2] - t.rect[0], t.rect[3] - t.rect[1]]).filter(([w, h]) => w > h).map(([, h]) => h); return [Math.min(...h), Math.max(...h)]; })";
+    page.goto(&format!("{}#exp=modes&lock=ei2", page.url)).await;
+    let plain = page.js(text_height).await;
+    let plain_font = page.js("return parseFloat(getComputedStyle(document.body).fontSize)").await.as_f64().unwrap();
+    // A lesson that restricts the page stays for its life: a fresh page for the theme.
+    page.client.goto("about:blank").await.unwrap();
+    for view in ["paper", "flexible", "compare", "sweep"] {
+        page.goto(&format!("{}#view={view}&theme=projector&exp=modes&lock=ei2&n=5", page.url)).await;
+        if view == "paper" {
+            let large = page.js(text_height).await;
+            for k in 0..2 {
+                let (a, b) = (large[k].as_f64().unwrap(), plain[k].as_f64().unwrap());
+                assert!(a >= 1.25 * b, "chart text {large} px against {plain} px");
+            }
+            let font = page.js("return parseFloat(getComputedStyle(document.body).fontSize)").await.as_f64().unwrap();
+            assert!(font >= 1.25 * plain_font, "page text {font} px against {plain_font} px");
+        }
+        page.js(&format!("{source}\nreturn 0")).await;
+        let violations = page
+            .js("return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, nodes: v.nodes.map(n => n.target.join(' ')) })))")
+            .await;
+        assert_eq!(violations, serde_json::json!([]), "{view}");
+    }
+    // The teacher's panel too, open, on the projector.
+    page.client.goto("about:blank").await.unwrap();
+    page.goto(&format!("{}#theme=projector", page.url)).await;
+    page.click("#customise-open").await;
+    page.js(&format!("{source}\nreturn 0")).await;
+    let violations = page
+        .js("return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => v.id))")
+        .await;
+    assert_eq!(violations, serde_json::json!([]), "Customise for class");
+    let link = page.js("return document.getElementById('cust-link').value").await;
+    assert!(link.as_str().unwrap().ends_with("#theme=projector"), "{link}");
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
+    let page = Page::open(1000, 700).await;
+    // A course page of its own origin holding the iframe, as Moodle or Canvas would.
+    let holder = std::env::temp_dir().join(format!("flexarm-embed-{}", std::process::id()));
+    std::fs::create_dir_all(&holder).unwrap();
+    let origin = page.url.trim_end_matches('/').to_string();
+    let src = format!("{}#exp=modes&embed=1", page.url);
+    std::fs::write(
+        holder.join("index.html"),
+        format!(
+            "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\">\
+             <meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; frame-src {origin}\">\
+             <title>A course page</title></head><body><h1>Week 3</h1>\
+             <iframe src=\"{src}\" width=\"800\" height=\"500\" title=\"flexarm\"></iframe></body></html>"
+        ),
+    )
+    .unwrap();
+    let course = StaticServer::start(&holder, 0).unwrap();
+    page.client.goto(&course.url()).await.unwrap();
+    page.client.enter_frame(0).await.unwrap();
+    page.wait_state("ready").await;
+    let fit = page
+        .js("const d = document.documentElement;
+             const inside = (r) => r.left >= 0 && r.top >= 0 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
+             const shown = (el) => el.getClientRects().length > 0;
+             const charts = [...document.querySelectorAll('#plots canvas')].filter(shown).map(c => c.getBoundingClientRect());
+             const scrolls = (el) => getComputedStyle(el).overflowY === 'auto';
+             return { size: [innerWidth, innerHeight], page: [d.scrollWidth, d.scrollHeight], charts: charts.length,
+                 inside: charts.every(inside), tabs: [...document.querySelectorAll('[role=tab]')].filter(shown).every(t => inside(t.getBoundingClientRect())),
+                 chrome: ['header', 'footer'].map(s => shown(document.querySelector('body > ' + s))),
+                 wide: [...document.querySelectorAll('body *')].filter(shown).filter(e => e.getBoundingClientRect().right > innerWidth + 0.5 && !e.closest('#controls, #results')).map(e => e.id || e.tagName),
+                 scroll: [scrolls(document.getElementById('controls')), scrolls(document.getElementById('results'))],
+                 links: [...document.querySelectorAll('a[href]')].every(a => a.target === '_blank') }")
+        .await;
+    assert_eq!(fit["size"], serde_json::json!([800, 500]), "{fit}");
+    assert_eq!(fit["page"], serde_json::json!([800, 500]), "the frame does not scroll: {fit}");
+    assert_eq!(fit["charts"], 4, "{fit}");
+    assert_eq!(fit["inside"], true, "every chart is whole inside the frame: {fit}");
+    assert_eq!(fit["tabs"], true, "{fit}");
+    assert_eq!(fit["chrome"], serde_json::json!([false, false]), "no header or footer: {fit}");
+    assert_eq!(fit["wide"], serde_json::json!([]), "{fit}");
+    assert_eq!(fit["scroll"], serde_json::json!([true, true]), "the rest scrolls in place: {fit}");
+    assert_eq!(fit["links"], true, "links open in a new tab");
+    page.client.enter_parent_frame().await.unwrap();
+    // The teacher's snippet holds the same kind of frame.
+    page.goto(&page.url.clone()).await;
+    page.click("#customise-open").await;
+    page.click("#cust-embed").await;
+    let snippet = page.js("return document.getElementById('cust-iframe').value").await;
+    let snippet = snippet.as_str().unwrap();
+    assert!(
+        snippet.starts_with("<iframe src=\"")
+            && snippet.contains("embed=1")
+            && snippet.contains("width=\"800\" height=\"500\""),
+        "{snippet}"
+    );
+    drop(course);
+    let _ = std::fs::remove_dir_all(&holder);
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_offline_file_opens_a_pasted_link() {
+    let file = repo_root().join("dist/flexarm-offline.html");
+    assert!(file.exists(), "run `cargo xtask dist` (cargo xtask test does)");
+    let page = Page::open(1280, 1000).await;
+    page.goto(&format!("file://{}", file.display())).await;
+    assert_eq!(page.js("return document.getElementById('open-link-panel').hidden").await, false);
+    let e = &EXPERIMENTS[1];
+    page.keys("#open-link", &format!("https://example.org/flexarm/index.html#{}", e.link())).await;
+    page.click("#open-link-go").await;
+    wait_for(&page, &format!("return location.hash === '#{}' && document.body.dataset.state === 'ready'", e.link()))
+        .await;
+    assert!(page.text("#experiment-title").await.contains(e.title));
+    assert_eq!(page.js("return document.getElementById('open-link-panel').hidden").await, true, "the lesson holds");
+    assert_eq!(page.js("return document.getElementById('notice').hidden").await, true);
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
