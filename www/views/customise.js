@@ -121,7 +121,11 @@ export function createCustomise(ctx, store, copy) {
     link.value = href;
     open.href = href;
     const embedded = { ...state, lesson: { ...state.lesson, embed: true } };
-    iframe.value = `<iframe src="${pageAddress()}#${encodeHash(embedded, ctx)}" width="800" height="500" title="flexarm: a simulation" loading="lazy"></iframe>`;
+    // Written by the DOM (never inserted, so it loads nothing), its attributes escaped.
+    const frame = Object.assign(document.createElement('iframe'), { src: `${pageAddress()}#${encodeHash(embedded, ctx)}`, title: 'flexarm: a simulation' });
+    Object.assign(frame, { width: '800', height: '500' });
+    frame.setAttribute('loading', 'lazy');
+    iframe.value = frame.outerHTML;
   }
 
   function build() {
