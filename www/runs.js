@@ -72,7 +72,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         if (!isRefusal(e)) throw e;
         value.pushRefused(variants[i].option, message(e));
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled || !stillWanted()) {
         value.free();
@@ -102,7 +102,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         post({ type: 'progress', id: mailbox.progressId(id, stillWanted), done: sweep.table.done, total: sweep.table.total, what: 'sweep' });
         draw();
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled) {
         sweep.stopped = true;
@@ -137,6 +137,12 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       if (kind === 'compare') return comparison && comparison.value;
       if (kind === 'sweep') return sweep && sweep.table;
       return sim && sim.value;
+    },
+    /** Whether the work in hand (run, comparison or sweep) is the state's, not refused. */
+    holds(state) {
+      const kind = kindOf(state.view);
+      const cache = { single: sim, compare: comparison, sweep }[kind];
+      return Boolean(cache && cache.key === WORK[kind](state) && !cache.error);
     },
     /** Whether the single run of a paper or flexible view was refused (nothing to draw). */
     refused: (view) => kindOf(view) === 'single' && Boolean(sim && sim.error),

@@ -26,6 +26,8 @@ export function createStore(tables) {
     sentId: 0,
     crashes: 0,
     playing: false,
+    /** A pointer holds a slider: its inputs are intermediate states of a drag. */
+    dragging: false,
   };
   return {
     ctx,
@@ -55,6 +57,9 @@ export function createStore(tables) {
     },
     get playing() {
       return data.playing;
+    },
+    get dragging() {
+      return data.dragging;
     },
 
     /** A state whose lesson starts here (a link opened without a lesson in force). */
@@ -130,6 +135,9 @@ export function createStore(tables) {
     },
     setPlaying(on) {
       data.playing = on;
+    },
+    setDragging(on) {
+      data.dragging = on;
     },
   };
 }
