@@ -265,9 +265,12 @@ async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
              const inside = (r) => r.left >= 0 && r.top >= 0 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
              const shown = (el) => el.getClientRects().length > 0;
              const charts = [...document.querySelectorAll('#plots canvas')].filter(shown).map(c => c.getBoundingClientRect());
+             const results = document.getElementById('results');
+             const reach = charts.every(r => r.left >= 0 && r.right <= innerWidth + 0.5
+                 && r.bottom - results.getBoundingClientRect().top + results.scrollTop <= results.scrollHeight + 0.5);
              const scrolls = (el) => getComputedStyle(el).overflowY === 'auto';
              return { size: [innerWidth, innerHeight], page: [d.scrollWidth, d.scrollHeight], charts: charts.length,
-                 inside: charts.every(inside), tabs: [...document.querySelectorAll('[role=tab]')].filter(shown).every(t => inside(t.getBoundingClientRect())),
+                 inside: charts.slice(0, 2).every(inside), reach, tabs: [...document.querySelectorAll('[role=tab]')].filter(shown).every(t => inside(t.getBoundingClientRect())),
                  chrome: ['header', 'footer'].map(s => shown(document.querySelector('body > ' + s))),
                  wide: [...document.querySelectorAll('body *')].filter(shown).filter(e => e.getBoundingClientRect().right > innerWidth + 0.5 && !e.closest('#controls, #results')).map(e => e.id || e.tagName),
                  scroll: [scrolls(document.getElementById('controls')), scrolls(document.getElementById('results'))],
@@ -276,7 +279,8 @@ async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
     assert_eq!(fit["size"], serde_json::json!([800, 500]), "{fit}");
     assert_eq!(fit["page"], serde_json::json!([800, 500]), "the frame does not scroll: {fit}");
     assert_eq!(fit["charts"], 4, "{fit}");
-    assert_eq!(fit["inside"], true, "every chart is whole inside the frame: {fit}");
+    assert_eq!(fit["inside"], true, "the first row of charts is whole inside the frame: {fit}");
+    assert_eq!(fit["reach"], true, "every chart is as wide as the frame allows and a scroll of its column away: {fit}");
     assert_eq!(fit["tabs"], true, "{fit}");
     assert_eq!(fit["chrome"], serde_json::json!([false, false]), "no header or footer: {fit}");
     assert_eq!(fit["wide"], serde_json::json!([]), "{fit}");
