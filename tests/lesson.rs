@@ -103,13 +103,24 @@ fn table_in(text: &str) -> Option<String> {
 }
 
 #[test]
-fn the_teaching_notes_and_the_page_table_are_fresh_renderings() {
+fn the_teaching_notes_the_page_table_and_the_models_table_are_fresh() {
     let checked_in = std::fs::read_to_string(TEACHING).unwrap_or_default();
     assert!(
         checked_in == lesson::teaching_markdown(),
         "docs/teaching.md differs from a fresh rendering: write it again with \
          `cargo test --test lesson -- --ignored write_teaching`"
     );
+    let model = std::fs::read_to_string(MODEL).unwrap();
+    let section = &model[model.find("## 9. ").unwrap()..model.find("## 10. ").unwrap()];
+    assert_eq!(
+        table_in(section).as_deref(),
+        Some(lesson::paper_table().as_str()),
+        "docs/model.md §9 lacks the fresh table of the paper's figures (write_teaching writes it)"
+    );
+    let words = |t: &str| t.split_whitespace().collect::<Vec<_>>().join(" ");
+    for note in [lesson::PAPER_IMAGES_NOTE, lesson::NUMBERING_NOTE] {
+        assert!(words(section).contains(&words(note)), "docs/model.md §9 lacks: {note}");
+    }
     assert!(
         std::fs::read_to_string(PAGE_TABLE).unwrap_or_default() == lesson::page_module(),
         "www/lesson/table.js differs from a fresh rendering: write it again with \
