@@ -1,6 +1,6 @@
 //! Lessons: the ready experiments a class can open from one link, the paper's figures
 //! as presets with what they should show, and what both are written from. Pure like
-//! the core: it may call [`crate::simulate`], never the web, files or plotting.
+//! the core: it may call [`crate::simulate()`], never the web, files or plotting.
 //!
 //! An [`Experiment`]'s link is the page's URL hash (the grammar of `www/hash.js`):
 //! its view, the parameter settings as a link writes them (in the unit of each

@@ -360,6 +360,7 @@ fn the_projector_theme_draws_every_line_at_least_its_width() {
     // Every stroke but the frames and grid lines plotters draws (width 1, its own).
     let lines: Vec<u32> = thick.iter().copied().filter(|w| *w > 1).collect();
     assert!(!lines.is_empty() && lines.iter().all(|w| *w >= projector.line_px), "{thick:?}");
-    assert!(thick.iter().filter(|w| **w == 1).count() <= plain.iter().filter(|w| **w == 1).count() - 1);
+    // The cursor, 1 px by default, is among the widened lines.
+    assert!(thick.iter().filter(|w| **w == 1).count() < plain.iter().filter(|w| **w == 1).count());
     assert!(projector.text_scale >= 1.25);
 }
