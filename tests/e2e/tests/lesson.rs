@@ -322,3 +322,19 @@ async fn the_offline_file_opens_a_pasted_link() {
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_lesson_link_can_start_playing_from_its_time() {
+    let page = Page::open(1280, 900).await;
+    page.goto(&format!("{}#t=400&play=1", page.url)).await;
+    wait_for(&page, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
+    wait_for(&page, "return window.flexarm.state().t !== 400").await;
+    page.click("#play").await;
+    assert!(page.href().await.contains("play=1"), "the link keeps play=1: {}", page.href().await);
+    let customise = page
+        .js("document.getElementById('customise-open').click(); return document.getElementById('cust-play').checked")
+        .await;
+    assert_eq!(customise, true, "Customise starts from the page's lesson");
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
