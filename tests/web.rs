@@ -141,3 +141,51 @@ fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() 
     let message: Error = refused.unwrap_err().dyn_into().unwrap();
     assert!(String::from(message.message()).contains("no replay"), "a run without a replay has no replay chart");
 }
+
+/// The params a JS object carries in, as serde_json values (the command line's reading).
+fn params_json(sim: &Simulation) -> serde_json::Value {
+    let json: serde_json::Value = serde_json::from_str(&sim.to_json().unwrap()).unwrap();
+    json["params"].clone()
+}
+
+#[wasm_bindgen_test]
+fn params_cross_to_javascript_and_back_bit_for_bit() {
+    // Out through JSON.parse, back by walking the JS object: every preset's params
+    // (angles such as 2 pi / 3, fractions such as 1/6) reach the solver unchanged.
+    let cases = js_sys::Array::from(&flexarm::bindings::presets().unwrap());
+    assert_eq!(cases.length() as usize, flexarm::model::presets::PRESETS.len());
+    for (case, preset) in cases.iter().zip(flexarm::model::presets::PRESETS) {
+        let params = Reflect::get(&case, &"params".into()).unwrap();
+        let sim = run(&params);
+        assert_eq!(params_json(&sim), serde_json::to_value(preset.params()).unwrap(), "{}", preset.id());
+    }
+    let sim = run(&default_params().unwrap());
+    let want = flexarm::Params::default();
+    assert_eq!(params_json(&sim), serde_json::to_value(&want).unwrap());
+    // The surface angle 2 pi / 3 is not a short decimal: its bits survive the round trip.
+    let alpha =
+        Reflect::get(&Reflect::get(&default_params().unwrap(), &"surface".into()).unwrap(), &"alpha_start".into());
+    assert_eq!(alpha.unwrap().as_f64().unwrap().to_bits(), want.surface.alpha_start.to_bits());
+}
+
+#[wasm_bindgen_test]
+fn javascript_numbers_read_as_the_command_lines_json_would() {
+    // A whole number is a count; a fraction is refused as one, naming the key.
+    let params: JsValue = Object::new().into();
+    set(&params, "steps", 400.0.into());
+    assert_eq!(run(&params).samples(), 401);
+    set(&params, "steps", 400.5.into());
+    let (message, param) = error_of(params.clone());
+    assert_eq!(param, "steps");
+    assert!(message.contains("expected usize"), "{message}");
+    // A value JSON cannot hold is refused with the key's message, not a crash.
+    set(&params, "steps", JsValue::from(js_sys::Function::new_no_args("")));
+    let (message, param) = error_of(params);
+    assert_eq!(param, "params");
+    assert!(message.contains("expected plain values"), "{message}");
+    // A cyclic object is refused too.
+    let cyclic: JsValue = Object::new().into();
+    set(&cyclic, "surface", cyclic.clone());
+    let (message, _) = error_of(cyclic);
+    assert!(message.contains("nested more than"), "{message}");
+}

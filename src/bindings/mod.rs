@@ -8,6 +8,7 @@
 //! and say what they drew where.
 
 mod context2d;
+mod convert;
 mod sweep;
 mod tables;
 
@@ -21,6 +22,8 @@ use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 pub use context2d::{Context2d, ContextBackend, TextBox};
+pub(crate) use convert::to_js;
+use convert::value_of;
 pub use tables::{columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
@@ -29,14 +32,17 @@ use crate::model::validate::check_budget;
 use crate::model::{Choice, FlexError, Params, Results};
 use crate::plot::{self, Drawn, PlotError, View};
 
-/// Installs the panic hook, so a Rust panic reaches the console with its message.
+/// Installs the panic hook: a Rust panic writes its message and place to
+/// `console.error` (the page collects it) before the wasm traps.
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| web_sys::console::error_1(&info.to_string().into())));
 }
 
 /// Panics on purpose, so the page tests can check that a panic inside the solver
-/// shows the error banner instead of leaving a blank or frozen page.
+/// shows the error banner instead of leaving a blank or frozen page. Only in the
+/// testing wasm (the `testing` feature): the page's own wasm has no such export.
+#[cfg(feature = "testing")]
 #[wasm_bindgen(js_name = panicForTesting)]
 pub fn panic_for_testing() {
     panic!("a deliberate panic, for the page tests");
@@ -54,15 +60,11 @@ fn plot_error(e: PlotError) -> JsValue {
     Error::new(&e.to_string()).into()
 }
 
-pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
-    value.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).map_err(|e| Error::new(&e.to_string()).into())
-}
-
 /// Reads params from a JS object, through JSON values so that unknown keys and bad
 /// values give the same errors as the command line.
 fn params_from_js(value: JsValue) -> Result<Params, JsValue> {
-    let json: serde_json::Value = serde_wasm_bindgen::from_value(value)
-        .map_err(|e| js_error(&FlexError::Parse { param: "params".to_string(), message: e.to_string() }))?;
+    let json =
+        value_of(&value).map_err(|message| js_error(&FlexError::Parse { param: "params".to_string(), message }))?;
     Params::from_value(json).map_err(|e| js_error(&e))
 }
 
@@ -90,7 +92,8 @@ fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
     let o: ViewOptions = if value.is_undefined() || value.is_null() {
         ViewOptions::default()
     } else {
-        serde_wasm_bindgen::from_value(value).map_err(|e| Error::new(&format!("view options: {e}")))?
+        let json = value_of(&value).map_err(|e| Error::new(&format!("view options: {e}")))?;
+        serde_json::from_value(json).map_err(|e| Error::new(&format!("view options: {e}")))?
     };
     let view = View {
         motor: o.motor,
@@ -202,20 +205,9 @@ impl Simulation {
         Float64Array::from(self.results.zeta.as_slice())
     }
 
-    /// The modal part of the mid-span deflection, sum_k v_k(l2/2) zeta_k, per sample, m.
-    #[wasm_bindgen(js_name = modalMidSpan)]
-    pub fn modal_mid_span(&self) -> Float64Array {
-        Float64Array::from(&plot::modal_mid_span(&self.results)[..])
-    }
-
     /// Natural frequencies omega_k, rad/s.
     pub fn omega(&self) -> Float64Array {
         Float64Array::from(&self.results.omega[..])
-    }
-
-    /// The diagnostics object (docs/model.md §8 and §10).
-    pub fn diagnostics(&self) -> Result<JsValue, JsValue> {
-        to_js(&self.results.diagnostics)
     }
 
     /// The figures of the page: samples, omega, the sweep-row figures and the diagnostics.
@@ -229,11 +221,6 @@ impl Simulation {
         })
     }
 
-    /// The params of this run.
-    pub fn params(&self) -> Result<JsValue, JsValue> {
-        to_js(&self.results.params)
-    }
-
     /// The whole result as JSON, with the keys of `flexarm simulate`.
     #[wasm_bindgen(js_name = toJson)]
     pub fn to_json(&self) -> Result<String, JsValue> {
@@ -244,12 +231,6 @@ impl Simulation {
     #[wasm_bindgen(js_name = toCsv)]
     pub fn to_csv(&self) -> String {
         self.results.to_csv()
-    }
-
-    /// The deflection magnification the scene uses when the view sets none.
-    #[wasm_bindgen(js_name = autoExaggeration)]
-    pub fn auto_exaggeration(&self) -> f64 {
-        plot::auto_exaggeration(&self.results)
     }
 
     /// Draws a chart (`torque`, `force`, `beam`, `scene`, `flex_torque`,
@@ -344,7 +325,7 @@ impl Comparison {
     #[wasm_bindgen(constructor)]
     pub fn new(key: &str, current: &str) -> Result<Comparison, JsValue> {
         let (spec, _) = compare_spec(key)?;
-        Ok(Comparison { label: spec.label.to_lowercase(), current: current.to_string(), runs: Vec::new() })
+        Ok(Comparison { label: spec.label.to_ascii_lowercase(), current: current.to_string(), runs: Vec::new() })
     }
 
     /// Number of time samples of the variants that ran (they share one time grid).

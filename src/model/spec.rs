@@ -79,7 +79,7 @@ pub enum Access {
 pub struct ParamSpec {
     /// Dotted key, as in `flexarm defaults` (`surface.pivot[0]` for an array element).
     pub key: &'static str,
-    /// What it is, for a label.
+    /// What it is, for a label (ASCII, so lowercasing it needs no Unicode tables).
     pub label: &'static str,
     /// The unit of the value ("" if dimensionless).
     pub unit: &'static str,
@@ -427,6 +427,14 @@ mod tests {
             assert!(c.min * c.scale >= min - 1e-12 && c.max * c.scale <= max + 1e-12, "{}", s.key);
             let v = s.number(&p).unwrap() / c.scale;
             assert!(v >= c.min - 1e-9 && v <= c.max + 1e-9, "{}: default {v} outside its slider", s.key);
+        }
+    }
+
+    #[test]
+    fn labels_are_ascii_so_their_ascii_lowercase_is_their_lowercase() {
+        for s in PARAMS {
+            assert!(s.label.is_ascii(), "{}: {:?}", s.key, s.label);
+            assert_eq!(s.label.to_ascii_lowercase(), s.label.to_lowercase());
         }
     }
 

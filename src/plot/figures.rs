@@ -22,7 +22,7 @@ pub fn draw_figure<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
     let view = View { font_px: 16, ..View::default() };
-    let body = area.titled(title, ("sans-serif", 24).into_font()).map_err(fail)?;
+    let body = area.titled(title, (FontFamily::SansSerif, 24).into_font()).map_err(fail)?;
     let rows = body.split_evenly((cases.len().max(1), 2));
     for (k, (preset, r)) in cases.iter().enumerate() {
         let width = rows[2 * k].dim_in_pixel().0 as usize;

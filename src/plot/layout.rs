@@ -13,9 +13,10 @@ use serde::Serialize;
 
 use super::{fail, palette, PlotError};
 
-/// The text style of every chart.
+/// The text style of every chart (the family as plotters' enum: naming it by text
+/// would lowercase the name, with Unicode's tables, at every label).
 pub(crate) fn font(px: u32) -> TextStyle<'static> {
-    ("sans-serif", px).into_font().color(&palette::INK)
+    (FontFamily::SansSerif, px).into_font().color(&palette::INK)
 }
 
 /// One plotting area as drawn: its pixel box and the x values at its left and right
