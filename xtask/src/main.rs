@@ -3,7 +3,9 @@
 //!
 //!   cargo xtask serve   build the page (installing what it needs) and serve it on
 //!                       http://127.0.0.1:8080
-//!   cargo xtask web     only build the page into www/pkg/
+//!   cargo xtask web     only build the page's wasm into www/pkg/
+//!   cargo xtask web-testing   the page tests' wasm (with panicForTesting) into
+//!                       target/testing-pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
@@ -20,18 +22,20 @@ mod bench_memory;
 mod docs;
 mod lint;
 mod static_site;
+mod wasm;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
         "serve" => serve(),
-        "web" => build_web(),
+        "web" => wasm::build_page(),
+        "web-testing" => wasm::build_testing(),
         "dist" => dist(),
         "test" => test(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  web-testing  the page tests' wasm into target/testing-pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  test    formatting, lints and every test\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -139,7 +143,9 @@ fn test() -> Result<(), String> {
                 &mut totals,
             )
         })
-        // The served page, end to end, two browsers at a time on two cores.
+        // The served page, end to end, two browsers at a time on two cores; the
+        // panic test serves the testing wasm.
+        .and_then(|()| wasm::build_testing())
         .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
@@ -269,36 +275,6 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
     run("apt-get", &args)
 }
 
-/// The largest wasm file the page may load (about 190 KB over the wire with brotli;
-/// the four views' charts and the sweep and compare bindings took it past 500 KB).
-const WASM_LIMIT_BYTES: u64 = 600 * 1024;
-
-/// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
-/// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
-fn build_web() -> Result<(), String> {
-    ensure_wasm_target()?;
-    ensure_wasm_bindgen()?;
-    ensure_apt(&[("wasm-opt", "binaryen")])?;
-    cargo(&["build", "--release", "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
-    // wasm-opt runs before wasm-bindgen: binaryen 108 (Debian's) mixes up the two
-    // tables of a module that wasm-bindgen has already given an externref table.
-    let wasm = root().join("target/wasm32-unknown-unknown/release/flexarm.wasm");
-    let optimised_dir = root().join("target/wasm-opt");
-    std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
-    let optimised = optimised_dir.join("flexarm.wasm");
-    run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
-    let pkg = root().join("www/pkg");
-    run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&optimised)?])?;
-    let bg = pkg.join("flexarm_bg.wasm");
-    let bg = path_str(&bg)?;
-    let size = std::fs::metadata(bg).map_err(|e| format!("{bg}: {e}"))?.len();
-    println!("wasm: {bg} is {:.1} KB (limit {} KB)", size as f64 / 1024.0, WASM_LIMIT_BYTES / 1024);
-    if size > WASM_LIMIT_BYTES {
-        return Err(format!("the wasm file is {size} bytes, over the {WASM_LIMIT_BYTES}-byte limit"));
-    }
-    Ok(())
-}
-
 /// A path as text, for a command line.
 fn path_str(path: &Path) -> Result<&str, String> {
     path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
@@ -319,7 +295,7 @@ fn serve() -> Result<(), String> {
 /// root or under a sub-path), and `dist/flexarm-offline.html`, one self-contained file
 /// (wasm embedded as base64, no module imports) that works from file://.
 fn dist() -> Result<(), String> {
-    build_web()?;
+    wasm::build_page()?;
     let root = root();
     let dist = root.join("dist");
     if dist.exists() {
