@@ -189,3 +189,27 @@ fn javascript_numbers_read_as_the_command_lines_json_would() {
     let (message, _) = error_of(cyclic);
     assert!(message.contains("nested more than"), "{message}");
 }
+
+#[wasm_bindgen_test]
+fn view_options_are_each_optional_and_a_wrong_type_is_refused_by_name() {
+    let sim = run(&default_params().unwrap());
+    let context =
+        || -> flexarm::bindings::Context2d { canvas(240, 180).get_context("2d").unwrap().unwrap().unchecked_into() };
+    assert!(sim.draw("torque", context(), JsValue::UNDEFINED).is_ok());
+    let view: JsValue = Object::new().into();
+    set(&view, "motor", JsValue::UNDEFINED);
+    set(&view, "exaggeration", JsValue::NULL);
+    set(&view, "timeIndex", 2000.into());
+    assert!(sim.draw("scene", context(), view).is_ok());
+    for (key, bad) in
+        [("motor", JsValue::from(1)), ("timeIndex", 2.5.into()), ("timeIndex", (-1).into()), ("fontPx", "big".into())]
+    {
+        let view: JsValue = Object::new().into();
+        set(&view, key, bad);
+        let refused: Error = sim.draw("torque", context(), view).unwrap_err().dyn_into().unwrap();
+        let message = String::from(refused.message());
+        assert!(message.starts_with("view options: ") && message.contains(&format!("`{key}`")), "{message}");
+    }
+    let refused: Error = sim.draw("torque", context(), 5.into()).unwrap_err().dyn_into().unwrap();
+    assert!(String::from(refused.message()).contains("expected an object"));
+}

@@ -25,7 +25,8 @@ pub(crate) fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue
 }
 
 /// A plain JS value (objects, arrays, strings, numbers, booleans, null) as a JSON
-/// value. `undefined` is null; a number that is a safe integer becomes an integer
+/// value, as `JSON.stringify` would write it: an object's entries that are
+/// `undefined` are left out, and elsewhere `undefined` is null; a number that is a safe integer becomes an integer
 /// (so it reads as a count), any other finite number an f64 of the same bits, and a
 /// non-finite one null; functions, symbols and BigInts are refused.
 pub(crate) fn value_of(js: &JsValue) -> Result<Value, String> {
@@ -58,7 +59,9 @@ fn value_at(js: &JsValue, depth: usize) -> Result<Value, String> {
         for key in Object::keys(object).iter() {
             let name = key.as_string().unwrap_or_default();
             let item = Reflect::get(object, &key).map_err(|_| format!("`{name}` cannot be read"))?;
-            map.insert(name, value_at(&item, depth + 1)?);
+            if !item.is_undefined() {
+                map.insert(name, value_at(&item, depth + 1)?);
+            }
         }
         return Ok(Value::Object(map));
     }
@@ -76,4 +79,24 @@ fn number(x: f64) -> Value {
     } else {
         Number::from_f64(x).map_or(Value::Null, Value::Number)
     }
+}
+
+/// One entry of a plain JS object: `None` where it is absent (undefined or null),
+/// else what `read` makes of it, or an error saying what it must be.
+pub(crate) fn entry<T>(
+    object: &JsValue,
+    key: &str,
+    what: &str,
+    read: impl Fn(&JsValue) -> Option<T>,
+) -> Result<Option<T>, String> {
+    let value = Reflect::get(object, &key.into()).unwrap_or(JsValue::UNDEFINED);
+    if value.is_undefined() || value.is_null() {
+        return Ok(None);
+    }
+    read(&value).map(Some).ok_or_else(|| format!("`{key}` must be {what}"))
+}
+
+/// A JS number that is a whole number from 0 to `max` (at most 2^53 - 1).
+pub(crate) fn whole(value: &JsValue, max: f64) -> Option<f64> {
+    value.as_f64().filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x <= max.min(MAX_SAFE_INTEGER))
 }

@@ -18,12 +18,12 @@ use std::rc::Rc;
 use js_sys::{Error, Float64Array, Reflect};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 pub use context2d::{Context2d, ContextBackend, TextBox};
 pub(crate) use convert::to_js;
-use convert::value_of;
+use convert::{entry, value_of, whole};
 pub use tables::{columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
@@ -75,34 +75,29 @@ pub fn simulate(params: JsValue) -> Result<Simulation, JsValue> {
     crate::model::simulate(&params).map(|results| Simulation { results }).map_err(|e| js_error(&e))
 }
 
-/// The view choices as the page sends them.
-#[derive(Debug, Default, Deserialize)]
-#[serde(default, rename_all = "camelCase")]
-struct ViewOptions {
-    motor: bool,
-    wrist: bool,
-    time_index: usize,
-    exaggeration: Option<f64>,
-    font_px: Option<u32>,
-    /// Record every drawn text box and curve, for the layout tests.
-    record: bool,
-}
-
+/// The view choices as the page sends them, `{motor, wrist, timeIndex, exaggeration,
+/// fontPx, record}`, each optional, and whether to record every drawn text box and
+/// curve (for the layout tests).
 fn view_from_js(value: JsValue) -> Result<(View, bool), JsValue> {
-    let o: ViewOptions = if value.is_undefined() || value.is_null() {
-        ViewOptions::default()
-    } else {
-        let json = value_of(&value).map_err(|e| Error::new(&format!("view options: {e}")))?;
-        serde_json::from_value(json).map_err(|e| Error::new(&format!("view options: {e}")))?
-    };
+    let refused = |e: String| Error::new(&format!("view options: {e}"));
+    if !(value.is_undefined() || value.is_null() || value.is_object()) {
+        return Err(refused("expected an object".to_string()).into());
+    }
+    let flag = |key| entry(&value, key, "true or false", JsValue::as_bool).map(Option::unwrap_or_default);
+    let count = |key, max| entry(&value, key, "a whole number", |v| whole(v, max));
     let view = View {
-        motor: o.motor,
-        wrist: o.wrist,
-        time_index: o.time_index,
-        exaggeration: o.exaggeration.filter(|g| g.is_finite() && *g > 0.0),
-        font_px: o.font_px.unwrap_or(View::default().font_px).clamp(8, 64),
+        motor: flag("motor").map_err(refused)?,
+        wrist: flag("wrist").map_err(refused)?,
+        time_index: count("timeIndex", usize::MAX as f64).map_err(refused)?.map_or(0, |i| i as usize),
+        exaggeration: entry(&value, "exaggeration", "a number", JsValue::as_f64)
+            .map_err(refused)?
+            .filter(|g| g.is_finite() && *g > 0.0),
+        font_px: count("fontPx", f64::from(u32::MAX))
+            .map_err(refused)?
+            .map_or(View::default().font_px, |px| px as u32)
+            .clamp(8, 64),
     };
-    Ok((view, o.record))
+    Ok((view, flag("record").map_err(refused)?))
 }
 
 /// What a drawing reports to the page: the plotting areas and legends, and with

@@ -130,8 +130,9 @@ impl FlexError {
     ///
     /// For an unknown or duplicate key serde reports the enclosing object, so the key
     /// itself is appended to the path. Quoted input in the message and the key are cut
-    /// to [`QUOTE_LIMIT`] characters.
-    pub(crate) fn from_path_error(path: &str, message: &str) -> Self {
+    /// to [`QUOTE_LIMIT`] characters. (Public for the tests, which check paths found
+    /// another way against serde_path_to_error's.)
+    pub fn from_path_error(path: &str, message: &str) -> Self {
         let mut param = if matches!(path, "" | "." | "?") { String::new() } else { path.to_string() };
         for prefix in ["unknown field `", "duplicate field `"] {
             if let Some(key) = message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()) {

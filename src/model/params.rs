@@ -268,10 +268,14 @@ impl Params {
         Ok(params)
     }
 
-    /// Parses params from a JSON value; missing keys take their defaults.
+    /// Parses params from a JSON value; missing keys take their defaults. Errors are
+    /// those of [`Params::from_json`] for the same JSON, naming the dotted key.
     pub fn from_value(value: serde_json::Value) -> Result<Self, FlexError> {
         check_objects(&value)?;
-        serde_path_to_error::deserialize(value).map_err(|e| parse_error(&e))
+        Params::deserialize(&value).map_err(|_| {
+            let (key, error) = refused_part(&value, String::new(), &|part| part);
+            FlexError::from_path_error(&key, &error.to_string())
+        })
     }
 
     /// Hub 1 inertia Ih1 = hub1_factor I1, kg m^2.
@@ -305,9 +309,44 @@ impl Params {
     }
 }
 
-/// A deserialisation error as a [`FlexError::Parse`] naming the dotted key.
-fn parse_error<E: std::fmt::Display>(e: &serde_path_to_error::Error<E>) -> FlexError {
-    FlexError::from_path_error(&e.path().to_string(), &e.inner().to_string())
+/// Where serde refuses params, as its dotted key (`surface.pivot[1]`) and its error;
+/// `value` stands at `key` in the params that `wrap` builds around it, and serde
+/// refuses them.
+///
+/// serde reads an object's entries in order and stops at the first it refuses, so
+/// that entry is the first one refused alone (in params holding nothing else); an
+/// array's refused element is the first whose prefix is refused for more than its
+/// length. A value is entered only where its place takes an empty object or array,
+/// so an unknown key is named as itself. Only errors pay for this search.
+fn refused_part(
+    value: &serde_json::Value,
+    key: String,
+    wrap: &dyn Fn(serde_json::Value) -> serde_json::Value,
+) -> (String, serde_json::Error) {
+    use serde_json::Value;
+    let refusal = |part: Value| Params::deserialize(&wrap(part)).err();
+    let length_only = |e: &serde_json::Error| e.to_string().starts_with("invalid length");
+    match value {
+        Value::Object(map) if refusal(Value::Object(Default::default())).is_none() => {
+            for (name, item) in map {
+                let inner = |part: Value| wrap(Value::Object([(name.clone(), part)].into_iter().collect()));
+                if Params::deserialize(&inner(item.clone())).is_err() {
+                    let at = if key.is_empty() { name.clone() } else { format!("{key}.{name}") };
+                    return refused_part(item, at, &inner);
+                }
+            }
+        }
+        Value::Array(items) if refusal(Value::Array(Vec::new())).is_none_or(|e| length_only(&e)) => {
+            for end in 1..=items.len() {
+                if let Some(e) = refusal(Value::Array(items[..end].to_vec())).filter(|e| !length_only(e)) {
+                    return (format!("{key}[{}]", end - 1), e);
+                }
+            }
+        }
+        _ => {}
+    }
+    let error = refusal(value.clone()).unwrap_or_else(|| serde::de::Error::custom("refused"));
+    (key, error)
 }
 
 /// serde would also read a struct from an array, by position: only objects have keys.
