@@ -266,7 +266,9 @@ fn bracketed_roots(c: &[f64; 4]) -> Vec<f64> {
     if disc > 0.0 {
         let r = disc.sqrt();
         let mut turns = [(-c[2] - r) / (3.0 * c[3]), (-c[2] + r) / (3.0 * c[3])];
-        turns.sort_by(f64::total_cmp);
+        if turns[1].total_cmp(&turns[0]).is_lt() {
+            turns.swap(0, 1);
+        }
         edges.extend(turns.iter().filter(|t| t.abs() < bound));
     }
     edges.push(bound);

@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::choice::Choice;
 use crate::model::error::FlexError;
 use crate::model::params::{Params, Replay};
 use crate::model::results::{Results, WarningKind};
@@ -187,9 +188,12 @@ impl SweepRow {
     /// The row of one run's results.
     pub fn of(value: f64, r: &Results) -> SweepRow {
         let d = &r.diagnostics;
-        let mut kinds: Vec<WarningKind> = d.warnings.iter().map(|w| w.kind).collect();
-        kinds.sort();
-        kinds.dedup();
+        // Each kind once, in the order of the kinds' list.
+        let kinds: Vec<WarningKind> = WarningKind::ALL
+            .iter()
+            .map(|(kind, _)| *kind)
+            .filter(|k| d.warnings.iter().any(|w| w.kind == *k))
+            .collect();
         SweepRow {
             value,
             error: None,
