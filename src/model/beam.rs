@@ -10,10 +10,10 @@
 //! by Gauss-Legendre quadrature, and then each time sample costs O(n^2).
 
 use std::f64::consts::PI;
-use std::num::NonZeroUsize;
 
-use gauss_quad::legendre::GaussLegendre;
 use nalgebra::{DMatrix, DVector};
+
+use crate::model::quadrature::legendre_rule;
 
 /// Shifting function g(x) = x (eq. 11a): carries y(l2) = l2 theta2.
 pub fn shift_g(x: f64) -> f64 {
@@ -90,12 +90,10 @@ impl Beam {
     /// sines of up to 2 n half-waves, accurate to rounding.
     pub fn new(length: f64, rho: f64, ei: f64, modes: usize) -> Self {
         let n = modes;
-        let rule = GaussLegendre::new(NonZeroUsize::new(4 * n + 24).expect("4 n + 24 > 0"));
-        let points: Vec<(f64, f64)> = rule
-            .as_node_weight_pairs()
-            .iter()
-            .map(|&(node, weight)| (0.5 * length * (node + 1.0), 0.5 * length * weight))
-            .collect();
+        // validate keeps modes within the rules' range (quadrature asserts it covers MAX_MODES).
+        let rule = legendre_rule(n).expect("a rule for every number of modes up to MAX_MODES");
+        let points: Vec<(f64, f64)> =
+            rule.iter().map(|&(node, weight)| (0.5 * length * (node + 1.0), 0.5 * length * weight)).collect();
         let dim = n + 2;
         let mut mass = DVector::zeros(dim);
         let mut moment = DVector::zeros(dim);

@@ -16,6 +16,7 @@ pub mod params;
 pub mod planning;
 pub mod presets;
 pub mod profiles;
+pub mod quadrature;
 pub mod replay;
 pub mod results;
 pub mod rigid;

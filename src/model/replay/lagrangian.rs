@@ -6,13 +6,12 @@
 //! the chord w(x, t) = sum_j eta_j phi_j(x) and phi = (sin(k pi x / l2), k = 1..n; h; q).
 
 use std::f64::consts::PI;
-use std::num::NonZeroUsize;
 
-use gauss_quad::legendre::GaussLegendre;
 use nalgebra::{DMatrix, DVector};
 
 use crate::model::beam::{shift_h, shift_h_slope, shift_q, shift_q_slope};
 use crate::model::params::Params;
+use crate::model::quadrature::legendre_rule;
 use crate::model::rigid::Payload;
 
 /// The Ritz basis phi_j of the deflection and every integral of it that the
@@ -57,15 +56,15 @@ impl RitzBasis {
     /// products of two sines of up to 2 n half-waves, accurate to rounding.
     pub fn new(length: f64, rho: f64, ei: f64, sines: usize) -> Self {
         let m = sines + 2;
-        let points = NonZeroUsize::new(4 * m + 24).unwrap_or(NonZeroUsize::MIN);
-        let rule = GaussLegendre::new(points);
+        // validate keeps modes within the rules' range (quadrature asserts it covers MAX_MODES + 2).
+        let rule = legendre_rule(m).expect("a rule for every number of modes up to MAX_MODES, plus h and q");
         let mut mass = DVector::zeros(m);
         let mut moment = DVector::zeros(m);
         let mut gram = DMatrix::zeros(m, m);
         let mut stiffness = DMatrix::zeros(m, m);
         let mut phi = DVector::zeros(m);
         let mut curv = DVector::zeros(m);
-        for &(node, weight) in rule.as_node_weight_pairs().iter() {
+        for &(node, weight) in &rule {
             let x = 0.5 * length * (node + 1.0);
             let w = 0.5 * length * weight;
             basis_into(x, length, sines, Derivative::Value, phi.as_mut_slice());

@@ -1,0 +1,63 @@
+//! Gauss-Legendre rules on [-1, 1] for the deflection integrals of docs/model.md §6:
+//! gauss-quad's rules bit for bit, computed when the crate is built (build.rs) for
+//! the numbers of basis functions the beam and the replay can have, so that the page's
+//! wasm carries those rules only.
+
+use crate::model::spec::MAX_MODES;
+
+include!(concat!(env!("OUT_DIR"), "/legendre_rules.rs"));
+
+// The beam has at most MAX_MODES functions, the replay's Ritz basis MAX_MODES + 2.
+const _: () = assert!(MAX_FUNCTIONS >= MAX_MODES + 2, "build.rs must compute a rule for every number of modes");
+
+/// The rule for integrals of products of `functions` basis functions: 4 functions + 24
+/// points, as (node, weight) in ascending order of node; `None` beyond
+/// [`MAX_FUNCTIONS`].
+pub fn legendre_rule(functions: usize) -> Option<Vec<(f64, f64)>> {
+    let half = *STARTS.get(functions)?..*STARTS.get(functions + 1)?;
+    let lower = half.clone().map(|i| (f64::from_bits(LOWER_NODES[i]), f64::from_bits(WEIGHTS[i])));
+    let upper = half.rev().map(|i| {
+        let mirrored = (-f64::from_bits(LOWER_NODES[i])).to_bits() as i64 + i64::from(UPPER_ULPS[i]);
+        (f64::from_bits(mirrored as u64), f64::from_bits(WEIGHTS[i]))
+    });
+    Some(lower.chain(upper).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gauss_quad::legendre::GaussLegendre;
+    use std::num::NonZeroUsize;
+
+    #[test]
+    fn every_rule_is_gauss_quads_bit_for_bit() {
+        for functions in 0..=MAX_FUNCTIONS {
+            let points = 4 * functions + 24;
+            let want = GaussLegendre::new(NonZeroUsize::new(points).unwrap());
+            let have = legendre_rule(functions).unwrap();
+            assert_eq!(have.len(), points);
+            for (k, (&(x, w), &(want_x, want_w))) in have.iter().zip(want.as_node_weight_pairs()).enumerate() {
+                assert_eq!(
+                    (x.to_bits(), w.to_bits()),
+                    (want_x.to_bits(), want_w.to_bits()),
+                    "{points} points, node {k}"
+                );
+            }
+        }
+        assert_eq!(legendre_rule(MAX_FUNCTIONS + 1), None);
+    }
+
+    #[test]
+    fn each_rule_integrates_polynomials_up_to_its_degree_exactly() {
+        // An n-point rule is exact up to degree 2 n - 1: the integral of x^k over [-1, 1]
+        // is 2 / (k + 1) for even k and 0 for odd k.
+        for functions in [0, 1, MAX_FUNCTIONS] {
+            let rule = legendre_rule(functions).unwrap();
+            for k in [0, 2, 7, 2 * rule.len() - 2] {
+                let sum: f64 = rule.iter().map(|&(x, w)| w * libm::pow(x, k as f64)).sum();
+                let exact = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
+                assert!((sum - exact).abs() < 1e-14, "{} points, x^{k}: {sum} vs {exact}", rule.len());
+            }
+        }
+    }
+}
