@@ -3,7 +3,6 @@
 //! and reads only those names (not serde's map form `{"sine": null}`).
 
 use std::fmt;
-use std::marker::PhantomData;
 
 use serde::de::{self, Visitor};
 
@@ -37,23 +36,29 @@ pub trait Choice: Sized + Copy + 'static {
     }
 }
 
-/// Reads a [`Choice`] from a string only.
-pub(crate) struct ChoiceVisitor<T>(pub(crate) PhantomData<T>);
+/// Reads the index of one of `names` from a string only. Not generic over the
+/// [`Choice`], so that one copy of it serves every choice.
+pub(crate) struct NameVisitor(pub(crate) &'static [&'static str]);
 
-impl<'de, T: Choice> Visitor<'de> for ChoiceVisitor<T> {
-    type Value = T;
+impl<'de> Visitor<'de> for NameVisitor {
+    type Value = usize;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
         write!(f, "one of ")?;
-        for (i, name) in T::NAMES.iter().enumerate() {
+        for (i, name) in self.0.iter().enumerate() {
             write!(f, "{}`{name}`", if i > 0 { ", " } else { "" })?;
         }
         Ok(())
     }
 
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<T, E> {
-        T::from_name(v).ok_or_else(|| E::unknown_variant(&cut(v), T::NAMES))
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<usize, E> {
+        self.0.iter().position(|name| *name == v).ok_or_else(|| E::unknown_variant(&cut(v), self.0))
     }
+}
+
+/// The option at `index` of a [`Choice`]'s names, as [`NameVisitor`] read it.
+pub(crate) fn nth_choice<T: Choice, E: de::Error>(index: usize) -> Result<T, E> {
+    T::ALL.get(index).map(|(option, _)| *option).ok_or_else(|| E::custom("no such option"))
 }
 
 /// Declares a [`Choice`] enum with serde that writes and reads exactly its names.
@@ -90,7 +95,10 @@ macro_rules! choice {
 
         impl<'de> serde::Deserialize<'de> for $name {
             fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-                d.deserialize_str($crate::model::choice::ChoiceVisitor::<$name>(std::marker::PhantomData))
+                let index = d.deserialize_str($crate::model::choice::NameVisitor(
+                    <$name as $crate::model::choice::Choice>::NAMES,
+                ))?;
+                $crate::model::choice::nth_choice(index)
             }
         }
 
