@@ -8,9 +8,8 @@ use std::path::{Path, PathBuf};
 
 use super::{cargo, ensure_apt, ensure_wasm_bindgen, ensure_wasm_target, path_str, root, run};
 
-/// The largest wasm file the page may load (about 190 KB over the wire with brotli;
-/// the four views' charts and the sweep and compare bindings took it past 500 KB).
-pub const WASM_LIMIT_BYTES: u64 = 600 * 1024;
+/// The largest wasm file the page may load (it is about 420 KB, 155 KB with brotli).
+pub const WASM_LIMIT_BYTES: u64 = 450 * 1024;
 
 /// The export that only the page tests' wasm has.
 const TESTING_EXPORT: &str = "panicForTesting";
@@ -74,7 +73,40 @@ fn build(extra: &[&str], pkg: &Path) -> Result<Vec<u8>, String> {
     run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
     run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(pkg)?, path_str(&optimised)?])?;
     let bg = pkg.join("flexarm_bg.wasm");
-    std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))
+    let wasm = without_custom_sections(&std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))?)?;
+    std::fs::write(&bg, &wasm).map_err(|e| format!("{}: {e}", bg.display()))?;
+    Ok(wasm)
+}
+
+/// The sections of a wasm module (id, whole section with its header), in order.
+fn sections(wasm: &[u8]) -> Result<Vec<(u8, &[u8])>, String> {
+    if wasm.get(..8) != Some(b"\0asm\x01\0\0\0") {
+        return Err("not a wasm module (version 1)".to_string());
+    }
+    let mut at = 8;
+    let mut out = Vec::new();
+    while at < wasm.len() {
+        let start = at;
+        let id = wasm[at];
+        at += 1;
+        let size = leb128(wasm, &mut at)? as usize;
+        let end = at.checked_add(size).filter(|&end| end <= wasm.len()).ok_or("a wasm section overruns the file")?;
+        out.push((id, &wasm[start..end]));
+        at = end;
+    }
+    Ok(out)
+}
+
+/// The module without its custom sections (id 0): wasm-bindgen leaves the names of its
+/// shims, the producers and the target features there, which browsers ignore.
+fn without_custom_sections(wasm: &[u8]) -> Result<Vec<u8>, String> {
+    let mut out = wasm[..8].to_vec();
+    for (id, section) in sections(wasm)? {
+        if id != 0 {
+            out.extend_from_slice(section);
+        }
+    }
+    Ok(out)
 }
 
 /// A LEB128 unsigned number of a wasm module at `*at`, which moves past it.
@@ -93,35 +125,21 @@ fn leb128(bytes: &[u8], at: &mut usize) -> Result<u64, String> {
 
 /// The names a wasm module exports, read from its export section (id 7).
 fn exports(wasm: &[u8]) -> Result<Vec<String>, String> {
-    if wasm.get(..8) != Some(b"\0asm\x01\0\0\0") {
-        return Err("not a wasm module (version 1)".to_string());
+    let Some(&(_, section)) = sections(wasm)?.iter().find(|(id, _)| *id == 7) else { return Ok(Vec::new()) };
+    let mut at = 1;
+    leb128(section, &mut at)?;
+    let count = leb128(section, &mut at)?;
+    let mut names = Vec::new();
+    for _ in 0..count {
+        let len = leb128(section, &mut at)? as usize;
+        let name =
+            at.checked_add(len).and_then(|stop| section.get(at..stop)).ok_or("an export name overruns its section")?;
+        names.push(String::from_utf8_lossy(name).into_owned());
+        // The kind (one byte) and the index of what is exported.
+        at += len + 1;
+        leb128(section, &mut at)?;
     }
-    let mut at = 8;
-    while at < wasm.len() {
-        let id = wasm[at];
-        at += 1;
-        let size = leb128(wasm, &mut at)? as usize;
-        let end = at.checked_add(size).filter(|&end| end <= wasm.len()).ok_or("a wasm section overruns the file")?;
-        if id == 7 {
-            let section = &wasm[..end];
-            let count = leb128(section, &mut at)?;
-            let mut names = Vec::new();
-            for _ in 0..count {
-                let len = leb128(section, &mut at)? as usize;
-                let name = at
-                    .checked_add(len)
-                    .and_then(|stop| section.get(at..stop))
-                    .ok_or("an export name overruns its section")?;
-                names.push(String::from_utf8_lossy(name).into_owned());
-                // The kind (one byte) and the index of what is exported.
-                at += len + 1;
-                leb128(section, &mut at)?;
-            }
-            return Ok(names);
-        }
-        at = end;
-    }
-    Ok(Vec::new())
+    Ok(names)
 }
 
 #[cfg(test)]
@@ -153,6 +171,16 @@ mod tests {
         let mut cut = module(&["simulate"]);
         cut.truncate(cut.len() - 2);
         assert!(exports(&cut).is_err());
+    }
+
+    #[test]
+    fn custom_sections_are_dropped_and_the_others_kept_in_order() {
+        let wasm = module(&["simulate"]);
+        let stripped = without_custom_sections(&wasm).unwrap();
+        assert_eq!(sections(&stripped).unwrap().iter().map(|(id, _)| *id).collect::<Vec<_>>(), [7]);
+        assert_eq!(exports(&stripped).unwrap(), ["simulate"]);
+        assert_eq!(stripped.len(), wasm.len() - 5);
+        assert!(without_custom_sections(b"\0asm\x01\0\0\0\x07\x09").is_err());
     }
 
     #[test]
