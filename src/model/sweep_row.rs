@@ -6,6 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::choice::Choice;
 use crate::model::error::FlexError;
 use crate::model::params::Replay;
 use crate::model::results::{Results, WarningKind};
@@ -63,9 +64,12 @@ macro_rules! figures {
         impl SweepRow {
             /// The row of one run's results.
             pub fn of(value: f64, r: &Results) -> SweepRow {
-                let mut kinds: Vec<WarningKind> = r.diagnostics.warnings.iter().map(|w| w.kind).collect();
-                kinds.sort();
-                kinds.dedup();
+                // Each kind once, in the order of the kinds' list (no sort needed).
+                let kinds: Vec<WarningKind> = WarningKind::ALL
+                    .iter()
+                    .map(|(kind, _)| *kind)
+                    .filter(|k| r.diagnostics.warnings.iter().any(|w| w.kind == *k))
+                    .collect();
                 let replay = r.params.replay != Replay::None;
                 SweepRow {
                     value,

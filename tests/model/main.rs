@@ -13,7 +13,8 @@
 //! - `diagnostics`, `foreshortening`, `unchanged`: the hold, residual vibration, energy,
 //!   mode change, the contact point's ambiguity and tie rule, the foreshortening, and
 //!   the reference digests that the additions of §10 leave alone.
-//! - `refusals`, `sweep`: every refusal names its parameter; sweeps equal single runs.
+//! - `refusals`, `value_errors`, `sweep`: every refusal names its parameter (the page's
+//!   reading of a JS object as the command line's); sweeps equal single runs.
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -34,3 +35,4 @@ mod statics;
 mod surface;
 mod sweep;
 mod unchanged;
+mod value_errors;

@@ -3,7 +3,9 @@
 //!
 //!   cargo xtask serve   build the page (installing what it needs) and serve it on
 //!                       http://127.0.0.1:8080
-//!   cargo xtask web     only build the page into www/pkg/
+//!   cargo xtask web     only build the page's wasm into www/pkg/
+//!   cargo xtask web-testing   the page tests' wasm (with panicForTesting) into
+//!                       target/testing-pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
 //!   cargo xtask about   render docs/about.md into index.html's About panel
@@ -29,12 +31,14 @@ mod math;
 mod static_site;
 mod tiers;
 mod vnu;
+mod wasm;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
         "serve" => serve(),
-        "web" => build_web(WasmBuild::Release),
+        "web" => wasm::build_page(),
+        "web-testing" => wasm::build_testing(),
         "dist" => dist(),
         "about" => about(),
         "vnu" => vnu::check(&root()),
@@ -46,7 +50,7 @@ fn main() -> ExitCode {
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  web-testing  the page tests' wasm into target/testing-pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -190,51 +194,6 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
     run("apt-get", &args)
 }
 
-/// The largest wasm file the page may load (about 190 KB over the wire with brotli;
-/// the four views' charts and the sweep and compare bindings took it past 500 KB).
-const WASM_LIMIT_BYTES: u64 = 720 * 1024;
-
-/// How the page's wasm is built.
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub enum WasmBuild {
-    /// What the page ships: the release profile (link-time optimisation, one codegen
-    /// unit), then binaryen's `wasm-opt -O3`, within [`WASM_LIMIT_BYTES`].
-    Release,
-    /// For the edit loop's tests: the `wasm-fast` profile (no link-time optimisation,
-    /// parallel codegen) and no wasm-opt; its size is not checked.
-    Fast,
-}
-
-/// Builds the wasm, generates the bindings into www/pkg/ (the release build
-/// optimised by wasm-opt and checked against the size limit).
-fn build_web(build: WasmBuild) -> Result<(), String> {
-    ensure_wasm_target()?;
-    ensure_wasm_bindgen()?;
-    let profile = if build == WasmBuild::Release { "release" } else { "wasm-fast" };
-    cargo(&["build", "--profile", profile, "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
-    let built = root().join(format!("target/wasm32-unknown-unknown/{profile}/flexarm.wasm"));
-    let pkg = root().join("www/pkg");
-    if build == WasmBuild::Fast {
-        return run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&built)?]);
-    }
-    ensure_apt(&[("wasm-opt", "binaryen")])?;
-    // wasm-opt runs before wasm-bindgen: binaryen 108 (Debian's) mixes up the two
-    // tables of a module that wasm-bindgen has already given an externref table.
-    let optimised_dir = root().join("target/wasm-opt");
-    std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
-    let optimised = optimised_dir.join("flexarm.wasm");
-    run("wasm-opt", &["-O3", "--all-features", path_str(&built)?, "-o", path_str(&optimised)?])?;
-    run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&optimised)?])?;
-    let bg = pkg.join("flexarm_bg.wasm");
-    let bg = path_str(&bg)?;
-    let size = std::fs::metadata(bg).map_err(|e| format!("{bg}: {e}"))?.len();
-    println!("wasm: {bg} is {:.1} KB (limit {} KB)", size as f64 / 1024.0, WASM_LIMIT_BYTES / 1024);
-    if size > WASM_LIMIT_BYTES {
-        return Err(format!("the wasm file is {size} bytes, over the {WASM_LIMIT_BYTES}-byte limit"));
-    }
-    Ok(())
-}
-
 /// A path as text, for a command line.
 fn path_str(path: &Path) -> Result<&str, String> {
     path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
@@ -264,7 +223,7 @@ fn about() -> Result<(), String> {
 fn dist() -> Result<(), String> {
     // index.html is copied as it is: its About panel must be docs/about.md's rendering.
     about::check_fresh(&root())?;
-    build_web(WasmBuild::Release)?;
+    wasm::build_page()?;
     let root = root();
     let dist = root.join("dist");
     if dist.exists() {

@@ -7,7 +7,7 @@
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 
-use super::{build_web, cargo, dist, ensure_browser, ensure_components, lint, page, root, vnu, WasmBuild};
+use super::{cargo, dist, ensure_browser, ensure_components, lint, page, root, vnu, wasm};
 
 /// Tests whose path holds this are left to the full suite (`--skip`).
 const SLOW: &str = "::slow::";
@@ -45,7 +45,8 @@ pub fn full() -> Result<(), String> {
                 &mut totals,
             )
         })
-        // The served page, end to end.
+        // The served page, end to end; the panic test serves the testing wasm.
+        .and_then(|()| wasm::build_testing())
         .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
@@ -55,7 +56,7 @@ pub fn full() -> Result<(), String> {
 pub fn fast() -> Result<(), String> {
     let start = std::time::Instant::now();
     checks()?;
-    build_web(WasmBuild::Fast)?;
+    wasm::build_fast()?;
     ensure_browser()?;
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     let mut totals = (0, 0);
