@@ -80,6 +80,12 @@ fn the_core_knows_nothing_of_the_web_the_command_line_files_or_plotting() {
 }
 
 #[test]
+fn the_lessons_know_nothing_of_the_web_the_command_line_files_or_drawing() {
+    let hits = find(&["src/lesson"], &["plotters", "wasm_bindgen", "web_sys", "js_sys", "clap", "std::fs", "File::"]);
+    assert!(hits.is_empty(), "src/lesson names what it must not know:\n{}", hits.join("\n"));
+}
+
+#[test]
 fn only_the_command_line_knows_clap_and_the_file_system() {
     let hits =
         find(&["src/model", "src/plot", "src/bindings", "src/input.rs", "src/lib.rs"], &["clap", "std::fs", "File::"]);
@@ -138,7 +144,7 @@ const PLATFORM_MATH: [&str; 22] = [
 fn every_transcendental_function_in_the_core_and_the_plots_is_libms() {
     let mut needles = PLATFORM_MATH.to_vec();
     needles.push(".cbrt()");
-    let hits = find(&["src/model", "src/plot", "src/input.rs"], &needles);
+    let hits = find(&["src/model", "src/plot", "src/lesson", "src/input.rs"], &needles);
     assert!(hits.is_empty(), "use libm:: instead:\n{}", hits.join("\n"));
 }
 
@@ -272,4 +278,24 @@ fn every_test_docs_model_md_cites_exists_where_it_says() {
     }
     assert!(cited > 30, "only {cited} tests cited: the scan no longer reads the table");
     assert!(missing.is_empty(), "docs/model.md §12 cites what does not exist:\n{}", missing.join("\n"));
+}
+
+#[test]
+fn architecture_md_is_short_with_one_sentence_a_line() {
+    let text = std::fs::read_to_string(root().join("ARCHITECTURE.md")).unwrap();
+    assert!(text.len() <= 15 * 1024, "ARCHITECTURE.md is {} bytes, over 15 KB", text.len());
+    let mut in_code = false;
+    let mut long = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+        }
+        // A sentence ends with ". " (or "; " does not count) and another starts with a capital.
+        let prose = !in_code && !line.starts_with('#');
+        let breaks = line.as_bytes().windows(3).filter(|w| w[0] == b'.' && w[1] == b' ' && w[2].is_ascii_uppercase());
+        if prose && breaks.count() > 0 {
+            long.push(format!("{}: {line}", n + 1));
+        }
+    }
+    assert!(long.is_empty(), "lines of ARCHITECTURE.md with two sentences:\n{}", long.join("\n"));
 }

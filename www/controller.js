@@ -1,9 +1,12 @@
 // The controller: every event of the page (controls, tabs, time, buttons, the link)
 // changes the store, then the state goes to the engine and into the URL and the views
 // show it; every event of the engine (protocol.js EVENTS) is shown by the views.
+// A settled state (no pointer dragging a slider, the animation paused) also asks the
+// engine for its charts in words; the intermediate states of a drag never do.
 
 import { hideBanner, showBanner } from './errors.js';
 import { decodeHash } from './hash.js';
+import { hiddenKeys, isLesson, relock, restricts } from './lesson/rules.js';
 import { afterCrash, isCurrent, restartsOnNewState } from './protocol.js';
 import { createUrlSync } from './url.js';
 import { defaultState } from './state.js';
@@ -17,18 +20,31 @@ const byId = (id) => document.getElementById(id);
 
 /**
  * The controller of `store` and the engine `client`; `views` holds the views built
- * from the tables ({tabs, readouts, controls, compare, sweep, presets}); `hooks` is
+ * from the tables ({tabs, readouts, controls, compare, sweep, presets, lesson}, and
+ * `panels`, those built when first needed: customise, experiment); `hooks` is
  * window.flexarm.
  */
 export function createController({ store, client, views, hooks }) {
   const url = createUrlSync(store);
+  let described = null; // the state (as JSON) whose words the charts hold
+  let asked = null; // {id, text}: the newest state sent asking for its words
+  let announce = null; // what to say once the settled state's words come: 'chart' or 'time'
 
-  /** Posts the state to the engine; the engine answers with a result for this id. */
-  function send() {
+  /** Whether the state is settled: no pointer drags a slider and the animation is paused. */
+  const calm = () => !store.dragging && !store.playing;
+
+  /**
+   * Posts the state to the engine; the engine answers with a result for this id. A
+   * `settled` state asks for its charts' words too, unless the charts hold them.
+   */
+  function send(settled = true) {
     if (store.sentId === 0) hooks.startup['first state'] = Math.round(performance.now());
     const id = store.nextId();
     status.set('busy');
-    client.send({ id, state: store.state, sizes: store.sizes, ratio: store.ratio });
+    const text = settled ? JSON.stringify(store.state) : null;
+    const describe = settled && text !== described;
+    client.send({ id, state: store.state, sizes: store.sizes, ratio: store.ratio, describe });
+    if (describe) asked = { id, text };
     if (restartsOnNewState(store.crashes)) {
       // Stopped after repeated failures: a new state gets a fresh engine.
       store.forgetCrashes();
@@ -39,20 +55,23 @@ export function createController({ store, client, views, hooks }) {
   /** Shows the state in the controls and views. */
   function showState() {
     const { state } = store;
+    views.lesson.show(state);
     views.tabs.show(state);
-    views.controls.show(state.params);
+    views.controls.show(state.params, hiddenKeys(state.lesson));
     views.compare.show(state);
     views.sweep.show(state);
     views.presets.show(state.params);
+    views.access.show(state);
     byId('view-motor').checked = state.motor;
     byId('view-wrist').checked = state.wrist;
     timeControls.show(state.t, store.samples);
+    for (const panel of Object.values(views.panels)) panel.show(state);
   }
 
   /** The state changed: compute it, show it, keep it in the URL. */
   function commit() {
     if (!store.sizes) return; // still starting: the first state goes out with the sizes
-    send();
+    send(calm());
     showState();
     url.schedule();
   }
@@ -61,7 +80,16 @@ export function createController({ store, client, views, hooks }) {
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
     if (!store.playing) url.flush();
     store.setResult(msg);
+    if (msg.descriptions) {
+      described = asked && asked.id === msg.id ? asked.text : null;
+      hooks.words.described = described;
+      hooks.words.results += 1;
+    }
     if (msg.error) {
+      described = null;
+      hooks.words.described = null;
+      announce = null;
+      views.access.result(msg);
       status.refused(msg.error);
       return;
     }
@@ -69,10 +97,16 @@ export function createController({ store, client, views, hooks }) {
     const { state } = store;
     timeControls.show(state.t, store.samples);
     if (msg.time !== undefined) timeControls.showTime(msg.time);
-    views.readouts.show(state.view, msg);
+    views.access.result(msg);
+    if (announce && msg.descriptions) {
+      views.access.announce(announce);
+      announce = null;
+    }
+    views.readouts.show(state.view, msg, state.lesson);
     if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
     status.shown(msg, { mode: client.mode, playing: store.playing });
+    for (const panel of Object.values(views.panels)) if (panel.afterResult) panel.afterResult(state);
     if (hooks.firstReady === undefined) hooks.firstReady = performance.now();
   }
 
@@ -100,9 +134,22 @@ export function createController({ store, client, views, hooks }) {
     crash: onCrash,
   };
 
-  /** Opens the state of the URL's hash, listing what could not be used. */
+  /**
+   * Opens the state of the URL's hash, listing what could not be used. A lesson that
+   * restricts the page stays for its life: a later link keeps it and its fixed values
+   * (lesson/rules.js `relock`); otherwise the link's lesson starts, and Reset returns
+   * to its state (to the defaults when it has none).
+   */
   function loadFromHash() {
-    const { state, problems } = decodeHash(location.hash, store.ctx);
+    const decoded = decodeHash(location.hash, store.ctx);
+    let { state, problems } = decoded;
+    if (restricts(store.base.lesson)) {
+      const kept = relock(decoded, store.base, store.ctx);
+      state = kept.state;
+      problems = [...problems, ...kept.problems].sort((a, b) => a.index - b.index);
+    } else {
+      store.startLesson(isLesson(state.lesson) ? state : defaultState(store.ctx));
+    }
     store.replaceState(state);
     showNotice(problems);
     showState();
@@ -114,7 +161,23 @@ export function createController({ store, client, views, hooks }) {
   function moveTime(t) {
     store.setTime(t);
     url.schedule();
-    send();
+    send(calm());
+  }
+
+  /**
+   * The state settled (a drag ended, the animation paused): its charts in words are
+   * asked for unless they are shown or on their way; `what` ('chart' or 'time') is
+   * then said through the live region.
+   */
+  function settle(what) {
+    if (what) announce = what;
+    if (JSON.stringify(store.state) === described) {
+      if (announce) views.access.announce(announce);
+      announce = null;
+      return;
+    }
+    if (asked && asked.id === store.sentId) return; // its words are on their way
+    if (store.sizes) send(true);
   }
 
   return {
@@ -123,24 +186,26 @@ export function createController({ store, client, views, hooks }) {
     send,
     loadFromHash,
     moveTime,
+    settle,
     flushUrl: url.flush,
-    /** A parameter changed on its control. */
+    /** A parameter changed on its control (or a sweep's click); one the lesson fixes stays. */
     setParam(key, value) {
-      store.setParam(key, value);
-      commit();
+      if (store.setParam(key, value)) commit();
+      else showState();
     },
-    /** A view choice changed (view, motor, wrist, compare, sweep). */
+    /** A view choice changed (view, motor, wrist, compare, sweep), among those the lesson leaves. */
     choose(what, value) {
-      store.choose(what, value);
-      commit();
+      if (store.choose(what, value)) commit();
+      else showState();
     },
     /** Every parameter at once (a paper case, Reset). */
     setParams(params) {
       store.setParams(params);
       commit();
     },
+    /** Back to the lesson's start: its link's state, or the defaults. */
     reset() {
-      store.replaceState(defaultState(store.ctx));
+      store.replaceState(structuredClone(store.base));
       commit();
     },
     /** Cancel: a long run is ended here; a sweep or comparison answers as stopped. */

@@ -3,9 +3,11 @@
 // where no worker can start (on the canvases' own contexts): the same code either
 // way. It handles exactly the requests of protocol.js (REQUESTS) and sends its events.
 
+import { drawFigure } from './figure.js';
 import { createMailbox } from './protocol.js';
 import { createRuns } from './runs.js';
 import { makeContext, panelsOf } from './state.js';
+import { createWords } from './words.js';
 
 const message = (e) => (e && e.message ? e.message : String(e));
 /** A refusal of the solver: a JS Error whose `param` names the parameter. */
@@ -27,6 +29,7 @@ export function tablesOf(flexarm) {
     maxTimeIndex: flexarm.maxTimeIndex(),
     views: flexarm.views(),
     facts: flexarm.pageFacts(),
+    themes: flexarm.themes(),
   };
 }
 
@@ -38,9 +41,12 @@ export function createEngine(flexarm, contexts, post) {
   const ctx = makeContext(tablesOf(flexarm));
   const mailbox = createMailbox();
   const runs = createRuns(flexarm, ctx, post, mailbox);
+  const words = createWords(ctx, runs);
   const layouts = [];
   let drawnPanels = 0; // how many canvases the last drawing used
+  let drawn = null; // what the canvases show: the state, sizes and ratio of the last full drawing
   let pumping = false;
+  const idle = []; // requests waiting for the states in the mailbox to be done
 
   function setSizes(sizes) {
     sizes.forEach(([w, h], i) => {
@@ -52,10 +58,16 @@ export function createEngine(flexarm, contexts, post) {
     });
   }
 
+  /** The bindings' view options of a state (its lesson's theme included). */
+  const viewOf = (state, ratio, record = false) => ({
+    motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record, theme: state.lesson.theme ?? undefined,
+  });
+
   function drawView(state, ratio, record = false) {
     const source = runs.sourceOf(state.view);
     if (!source) return;
-    const view = { motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record };
+    drawn = null;
+    const view = viewOf(state, ratio, record);
     const panels = panelsOf(ctx, state);
     panels.forEach((panel, i) => {
       layouts[i] = source.draw(panel.id, contexts[i], view);
@@ -74,10 +86,16 @@ export function createEngine(flexarm, contexts, post) {
       if (outcome === 'superseded') return;
       result.stopped = outcome === 'stopped';
       const t1 = performance.now();
-      if (!runs.refused(state.view)) drawView(state, ratio);
-      result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
+      // The same state at the same sizes (asked again to be described) is on the canvases already.
+      const picture = JSON.stringify([state, msg.sizes, ratio]);
+      if (!runs.refused(state.view) && picture !== drawn) {
+        drawView(state, ratio);
+        drawn = picture;
+        result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
+      }
       result.layouts = layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
       Object.assign(result, runs.summaryOf(state));
+      if (msg.describe && runs.holds(state)) Object.assign(result, words.describe(state));
     } catch (e) {
       if (!isRefusal(e)) throw e;
       result.error = refusal(e);
@@ -92,13 +110,17 @@ export function createEngine(flexarm, contexts, post) {
     try {
       for (let msg = mailbox.take(); msg; msg = mailbox.take()) {
         runs.resume();
-        // eslint-disable-next-line no-await-in-loop -- one state after the other, newest first
+        // One state after the other, the newest first.
         await handleState(msg);
       }
     } finally {
       pumping = false;
+      for (const resolve of idle.splice(0)) resolve();
     }
   }
+
+  /** Resolves once no state waits or is being computed. */
+  const whenIdle = () => (pumping ? new Promise((resolve) => { idle.push(resolve); }) : Promise.resolve());
 
   /** A fingerprint of each canvas the last drawing used ("hash:ink"). */
   function prints() {
@@ -116,10 +138,19 @@ export function createEngine(flexarm, contexts, post) {
     });
   }
 
-  function png(i) {
-    const { canvas } = contexts[i];
-    if (canvas.convertToBlob) return canvas.convertToBlob({ type: 'image/png' });
-    return new Promise((resolve) => { canvas.toBlob(resolve, 'image/png'); });
+  /**
+   * Chart `index` of `state` as a figure (a PNG blob or SVG text) with its caption,
+   * the size of its canvas unless `width` and `height` are given; null when nothing
+   * is drawn for it.
+   */
+  async function figure({ kind, index, state, ratio = 1, caption = '', width, height }) {
+    const source = runs.sourceOf(state.view);
+    const panel = panelsOf(ctx, state)[index];
+    if (!source || !panel) return null;
+    const { canvas } = contexts[index];
+    const size = { width: width ?? canvas.width, height: height ?? canvas.height, caption, title: panel.name, fontPx: Math.round(13 * ratio) };
+    const drawn = await drawFigure(kind, source, panel.id, viewOf(state, ratio), size);
+    return drawn.kind === 'svg' ? drawn.text : drawn.blob;
   }
 
   /** Runs of `params` without and with each replay, ms: the replay's cost, timed here. */
@@ -153,13 +184,22 @@ export function createEngine(flexarm, contexts, post) {
     cancel() {
       runs.cancel();
     },
-    export: answer((msg) => (msg.kind === 'png' ? png(msg.index) : runs.exportText(msg.kind))),
+    export: answer((msg) => (msg.kind === 'png' || msg.kind === 'svg' ? figure(msg) : runs.exportText(msg.kind, msg.mask))),
     prints: answer(prints),
     resources: answer(() => performance.getEntriesByType('resource').map((e) => e.name)),
     layout: answer((msg) => {
       drawView(msg.state, msg.ratio, true);
       return layouts.map((l) => l);
     }),
+    table: answer(async (msg) => {
+      await whenIdle();
+      return words.table(msg.state, msg.index);
+    }),
+    sound: answer(async (msg) => {
+      await whenIdle();
+      return words.sound(msg.state, msg.index);
+    }),
+    diagram: answer(() => flexarm.diagramSvg()),
     'time-replay': answer((msg) => timeReplay(msg.params || ctx.defaults, msg.runs || 21)),
     panic() {
       if (typeof flexarm.panicForTesting !== 'function') throw new Error('this build has no panic for testing');

@@ -2,6 +2,8 @@
 // and the sweep, each kept while its inputs stay the same, so a state that changes
 // only the time or a view choice draws again without computing.
 
+import { maskCsv, maskJson } from './lesson/mask.js';
+
 /** Lets queued messages run (a message to ourselves queues behind them). */
 function yieldToMessages() {
   return new Promise((resolve) => {
@@ -70,7 +72,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         if (!isRefusal(e)) throw e;
         value.pushRefused(variants[i].option, message(e));
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled || !stillWanted()) {
         value.free();
@@ -100,7 +102,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
         post({ type: 'progress', id: mailbox.progressId(id, stillWanted), done: sweep.table.done, total: sweep.table.total, what: 'sweep' });
         draw();
       }
-      // eslint-disable-next-line no-await-in-loop -- between runs, newer messages are read
+      // Between runs, newer messages are read.
       await yieldToMessages();
       if (cancelled) {
         sweep.stopped = true;
@@ -136,6 +138,12 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       if (kind === 'sweep') return sweep && sweep.table;
       return sim && sim.value;
     },
+    /** Whether the work in hand (run, comparison or sweep) is the state's, not refused. */
+    holds(state) {
+      const kind = kindOf(state.view);
+      const cache = { single: sim, compare: comparison, sweep }[kind];
+      return Boolean(cache && cache.key === WORK[kind](state) && !cache.error);
+    },
     /** Whether the single run of a paper or flexible view was refused (nothing to draw). */
     refused: (view) => kindOf(view) === 'single' && Boolean(sim && sim.error),
     /** Forgets a view's work after a refusal. */
@@ -168,10 +176,13 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       }
       return out;
     },
-    /** The text of an export: 'csv', 'json' (the run) or 'sweep-csv'; null when there is none. */
-    exportText(kind) {
-      if (kind === 'csv') return sim && sim.value ? sim.value.toCsv() : null;
-      if (kind === 'json') return sim && sim.value ? sim.value.toJson() : null;
+    /**
+     * The text of an export: 'csv', 'json' (the run) or 'sweep-csv'; null when there
+     * is none. `mask` (a lesson's mystery parameter) is left out, and the export says so.
+     */
+    exportText(kind, mask) {
+      if (kind === 'csv') return sim && sim.value ? maskCsv(sim.value.toCsv(), mask) : null;
+      if (kind === 'json') return sim && sim.value ? maskJson(sim.value.toJson(), mask) : null;
       if (kind === 'sweep-csv') return sweep && sweep.finished ? sweep.table.csv() : null;
       throw new Error(`no export named ${kind}`);
     },

@@ -1,5 +1,4 @@
-//! The command line under careless and hostile input (issue 7's reproductions, each a
-//! test): every failure is a short message and exit code 2 (input) or 1 (output),
+//! The command line under careless and hostile input (each case a test): every failure is a short message and exit code 2 (input) or 1 (output),
 //! never a panic, an abort, unbounded memory or an echo of the whole input.
 
 use std::io::Read;
@@ -148,7 +147,7 @@ fn a_bad_sweep_request_is_refused_before_anything_runs() {
     }
 }
 
-// The second probe of the command line (3,261 runs), each finding a test.
+// Sweep ends, output targets, help and version, and the text of messages.
 
 #[test]
 fn out_to_a_device_or_a_dash_writes_there_and_succeeds() {
@@ -203,11 +202,16 @@ fn control_characters_and_extreme_numbers_are_shown_safely_in_messages() {
     refused(&flexarm(&["simulate", "--set", "ks=-2"], b""), "ks = -2 is out of range", 120);
 }
 
-#[test]
-fn the_budget_message_counts_the_replays_series() {
-    let args =
-        ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
-    refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
-    let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
-    assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+/// The largest run the budget allows, run to its end: for the full suite only.
+mod slow {
+    use super::*;
+
+    #[test]
+    fn the_budget_message_counts_the_replays_series() {
+        let args =
+            ["simulate", "--set", "steps=200000", "--set", "dwell=5", "--set", "modes=20", "--set", "beam_points=73"];
+        refused(&flexarm(&[&args[..], &["--set", "replay=flexible"]].concat(), b""), "+ 32 series", 400);
+        let fits = flexarm(&[&args[..], &["--out", "/dev/null"]].concat(), b"");
+        assert_eq!(fits.status.code(), Some(0), "{}", stderr(&fits));
+    }
 }

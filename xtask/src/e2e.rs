@@ -8,7 +8,8 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use super::{add_test_results, cargo, ensure_apt, output_of, root};
+use super::tiers::add_test_results;
+use super::{cargo, ensure_apt, output_of, root};
 
 /// geckodriver, built from crates.io by `cargo install`, at this version.
 const GECKODRIVER_VERSION: &str = "0.37.1";

@@ -3,22 +3,26 @@
 //!
 //!   cargo xtask serve   build the page (installing what it needs) and serve it on
 //!                       http://127.0.0.1:8080
-//!   cargo xtask web     only build the page into www/pkg/
+//!   cargo xtask web     only build the page's wasm into www/pkg/
+//!   cargo xtask web-testing   the page tests' wasm (with panicForTesting) into
+//!                       target/testing-pkg/
 //!   cargo xtask dist    the page for any static host in dist/, and the single file
 //!                       dist/flexarm-offline.html that works from disk
 //!   cargo xtask about   render docs/about.md into index.html's About panel
 //!   cargo xtask vnu     the W3C Nu HTML checker on index.html and dist/docs/
 //!   cargo xtask test    formatting, lints, actionlint on the workflows and every
 //!                       test (what .ci/run and .github/workflows/ci.yml run)
+//!   cargo xtask test --fast
+//!                       the edit loop: formatting, lints, the native and node tests
+//!                       but the slowest, and one page smoke test
 //!   cargo xtask e2e     only the page tests, in Chromium, Firefox and WebKitGTK
-//!                       (after dist)
+//!                       (after dist and web-testing)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 mod page;
 
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode, Stdio};
+use std::process::{Command, ExitCode};
 
 mod about;
 mod bench_memory;
@@ -28,22 +32,29 @@ mod lint;
 mod markdown;
 mod math;
 mod static_site;
+mod tiers;
 mod vnu;
+mod wasm;
 
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
         "serve" => serve(),
-        "web" => build_web(),
+        "web" => wasm::build_page(),
+        "web-testing" => wasm::build_testing(),
         "dist" => dist(),
         "about" => about(),
         "vnu" => vnu::check(&root()),
-        "test" => test(),
+        "test" => match std::env::args().nth(2).as_deref() {
+            None => tiers::full(),
+            Some("--fast") => tiers::fast(),
+            Some(other) => Err(format!("unknown option {other}: `cargo xtask test` or `cargo xtask test --fast`")),
+        },
         "e2e" => e2e::standalone(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test\n  e2e     the page tests only (after dist)\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  web-testing  the page tests' wasm into target/testing-pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  e2e     the page tests only (after dist and web-testing)\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }
@@ -67,46 +78,6 @@ fn cargo(args: &[&str]) -> Result<(), String> {
     run(env!("CARGO"), args)
 }
 
-/// Runs a `cargo test` command, passing its output through, and adds up its
-/// "test result" lines into `totals` (passed, failed).
-fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), String> {
-    eprintln!("+ cargo {}", args.join(" "));
-    let mut child = Command::new(env!("CARGO"))
-        .args(args)
-        .current_dir(root())
-        .stdout(Stdio::piped())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let stdout = child.stdout.take().expect("piped stdout");
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| e.to_string())?;
-        println!("{line}");
-        add_test_results(&line, totals);
-    }
-    let status = child.wait().map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
-    }
-}
-
-/// Adds the counts of a libtest "test result" line to `totals` (passed, failed).
-fn add_test_results(line: &str, totals: &mut (usize, usize)) {
-    if let Some(rest) = line.strip_prefix("test result: ") {
-        let count = |word: &str| {
-            rest.split(';')
-                .find_map(|part| {
-                    part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
-                })
-                .and_then(|n| n.trim().parse::<usize>().ok())
-                .unwrap_or(0)
-        };
-        totals.0 += count(" passed");
-        totals.1 += count(" failed");
-    }
-}
-
 /// Debian's Chromium and its WebDriver, for the browser tests.
 fn ensure_browser() -> Result<(), String> {
     ensure_apt(&[("chromium", "chromium"), ("chromedriver", "chromium-driver")])
@@ -118,66 +89,6 @@ fn ensure_components() -> Result<(), String> {
         let present = Command::new(env!("CARGO")).args(probe).output().is_ok_and(|o| o.status.success());
         if !present {
             run("rustup", &["component", "add", component])?;
-        }
-    }
-    Ok(())
-}
-
-fn test() -> Result<(), String> {
-    ensure_components()?;
-    cargo(&["fmt", "--all", "--check"])?;
-    cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
-    lint::actionlint(&root())?;
-    dist()?;
-    vnu::check(&root())?;
-    // After dist: it installs the wasm32 target the bindings' documentation needs.
-    rustdoc()?;
-    cargo(&[
-        "clippy",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--lib",
-        "--test",
-        "web",
-        "--no-default-features",
-        "--",
-        "-D",
-        "warnings",
-    ])?;
-    // Chromium for the bindings' browser tests, and every engine the page tests drive.
-    e2e::ensure_engines()?;
-    let mut totals = (0, 0);
-    let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
-        // The page's pure modules (hash codec, state) under node's own test runner.
-        .and_then(|()| page::node_tests(&mut totals))
-        // The bindings in the browser: wasm-bindgen-test-runner drives Chromium.
-        .and_then(|()| {
-            cargo_test(
-                &["test", "--target", "wasm32-unknown-unknown", "--no-default-features", "--test", "bindings"],
-                &mut totals,
-            )
-        })
-        // The page, end to end: a browser session per test binary, two binaries at a time.
-        .and_then(|()| e2e::run(&mut totals));
-    println!("\ntests: {} passed, {} failed", totals.0, totals.1);
-    outcome
-}
-
-/// The documentation of every crate, native and the wasm bindings, with warnings as errors.
-fn rustdoc() -> Result<(), String> {
-    for args in [
-        &["doc", "--no-deps", "--workspace"][..],
-        &["doc", "--no-deps", "--lib", "--target", "wasm32-unknown-unknown", "--no-default-features"][..],
-    ] {
-        eprintln!("+ RUSTDOCFLAGS='-D warnings' cargo {}", args.join(" "));
-        let status = Command::new(env!("CARGO"))
-            .args(args)
-            .env("RUSTDOCFLAGS", "-D warnings")
-            .current_dir(root())
-            .status()
-            .map_err(|e| format!("cannot run cargo doc: {e}"))?;
-        if !status.success() {
-            return Err(format!("`cargo {}` found documentation warnings", args.join(" ")));
         }
     }
     Ok(())
@@ -287,36 +198,6 @@ fn ensure_apt(needs: &[(&str, &str)]) -> Result<(), String> {
     run("apt-get", &args)
 }
 
-/// The largest wasm file the page may load (about 190 KB over the wire with brotli;
-/// the four views' charts and the sweep and compare bindings took it past 500 KB).
-const WASM_LIMIT_BYTES: u64 = 720 * 1024;
-
-/// Builds the release wasm, generates the bindings into www/pkg/ and optimises the
-/// wasm with binaryen's wasm-opt; fails if the wasm is over the size limit.
-fn build_web() -> Result<(), String> {
-    ensure_wasm_target()?;
-    ensure_wasm_bindgen()?;
-    ensure_apt(&[("wasm-opt", "binaryen")])?;
-    cargo(&["build", "--release", "--target", "wasm32-unknown-unknown", "--lib", "--no-default-features"])?;
-    // wasm-opt runs before wasm-bindgen: binaryen 108 (Debian's) mixes up the two
-    // tables of a module that wasm-bindgen has already given an externref table.
-    let wasm = root().join("target/wasm32-unknown-unknown/release/flexarm.wasm");
-    let optimised_dir = root().join("target/wasm-opt");
-    std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
-    let optimised = optimised_dir.join("flexarm.wasm");
-    run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
-    let pkg = root().join("www/pkg");
-    run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(&pkg)?, path_str(&optimised)?])?;
-    let bg = pkg.join("flexarm_bg.wasm");
-    let bg = path_str(&bg)?;
-    let size = std::fs::metadata(bg).map_err(|e| format!("{bg}: {e}"))?.len();
-    println!("wasm: {bg} is {:.1} KB (limit {} KB)", size as f64 / 1024.0, WASM_LIMIT_BYTES / 1024);
-    if size > WASM_LIMIT_BYTES {
-        return Err(format!("the wasm file is {size} bytes, over the {WASM_LIMIT_BYTES}-byte limit"));
-    }
-    Ok(())
-}
-
 /// A path as text, for a command line.
 fn path_str(path: &Path) -> Result<&str, String> {
     path.to_str().ok_or_else(|| format!("{} is not valid UTF-8", path.display()))
@@ -346,7 +227,7 @@ fn about() -> Result<(), String> {
 fn dist() -> Result<(), String> {
     // index.html is copied as it is: its About panel must be docs/about.md's rendering.
     about::check_fresh(&root())?;
-    build_web()?;
+    wasm::build_page()?;
     let root = root();
     let dist = root.join("dist");
     if dist.exists() {

@@ -9,6 +9,7 @@
 //! own, on a new port); dropping the page (or [`Page::close`]) ends the turn. A test
 //! holds one page of an engine at a time.
 
+mod extra;
 mod session;
 
 use std::path::{Path, PathBuf};
@@ -284,6 +285,8 @@ pub mod key {
     pub const HOME: &str = "\u{e011}";
     /// Arrow right: a slider's next step.
     pub const RIGHT: &str = "\u{e014}";
+    /// Escape: closes a dialog, stops what plays.
+    pub const ESCAPE: &str = "\u{e00c}";
     /// Arrow down: the next option of a select.
     pub const DOWN: &str = "\u{e015}";
 }

@@ -7,8 +7,12 @@
 //!   in every view with and without the replay's chart, at widths 360 to 1920 px.
 //! - The About panel shows the equations, every choice and fix, a row per parameter of
 //!   the table; keyboard focus is outlined.
-//! - axe-core finds no violation in any view at both widths (with the notice, the About
-//!   panel and the "More" group open).
+//! - axe-core and the W3C Nu checker find nothing in the live DOM of any view at
+//!   1280 px, with every chart's table, the About panel, "More" and the keys dialog
+//!   open; axe-core finds nothing at a phone's 390 px either (the notice, the About
+//!   panel and "More" open).
+
+use std::time::{Duration, Instant};
 
 use flexarm_e2e::{key, repo_root, Page};
 use serde_json::Value;
@@ -151,12 +155,71 @@ async fn the_about_panel_shows_the_model_its_defaults_and_every_decision() {
     assert_eq!(rule, true);
 }
 
+/// Opens every new panel: the tables of the view's charts, the About panel, the more settings.
+async fn open_panels(page: &Page) {
+    page.js("document.getElementById('about').open = true; document.getElementById('more').open = true; for (const f of document.querySelectorAll('#plots figure.plot')) if (!f.hidden) f.querySelector('.chart-table-switch').click(); return 0").await;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while page.js("return [...document.querySelectorAll('#plots figure.plot')].every(f => f.hidden || !f.querySelector('.chart-table').hidden) && document.querySelector('#about-diagram-art svg') !== null").await != true {
+        assert!(Instant::now() < deadline, "the tables or the diagram never showed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
 #[tokio::test(flavor = "multi_thread")]
-async fn axe_finds_no_accessibility_issue_in_any_view() {
+async fn axe_and_the_nu_checker_find_nothing_in_any_view_with_every_panel_and_the_dialog_open() {
+    let root = flexarm_e2e::repo_root();
+    let axe = std::fs::read_to_string(root.join("node_modules/axe-core/axe.min.js"))
+        .expect("axe-core (cargo xtask installs it)");
+    let jar = root.join("node_modules/vnu-jar/build/dist/vnu.jar");
+    assert!(jar.exists(), "{} (npm ci installs vnu-jar)", jar.display());
+    let out = root.join("target/vnu-live");
+    std::fs::create_dir_all(&out).unwrap();
+    let page = Page::load(1280, 900).await;
+    let run_axe = "return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.map(n => n.target.join(' ')) })))";
+    let save = |name: String, html: &Value| {
+        let path = out.join(format!("{name}.html"));
+        std::fs::write(&path, format!("<!DOCTYPE html>\n{}", html.as_str().unwrap())).unwrap();
+        path
+    };
+    let mut files = Vec::new();
+    for view in ["paper", "flexible", "compare", "sweep"] {
+        assert_eq!(page.open_hash(&format!("view={view}&replay=flexible&n=5")).await, "ready");
+        page.described().await;
+        files.push(save(format!("{view}-ready"), &page.js("return document.documentElement.outerHTML").await));
+        open_panels(&page).await;
+        page.js(&format!("{axe}\nreturn 0")).await;
+        assert_eq!(page.js(run_axe).await, serde_json::json!([]), "{view} with its tables and the About panel open");
+        page.js("document.getElementById('keys-open').click(); return 0").await;
+        assert_eq!(page.js(run_axe).await, serde_json::json!([]), "{view} with the keys dialog open");
+        files.push(save(format!("{view}-panels"), &page.js("return document.documentElement.outerHTML").await));
+        page.js("document.getElementById('keys').close(); return 0").await;
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+    let mut args =
+        vec!["-jar".to_string(), jar.display().to_string(), "--format".into(), "json".into(), "--stdout".into()];
+    args.extend(files.iter().map(|f| f.display().to_string()));
+    let output = std::process::Command::new("java").args(&args).output().expect("java (Debian's default-jre-headless)");
+    let report: Value = serde_json::from_slice(&output.stdout)
+        .unwrap_or_else(|e| panic!("vnu's report: {e}; {}", String::from_utf8_lossy(&output.stderr)));
+    let errors: Vec<String> = report["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["type"] == "error" || m["subType"] == "fatal")
+        .map(|m| {
+            format!("{}:{}: {}", m["url"].as_str().unwrap_or(""), m["lastLine"], m["message"].as_str().unwrap_or(""))
+        })
+        .collect();
+    assert_eq!(errors, Vec::<String>::new(), "the Nu checker on the live DOM of each view");
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn axe_finds_no_accessibility_issue_in_any_view_on_a_phone() {
     let axe = repo_root().join("node_modules/axe-core/axe.min.js");
     let source =
         std::fs::read_to_string(&axe).unwrap_or_else(|e| panic!("{}: {e} (cargo xtask installs it)", axe.display()));
-    for (width, height) in [(1280, 900), (390, 844)] {
+    for (width, height) in [(390, 844)] {
         let page = Page::open(width, height).await;
         for view in ["paper", "flexible", "compare", "sweep"] {
             page.goto(&format!("{}#view={view}&n=5&bogus=1&replay=flexible", page.url)).await;

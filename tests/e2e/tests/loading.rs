@@ -6,7 +6,8 @@
 //! - A value out of the arm's reach shows its message beside the control, keeps the last
 //!   plots greyed, marks the control invalid, and goes when the value is good again.
 //! - Play moves the time, the torque chart's cursor and the scene; the scrubber too.
-//! - A panic in the solver shows the banner; a fresh engine draws again and it goes.
+//! - A panic in the solver (the page tests' wasm, `cargo xtask web-testing`) shows the
+//!   banner; a fresh engine draws again and it goes.
 //! - The worker and the main-thread fallback (`?worker=0`) draw the same pixels.
 
 use flexarm_e2e::{key, Page, DRAWN_INK};
@@ -130,7 +131,8 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
 
 #[tokio::test(flavor = "multi_thread")]
 async fn a_panic_in_the_solver_shows_the_error_banner() {
-    let page = Page::load(1280, 1000).await;
+    // The page tests' wasm: the page's own has no panic to call.
+    let page = Page::load_testing(1280, 1000).await;
     assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
     page.js("window.flexarm.panic(); return 0").await;
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
