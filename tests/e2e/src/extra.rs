@@ -1,30 +1,15 @@
 //! What some page tests need beyond the shared queries: Chrome DevTools Protocol
-//! commands (Chromium only), the charts' words, and the page served with the page
-//! tests' wasm (the only one that can panic on purpose).
+//! commands (Chromium only), the viewport changed within a test, the charts' words,
+//! and the page served with the page tests' wasm (the only one that can panic on
+//! purpose).
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use serde_json::{json, Value};
+use serde_json::Value;
 
+use crate::session::Cdp;
 use crate::{repo_root, Page};
-
-/// A Chrome DevTools Protocol command through chromedriver (`goog/cdp/execute`).
-#[derive(Debug)]
-struct Cdp {
-    cmd: &'static str,
-    params: Value,
-}
-
-impl fantoccini::wd::WebDriverCompatibleCommand for Cdp {
-    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
-        base.join(&format!("session/{}/goog/cdp/execute", session.unwrap_or_default()))
-    }
-
-    fn method_and_body(&self, _: &url::Url) -> (http::Method, Option<String>) {
-        (http::Method::POST, Some(json!({ "cmd": self.cmd, "params": self.params }).to_string()))
-    }
-}
 
 /// The page tests' wasm (`cargo xtask web-testing`), with `panicForTesting`.
 fn testing_pkg() -> PathBuf {
@@ -51,7 +36,15 @@ fn copy_tree(from: &Path, to: &Path, skip: &Path) {
 impl Page {
     /// Runs a Chrome DevTools Protocol command (Chromium only) and returns its result.
     pub async fn cdp(&self, cmd: &'static str, params: Value) -> Value {
-        self.client.issue_cmd(Cdp { cmd, params }).await.unwrap_or_else(|e| panic!("{cmd}: {e}"))
+        self.client.issue_cmd(Cdp::new(cmd, params)).await.unwrap_or_else(|e| panic!("{cmd}: {e}"))
+    }
+
+    /// Makes the viewport `width` x `height` CSS pixels (in Chromium, below its
+    /// narrowest window too); the next test starts at the size it asks for.
+    pub async fn resize(&self, width: u32, height: u32) {
+        crate::session::set_viewport(&self.client, self.engine, width, height)
+            .await
+            .unwrap_or_else(|e| panic!("resize to {width} x {height}: {e}"));
     }
 
     /// Waits until the page is ready and its charts hold the words of the state shown.

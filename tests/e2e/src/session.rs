@@ -196,7 +196,7 @@ pub(crate) async fn take_turn(engine: Engine, width: u32, height: u32) -> (Clien
             *guard = Some(open_session(engine).await);
         }
         let client = guard.as_ref().expect("a session").client.clone();
-        match tokio::time::timeout(Duration::from_secs(15), fresh_page(&client, width, height)).await {
+        match tokio::time::timeout(Duration::from_secs(15), fresh_page(&client, engine, width, height)).await {
             Ok(Ok(())) => return (client, Turn { engine, _guard: guard }),
             Ok(Err(e)) => last_error = e,
             Err(_) => last_error = "no blank page within 15 s".to_string(),
@@ -207,9 +207,8 @@ pub(crate) async fn take_turn(engine: Engine, width: u32, height: u32) -> (Clien
     panic!("{}: no fresh page: {last_error}", engine.name());
 }
 
-/// A blank page and the viewport size (the window is resized by the difference
-/// between the viewport and the window, which the engines' window frames make).
-async fn fresh_page(client: &Client, width: u32, height: u32) -> Result<(), String> {
+/// A blank page of the asked viewport, the other windows closed.
+async fn fresh_page(client: &Client, engine: Engine, width: u32, height: u32) -> Result<(), String> {
     let err = |e: fantoccini::error::CmdError| e.to_string();
     let windows = client.windows().await.map_err(err)?;
     if windows.len() > 1 {
@@ -220,18 +219,61 @@ async fn fresh_page(client: &Client, width: u32, height: u32) -> Result<(), Stri
         client.switch_to_window(windows[0].clone()).await.map_err(err)?;
     }
     client.goto("about:blank").await.map_err(err)?;
-    let (mut w, mut h) = (i64::from(width), i64::from(height));
+    set_viewport(client, engine, width, height).await
+}
+
+/// Makes the viewport `width` x `height` CSS pixels: the window is resized by the
+/// difference between the viewport and the window that the engines' window frames
+/// make; where Chromium keeps its window wider (500 px at least), its viewport is
+/// emulated at the asked size (`Emulation.setDeviceMetricsOverride`, as DevTools'
+/// device mode does).
+pub(crate) async fn set_viewport(client: &Client, engine: Engine, width: u32, height: u32) -> Result<(), String> {
+    let err = |e: fantoccini::error::CmdError| e.to_string();
+    if engine == Engine::Chromium {
+        client.issue_cmd(Cdp::new("Emulation.clearDeviceMetricsOverride", json!({}))).await.map_err(err)?;
+    }
+    let (want_w, want_h) = (i64::from(width), i64::from(height));
+    let (mut w, mut h) = (want_w, want_h);
     for _ in 0..3 {
         client.set_window_size(w as u32, h as u32).await.map_err(err)?;
         let inner = client.execute("return [innerWidth, innerHeight]", vec![]).await.map_err(err)?;
         let (iw, ih) = (inner[0].as_i64().unwrap_or(0), inner[1].as_i64().unwrap_or(0));
-        if (iw, ih) == (i64::from(width), i64::from(height)) {
+        if (iw, ih) == (want_w, want_h) {
             return Ok(());
         }
-        w = (w + i64::from(width) - iw).max(100);
-        h = (h + i64::from(height) - ih).max(100);
+        w = (w + want_w - iw).max(100);
+        h = (h + want_h - ih).max(100);
     }
-    Ok(())
+    if engine == Engine::Chromium {
+        let metrics = json!({ "width": width, "height": height, "deviceScaleFactor": 0, "mobile": false });
+        client.issue_cmd(Cdp::new("Emulation.setDeviceMetricsOverride", metrics)).await.map_err(err)?;
+        return Ok(());
+    }
+    Err(format!("{}: no {width} x {height} viewport", engine.name()))
+}
+
+/// A Chrome DevTools Protocol command through chromedriver (`goog/cdp/execute`).
+#[derive(Debug)]
+pub(crate) struct Cdp {
+    cmd: &'static str,
+    params: Value,
+}
+
+impl Cdp {
+    /// The command `cmd` with its parameters.
+    pub(crate) fn new(cmd: &'static str, params: Value) -> Cdp {
+        Cdp { cmd, params }
+    }
+}
+
+impl fantoccini::wd::WebDriverCompatibleCommand for Cdp {
+    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
+        base.join(&format!("session/{}/goog/cdp/execute", session.unwrap_or_default()))
+    }
+
+    fn method_and_body(&self, _: &url::Url) -> (http::Method, Option<String>) {
+        (http::Method::POST, Some(json!({ "cmd": self.cmd, "params": self.params }).to_string()))
+    }
 }
 
 fn free_port() -> u16 {

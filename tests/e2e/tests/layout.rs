@@ -94,7 +94,7 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
         let charts = if replay == "replay=none" { 4 } else { 5 };
         assert_eq!(page.js("return window.flexarm.layout().then(l => l.length)").await, charts, "{view} {replay}");
         for width in [360u32, 390, 480, 768, 1024, 1280, 1600, 1920] {
-            page.client.set_window_size(width, 900).await.unwrap();
+            page.resize(width, 900).await;
             tokio::time::sleep(std::time::Duration::from_millis(200)).await;
             page.settle(120).await;
             let layouts = page.js("return window.flexarm.layout()").await;
@@ -133,7 +133,7 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
                 }
             }
         }
-        page.client.set_window_size(1280, 900).await.unwrap();
+        page.resize(1280, 900).await;
     }
 }
 

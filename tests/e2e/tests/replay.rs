@@ -109,7 +109,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
     let href = page.href().await;
     assert!(href.contains("replay=flexible") && href.contains("formulation=paper"), "{href}");
     // The whole page, the tip-error chart and the readouts included.
-    page.client.set_window_size(1280, 1700).await.unwrap();
+    page.resize(1280, 1700).await;
     tokio::time::sleep(std::time::Duration::from_millis(300)).await;
     page.wait_state("ready").await;
     page.screenshot("replay-paper-formulation.png").await;
