@@ -299,3 +299,44 @@ fn architecture_md_is_short_with_one_sentence_a_line() {
     }
     assert!(long.is_empty(), "lines of ARCHITECTURE.md with two sentences:\n{}", long.join("\n"));
 }
+#[test]
+fn no_source_file_is_over_500_lines_and_no_page_module_over_300() {
+    let mut over = Vec::new();
+    for (dir, exts, limit) in [
+        ("src", &[".rs"][..], 500),
+        ("tests", &[".rs"][..], 500),
+        ("xtask/src", &[".rs"][..], 500),
+        ("server", &[".rs"][..], 500),
+        ("www", &[".js"][..], 300),
+    ] {
+        for file in files(&root().join(dir), exts) {
+            let lines = std::fs::read_to_string(&file).unwrap().lines().count();
+            if lines > limit {
+                over.push(format!("{} ({lines} lines, limit {limit})", file.display()));
+            }
+        }
+    }
+    assert!(over.is_empty(), "files asking to be split:\n{}", over.join("\n"));
+}
+
+#[test]
+fn no_source_names_an_issue_number() {
+    // Comments and test names say what the code does and why, never its history.
+    let mut hits = Vec::new();
+    for dir in ["src", "www", "tests", "server", "xtask", "benches", "examples"] {
+        for file in files(&root().join(dir), &[".rs", ".js", ".mjs"]) {
+            for (n, line) in std::fs::read_to_string(&file).unwrap().lines().enumerate() {
+                let lower = line.to_lowercase();
+                let numbered = ["issue ", "issue_", "stop "].iter().any(|word| {
+                    lower
+                        .match_indices(word)
+                        .any(|(i, w)| lower[i + w.len()..].starts_with(|c: char| c.is_ascii_digit()))
+                });
+                if numbered {
+                    hits.push(format!("{}:{}: {}", file.display(), n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(hits.is_empty(), "history in the sources:\n{}", hits.join("\n"));
+}
