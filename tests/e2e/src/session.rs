@@ -234,12 +234,21 @@ pub(crate) async fn set_viewport(client: &Client, engine: Engine, width: u32, he
     }
     let (want_w, want_h) = (i64::from(width), i64::from(height));
     let (mut w, mut h) = (want_w, want_h);
-    for _ in 0..3 {
-        client.set_window_size(w as u32, h as u32).await.map_err(err)?;
+    let viewport = || async {
         let inner = client.execute("return [innerWidth, innerHeight]", vec![]).await.map_err(err)?;
-        let (iw, ih) = (inner[0].as_i64().unwrap_or(0), inner[1].as_i64().unwrap_or(0));
+        Ok::<_, String>((inner[0].as_i64().unwrap_or(0), inner[1].as_i64().unwrap_or(0)))
+    };
+    for _ in 0..6 {
+        client.set_window_size(w as u32, h as u32).await.map_err(err)?;
+        let (iw, ih) = viewport().await?;
         if (iw, ih) == (want_w, want_h) {
-            return Ok(());
+            // WebKitGTK's window manager may apply a size a moment later: the viewport
+            // counts once it holds.
+            tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+            if viewport().await? == (want_w, want_h) {
+                return Ok(());
+            }
+            continue;
         }
         w = (w + want_w - iw).max(100);
         h = (h + want_h - ih).max(100);
