@@ -11,7 +11,7 @@ const moduleLevelLet = {
 };
 
 export default [
-  { ignores: ['www/pkg/**', 'dist/**', 'node_modules/**', 'target/**'] },
+  { ignores: ['www/pkg/**', 'www/vendor/**', 'dist/**', 'node_modules/**', 'target/**'] },
   js.configs.recommended,
   {
     files: ['www/**/*.js', 'eslint.config.js', 'xtask/*.mjs'],

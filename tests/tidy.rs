@@ -17,7 +17,8 @@ fn files(dir: &Path, exts: &[&str]) -> Vec<PathBuf> {
             let path = entry.path();
             let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
             if path.is_dir() {
-                if !matches!(name, "target" | "node_modules" | "pkg" | ".git") {
+                // Built or copied from packages: not the project's own source.
+                if !matches!(name, "target" | "node_modules" | "pkg" | "vendor" | ".git") {
                     stack.push(path);
                 }
             } else if exts.iter().any(|e| name.ends_with(e)) {

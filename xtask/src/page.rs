@@ -23,6 +23,23 @@ pub fn ensure_npm() -> Result<(), String> {
     std::fs::write(&stamp, want).map_err(|e| format!("{}: {e}", stamp.display()))
 }
 
+/// The npm packages' modules the page imports, copied from node_modules into the
+/// page's folder (git-ignored) so that the page served as it is, esbuild's bundles
+/// and node's tests resolve them alike: (from, to), relative to the repository root.
+const VENDORED: [(&str, &str); 1] = [("node_modules/@paulmillr/qr/esm/index.js", "www/vendor/qr.js")];
+
+/// Copies [`VENDORED`] into www/vendor/ (after `npm ci`, if node_modules lacks them).
+pub fn vendor() -> Result<(), String> {
+    ensure_npm()?;
+    let root = root();
+    for (from, to) in VENDORED {
+        let (from, to) = (root.join(from), root.join(to));
+        std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
+        std::fs::copy(&from, &to).map_err(|e| format!("{}: {e}", from.display()))?;
+    }
+    Ok(())
+}
+
 /// esbuild from node_modules.
 fn esbuild(args: &[&str]) -> Result<(), String> {
     ensure_npm()?;

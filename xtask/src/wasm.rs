@@ -20,9 +20,10 @@ pub fn testing_pkg() -> PathBuf {
     root().join("target/testing-pkg")
 }
 
-/// Builds the page's wasm into www/pkg/; fails over [`WASM_LIMIT_BYTES`] or if it
-/// exports [`TESTING_EXPORT`].
+/// Builds the page's wasm into www/pkg/ (and copies the vendored modules into
+/// www/vendor/); fails over [`WASM_LIMIT_BYTES`] or if it exports [`TESTING_EXPORT`].
 pub fn build_page() -> Result<(), String> {
+    crate::page::vendor()?;
     let pkg = root().join("www/pkg");
     let wasm = build(&[], &pkg)?;
     let size = wasm.len() as u64;
@@ -34,6 +35,7 @@ pub fn build_page() -> Result<(), String> {
 /// optimisation, parallel codegen) and no wasm-opt; its size is not checked, its
 /// exports are.
 pub fn build_fast() -> Result<(), String> {
+    crate::page::vendor()?;
     ensure_wasm_target()?;
     ensure_wasm_bindgen()?;
     cargo(&[
