@@ -143,7 +143,7 @@ fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() 
 }
 
 #[wasm_bindgen_test]
-fn each_chart_is_described_tabled_and_read_out_and_the_diagram_is_svg() {
+fn each_chart_is_described_tabled_and_read_out() {
     let sim = run(&default_params().unwrap());
     let view: JsValue = Object::new().into();
     set(&view, "timeIndex", 1000.into());
@@ -166,10 +166,6 @@ fn each_chart_is_described_tabled_and_read_out_and_the_diagram_is_svg() {
     let said: f64 = text["t = 2.50 s: tau1 ".len()..].split(' ').next().unwrap().parse().unwrap();
     assert!((said - tau1).abs() <= 5e-3 * tau1.abs(), "{text} against {tau1}");
     assert!(sim.describe("nothing", view).is_err());
-    let svg = flexarm::bindings::diagram_svg().unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains(">\nr\n</text>"), "the diagram with its labels");
-    // The page draws the same bits as the command line: its diagram is the checked-in one.
-    assert!(svg == include_str!("../docs/diagram.svg"), "the wasm diagram differs from docs/diagram.svg");
 }
 
 /// The params a JS object carries in, as serde_json values (the command line's reading).

@@ -73,7 +73,7 @@ async function main(hooks) {
   if (store.state.lesson.play) play();
   page.sizes = watchSizes(store, () => client.canvases, () => controller.send());
   // Below the fold: built when the page is idle, or when the About panel opens first.
-  const diagram = () => buildDiagram(client, byId('about-diagram-art'), 'about-diagram-caption').catch((e) => hooks.errors.push(`the diagram: ${e}`));
+  const diagram = () => buildDiagram(byId('about-diagram-art'), 'about-diagram-caption').catch((e) => hooks.errors.push(`the diagram: ${e}`));
   byId('about').addEventListener('toggle', () => { if (byId('about').open) diagram(); });
   (window.requestIdleCallback || setTimeout)(() => {
     buildAbout(ctx, document.querySelector('#about-defaults tbody'));

@@ -199,7 +199,6 @@ export function createEngine(flexarm, contexts, post) {
       await whenIdle();
       return words.sound(msg.state, msg.index);
     }),
-    diagram: answer(() => flexarm.diagramSvg()),
     'time-replay': answer((msg) => timeReplay(msg.params || ctx.defaults, msg.runs || 21)),
     panic() {
       if (typeof flexarm.panicForTesting !== 'function') throw new Error('this build has no panic for testing');

@@ -25,7 +25,6 @@ export const REQUESTS = Object.freeze({
   resources: '{call}: every URL the engine fetched',
   table: '{call, state, index}: the numbers of chart `index` of the state, once it is computed (null when a newer state replaced it)',
   sound: '{call, state, index}: the main series of time chart `index` of the state, thinned for listening (null as for table)',
-  diagram: '{call}: the diagram of the model, as SVG text',
   'time-replay': '{call, runs, params?}: time runs without and with each replay',
   panic: '{}: a Rust panic inside the engine, in builds made for the page tests',
 });

@@ -1,11 +1,9 @@
 //! The charts for readers who cannot see them: each chart in words, its numbers as a
-//! table, the cursor's values as a sentence, its main series for listening, and the
-//! diagram of the model.
+//! table, the cursor's values as a sentence and its main series for listening.
 
 use wasm_bindgen::prelude::*;
 
 use super::{plot_error, to_js, view_of, view_options, Comparison, Simulation, ViewOptions};
-use crate::model::{Params, Results};
 use crate::plot::describe::{
     comparison_description, comparison_readout, comparison_sound, comparison_table, run_description, run_readout,
     run_sound, run_table,
@@ -95,11 +93,4 @@ impl Comparison {
         let panel: ComparePanel = plot::panel_named(panel).map_err(plot_error)?;
         to_js(&comparison_sound(&self.variants(), panel, &view).map_err(plot_error)?)
     }
-}
-
-/// The diagram of the model (docs/model.md §1 and §3) from the default run, as SVG text.
-#[wasm_bindgen(js_name = diagramSvg)]
-pub fn diagram_svg() -> Result<String, JsValue> {
-    let r: Results = crate::model::simulate(&Params::default()).map_err(|e| super::js_error(&e))?;
-    plot::diagram::diagram_svg(&r).map_err(plot_error)
 }

@@ -25,7 +25,6 @@ use wasm_bindgen::prelude::*;
 pub use context2d::{Context2d, ContextBackend, TextBox};
 pub(crate) use convert::to_js;
 use convert::value_of;
-pub use describe::diagram_svg;
 pub use tables::{compare_columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};

@@ -11,6 +11,8 @@
 
 mod chart;
 pub mod describe;
+// The page shows the checked-in docs/diagram.svg, so the diagram is native only.
+#[cfg(not(target_arch = "wasm32"))]
 pub mod diagram;
 pub mod figures;
 mod layout;

@@ -383,8 +383,25 @@ fn the_checked_in_diagram_is_a_fresh_rendering() {
     assert!(
         checked_in == fresh,
         "docs/diagram.svg differs from a fresh rendering: regenerate it with \
-         `cargo test --test describe -- --ignored write_the_diagram`"
+         `cargo test --test plot -- --ignored write_the_diagram`"
     );
+}
+
+#[test]
+fn the_checked_in_diagram_needs_nothing_the_pages_policy_refuses() {
+    // The page inserts docs/diagram.svg as SVG elements under its CSP (style-src 'self',
+    // no inline script): presentation attributes only, nothing to run or fetch.
+    let text = std::fs::read_to_string(DIAGRAM).expect("docs/diagram.svg exists");
+    let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        let tag = node.tag_name().name();
+        assert!(!["style", "script", "foreignObject", "image", "use", "a"].contains(&tag), "a <{tag}> element");
+        for a in node.attributes() {
+            let name = a.name();
+            assert!(name != "style" && !name.starts_with("on") && name != "href", "<{tag} {name}=...>");
+        }
+    }
+    assert!(doc.descendants().filter(|n| n.has_tag_name("text")).count() >= 13, "the labels are there");
 }
 
 #[test]

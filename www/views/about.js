@@ -1,5 +1,5 @@
 // The About panel: its table of defaults, from the parameter table, and the model's
-// diagram, from the engine (both built when the page is idle or the panel opens: it
+// diagram, docs/diagram.svg (both built when the page is idle or the panel opens: it
 // is below the fold).
 
 import { getParam } from '../params.js';
@@ -20,16 +20,29 @@ export function buildAbout(ctx, tbody) {
   }));
 }
 
+/** Where the diagram is: docs/diagram.svg, written by Rust from the defaults and kept fresh by its tests. */
+const DIAGRAM_URL = 'docs/diagram.svg';
+
+/** The diagram's SVG text: the offline file's own copy, or the served file. */
+async function diagramText() {
+  const offline = globalThis.FLEXARM_OFFLINE;
+  if (offline && offline.diagram) return offline.diagram;
+  const response = await fetch(DIAGRAM_URL);
+  if (!response.ok) throw new Error(`${DIAGRAM_URL}: ${response.status}`);
+  return response.text();
+}
+
 /**
- * Shows the model's diagram (the engine's `diagram`, drawn by Rust from the defaults)
- * in `holder` as SVG elements, named by the figure's caption `captionId`; once.
+ * Shows the model's diagram in `holder` as SVG elements, named by the figure's
+ * caption `captionId`; once.
  */
-export async function buildDiagram(client, holder, captionId) {
+export async function buildDiagram(holder, captionId) {
   if (holder.dataset.built) return;
   holder.dataset.built = 'building';
   try {
-    const text = await client.call('diagram');
-    // Parsed as SVG, never as HTML: the policy allows no inline script or style, and none is needed.
+    const text = await diagramText();
+    // Parsed as SVG, never as HTML: the policy allows no inline script or style, and the
+    // file has none (presentation attributes only).
     const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
     const svg = doc.documentElement;
     if (svg.localName !== 'svg') throw new Error('the diagram is not SVG');

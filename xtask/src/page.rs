@@ -65,8 +65,9 @@ pub fn dist_files(dist: &Path) -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
-/// The offline file's one script: the wasm as base64 and the worker's bundle as a
-/// string (started from a blob URL), then the page's bundle.
+/// The offline file's one script: the wasm as base64, the worker's bundle as a string
+/// (started from a blob URL) and the model's diagram (docs/diagram.svg, which the
+/// About panel shows), then the page's bundle.
 pub fn offline_script(wasm: &[u8]) -> Result<String, String> {
     use base64::Engine;
     let out = root().join("target/offline");
@@ -78,8 +79,9 @@ pub fn offline_script(wasm: &[u8]) -> Result<String, String> {
     let worker = read(out.join("worker.js"))?;
     // As a JS string literal; "</" never appears raw, so the inline script cannot end early.
     let worker = js_string(&worker);
+    let diagram = js_string(&read(root().join("docs/diagram.svg"))?);
     let encoded = base64::engine::general_purpose::STANDARD.encode(wasm);
-    Ok(format!("globalThis.FLEXARM_OFFLINE={{wasm:\"{encoded}\",worker:{worker}}};\n{app}"))
+    Ok(format!("globalThis.FLEXARM_OFFLINE={{wasm:\"{encoded}\",worker:{worker},diagram:{diagram}}};\n{app}"))
 }
 
 /// A JavaScript string literal of `text`, with `<` escaped.
