@@ -77,8 +77,7 @@ pub fn simulate(params: JsValue) -> Result<Simulation, JsValue> {
 }
 
 /// The view choices as the page sends them.
-#[derive(Debug, Default, Deserialize)]
-#[serde(default, rename_all = "camelCase")]
+#[derive(Debug, Default)]
 pub(crate) struct ViewOptions {
     motor: bool,
     wrist: bool,
@@ -94,21 +93,32 @@ pub(crate) struct ViewOptions {
     theme: Option<String>,
 }
 
-/// Reads the view options, each optional; a wrong value is refused naming its key.
+/// Reads the view options (keys in camelCase), each optional, other keys ignored; a
+/// wrong value is refused naming its key, with serde's message for its type.
 fn view_options(value: JsValue) -> Result<ViewOptions, JsValue> {
     let refused = |e: String| -> JsValue { Error::new(&format!("view options: {e}")).into() };
+    let mut o = ViewOptions::default();
     if value.is_undefined() || value.is_null() {
-        return Ok(ViewOptions::default());
+        return Ok(o);
     }
     let serde_json::Value::Object(entries) = value_of(&value).map_err(refused)? else {
         return Err(refused("expected an object".to_string()));
     };
-    // Each entry read alone first, so that a refusal names its key.
     for (key, v) in &entries {
-        let alone = serde_json::Value::Object([(key.clone(), v.clone())].into_iter().collect());
-        serde_json::from_value::<ViewOptions>(alone).map_err(|e| refused(format!("`{key}`: {e}")))?;
+        let read = match key.as_str() {
+            "motor" => Deserialize::deserialize(v).map(|b| o.motor = b),
+            "wrist" => Deserialize::deserialize(v).map(|b| o.wrist = b),
+            "record" => Deserialize::deserialize(v).map(|b| o.record = b),
+            "timeIndex" => Deserialize::deserialize(v).map(|i| o.time_index = i),
+            "exaggeration" => Deserialize::deserialize(v).map(|x| o.exaggeration = x),
+            "ratio" => Deserialize::deserialize(v).map(|x| o.ratio = x),
+            "panels" => Deserialize::deserialize(v).map(|p| o.panels = p),
+            "theme" => Deserialize::deserialize(v).map(|t| o.theme = t),
+            _ => Ok(()),
+        };
+        read.map_err(|e: serde_json::Error| refused(format!("`{key}`: {e}")))?;
     }
-    serde_json::from_value(serde_json::Value::Object(entries)).map_err(|e| refused(e.to_string()))
+    Ok(o)
 }
 
 /// The view and the options it came with.
