@@ -45,6 +45,19 @@ fn value_text(v: f64, unit: &str) -> String {
     }
 }
 
+/// Sorts points by their swept value, equal values kept in order: an insertion sort,
+/// as a sweep's values come in order or reversed (a general sort's code would cost
+/// the page's wasm kilobytes).
+fn sort_by_value(points: &mut [(f64, f64)]) {
+    for i in 1..points.len() {
+        let mut j = i;
+        while j > 0 && points[j - 1].0.total_cmp(&points[j].0).is_gt() {
+            points.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+}
+
 /// One figure against the swept value in words.
 fn line_sentence(line: &Line, values: &[f64], unit: &str, x_unit: &str) -> String {
     let mut points: Vec<(f64, f64)> = values
@@ -53,7 +66,7 @@ fn line_sentence(line: &Line, values: &[f64], unit: &str, x_unit: &str) -> Strin
         .map(|(v, p)| (*v, p.1))
         .filter(|(v, y)| v.is_finite() && y.is_finite())
         .collect();
-    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    sort_by_value(&mut points);
     let name = &line.label;
     let (Some(e), Some(first)) = (extremes(&points), points.first()) else {
         return format!("{name} has no value at any swept value.");
