@@ -2,7 +2,7 @@
 //! smallest peak of each series, and each variant's peak where the words allow.
 
 use super::run::{data, is_reference, scene_description};
-use super::words::{extremes, list, secs, sig3, unit_of, with_unit, without_unit, Paragraph};
+use super::words::{before, extremes, unit_of, without_unit, Text};
 use super::Description;
 use crate::plot::{
     compare_beam_chart, compare_time_chart, full_width, ComparePanel, Line, PlotError, TimeChart, Variant, View,
@@ -10,61 +10,97 @@ use crate::plot::{
 
 /// One series of every variant: its name ("tau1") and each variant's line.
 struct Group<'a> {
-    name: String,
+    name: &'a str,
     /// The peak is the largest magnitude (torques, deflection), not the highest value (fn).
     magnitude: bool,
     lines: Vec<(&'a str, &'a Line)>,
 }
 
-impl Group<'_> {
-    /// "|tau1|" or "fn".
-    fn shown(&self) -> String {
+/// A variant's peak: (variant, (x, y)); y is the magnitude for a magnitude group.
+type Peak<'a> = (&'a str, (f64, f64));
+
+impl<'a> Group<'a> {
+    /// Writes "|tau1|" or "fn".
+    fn shown(&self, t: &mut Text) {
         if self.magnitude {
-            format!("|{}|", self.name)
+            t.s("|").s(self.name).s("|");
         } else {
-            self.name.clone()
+            t.s(self.name);
         }
     }
 
-    /// Each variant's peak: (variant, (x, y)); y is the magnitude for a magnitude group.
-    fn peaks(&self) -> Vec<(&str, (f64, f64))> {
-        self.lines
-            .iter()
-            .filter_map(|(v, l)| {
-                let e = extremes(&data(l))?;
-                Some((*v, if self.magnitude { (e.peak.0, e.peak.1.abs()) } else { e.max }))
-            })
-            .collect()
+    /// Each variant's peak.
+    fn peaks(&self) -> Vec<Peak<'a>> {
+        let mut out = Vec::new();
+        for (v, l) in &self.lines {
+            if let Some(e) = extremes(&data(l)) {
+                out.push((*v, if self.magnitude { (e.peak.0, e.peak.1.abs()) } else { e.max }));
+            }
+        }
+        out
     }
 }
 
-/// "Peak |tau1|: largest sine, 0.5 N m at 2.10 s; smallest stationary, 0.3 N m at 1.00 s."
-fn ranking(group: &Group, unit: &str, at: &dyn Fn(f64) -> String) -> Option<String> {
-    let peaks = group.peaks();
-    let cmp = |a: &&(&str, (f64, f64)), b: &&(&str, (f64, f64))| a.1 .1.total_cmp(&b.1 .1);
-    let (hi, lo) = (peaks.iter().max_by(cmp)?, peaks.iter().min_by(cmp)?);
-    let one = |(v, (x, y)): &(&str, (f64, f64))| format!("{v}, {} at {}", with_unit(*y, unit), at(*x));
-    Some(if peaks.len() == 1 {
-        format!("Peak {}: {}.", group.shown(), one(hi))
+/// Writes "sine, 0.5 N m at 2.10 s" (or "at x = 0.300 m" along the beam).
+fn one(t: &mut Text, (v, (x, y)): Peak, unit: &str, along_x: bool) {
+    t.s(v).s(", ").n(y, unit).s(" at ");
+    if along_x {
+        t.s("x = ").n(x, "m");
     } else {
-        format!("Peak {}: largest {}; smallest {}.", group.shown(), one(hi), one(lo))
-    })
+        t.t(x);
+    }
 }
 
-/// "Each peak |tau1| and |tau2| in N m: stationary 0.300 and 0.200, sine ...".
-fn each(groups: &[Group], unit: &str) -> Option<String> {
-    let peaks: Vec<Vec<(&str, (f64, f64))>> = groups.iter().map(Group::peaks).collect();
-    let first = peaks.first()?;
-    let items: Vec<String> = first
-        .iter()
-        .enumerate()
-        .map(|(k, (v, _))| {
-            let values: Vec<String> = peaks.iter().filter_map(|p| p.get(k).map(|(_, (_, y))| sig3(*y))).collect();
-            format!("{v} {}", list(&values))
-        })
-        .collect();
-    let names: Vec<String> = groups.iter().map(Group::shown).collect();
-    (first.len() > 1).then(|| format!("Each peak {} in {unit}: {}.", list(&names), items.join(", ")))
+/// Requires "Peak |tau1|: largest sine, 0.5 N m at 2.10 s; smallest stationary, 0.3 N m
+/// at 1.00 s." (the last of equal largest and the first of equal smallest).
+fn ranking(p: &mut Text, group: &Group, unit: &str, along_x: bool) {
+    let peaks = group.peaks();
+    let (Some(&first), n) = (peaks.first(), peaks.len()) else { return };
+    let (mut hi, mut lo) = (first, first);
+    for &q in &peaks[1..] {
+        if q.1 .1.total_cmp(&hi.1 .1).is_ge() {
+            hi = q;
+        }
+        if q.1 .1.total_cmp(&lo.1 .1).is_lt() {
+            lo = q;
+        }
+    }
+    let m = p.sentence();
+    p.s("Peak ");
+    group.shown(p);
+    p.s(": ");
+    if n == 1 {
+        one(p, hi, unit, along_x);
+    } else {
+        p.s("largest ");
+        one(p, hi, unit, along_x);
+        p.s("; smallest ");
+        one(p, lo, unit, along_x);
+    }
+    p.s(".");
+    p.require(m);
+}
+
+/// Offers "Each peak |tau1| and |tau2| in N m: stationary 0.300 and 0.200, sine ...".
+fn each(p: &mut Text, groups: &[Group], unit: &str) {
+    let peaks: Vec<Vec<Peak>> = groups.iter().map(Group::peaks).collect();
+    let Some(first) = peaks.first().filter(|f| f.len() > 1) else { return };
+    let m = p.sentence();
+    p.s("Each peak ");
+    for (i, g) in groups.iter().enumerate() {
+        p.item(i, groups.len());
+        g.shown(p);
+    }
+    p.s(" in ").s(unit).s(": ");
+    for (k, (v, _)) in first.iter().enumerate() {
+        p.s(if k == 0 { "" } else { ", " }).s(v).s(" ");
+        let n = peaks.iter().filter(|q| q.len() > k).count();
+        for (i, y) in peaks.iter().filter_map(|q| q.get(k)).map(|(_, (_, y))| *y).enumerate() {
+            p.item(i, n).g(y);
+        }
+    }
+    p.s(".");
+    p.offer(m);
 }
 
 /// The series of a comparison's time chart, each with every variant's line: tau1
@@ -74,16 +110,24 @@ fn groups<'a>(chart: &'a TimeChart, names: &[&'a str], panel: ComparePanel) -> V
     match panel {
         ComparePanel::Torque => (0..2)
             .map(|g| Group {
-                name: chart.extra_legend.get(g).map_or("", |e| e.0.split(' ').next().unwrap_or("")).to_string(),
+                name: chart.extra_legend.get(g).map_or("", |e| before(&e.0, " ")),
                 magnitude: true,
                 lines: names.iter().copied().zip(lines.iter().skip(g).step_by(2).copied()).collect(),
             })
             .collect(),
         _ => vec![Group {
-            name: without_unit(&chart.y_label).to_string(),
+            name: without_unit(&chart.y_label),
             magnitude: panel != ComparePanel::Force,
             lines: names.iter().copied().zip(lines).collect(),
         }],
+    }
+}
+
+/// Writes "one colour per profile: stationary, sine and gaussian".
+fn variants(t: &mut Text, what: &str, names: &[&str]) {
+    t.s("one colour per ").s(what).s(": ");
+    for (i, n) in names.iter().enumerate() {
+        t.item(i, names.len()).s(n);
     }
 }
 
@@ -98,55 +142,53 @@ pub fn comparison_description(
     let names: Vec<&str> = runs.iter().map(|(n, _)| *n).collect();
     let first = runs.first().ok_or_else(|| PlotError("no variant ran".to_string()))?;
     let width = full_width(first.1);
-    let mut p = Paragraph::default();
-    let variants = format!("one colour per {what}: {}", list(&names.iter().map(|n| n.to_string()).collect::<Vec<_>>()));
-    let label;
+    let mut p = Text::default();
+    let mut label = Text::default();
     if let Some(chart) = compare_time_chart(runs, what, panel, view, width) {
         let chart = chart?;
         let unit = unit_of(&chart.y_label);
-        label = format!("{} against time, 0 to {}", chart.title, secs(chart.t_end));
-        let styles: Vec<String> = chart.extra_legend.iter().map(|e| e.0.clone()).collect();
-        let styles = if styles.is_empty() { String::new() } else { format!(", {}", list(&styles)) };
-        p.require(format!("{} ({unit}) against time, 0 to {}, {variants}{styles}.", chart.title, secs(chart.t_end)));
+        label.s(&chart.title).s(" against time, 0 to ").t(chart.t_end);
+        let m = p.sentence();
+        p.s(&chart.title).s(" (").s(unit).s(") against time, 0 to ").t(chart.t_end).s(", ");
+        variants(&mut p, what, &names);
+        for (i, e) in chart.extra_legend.iter().enumerate() {
+            p.s(if i == 0 { ", " } else { "" }).item(i, chart.extra_legend.len()).s(&e.0);
+        }
+        p.s(".");
+        p.require(m);
         let groups = groups(&chart, &names, panel);
         for g in &groups {
-            p.require_some(ranking(g, unit, &secs));
+            ranking(&mut p, g, unit, false);
         }
-        let stops: Vec<String> = runs
-            .iter()
-            .filter_map(|(n, r)| {
-                let stop = r.diagnostics.replay.as_ref()?.replay_stopped_at?;
-                Some(format!("{n} at {}", secs(stop)))
-            })
-            .collect();
+        let stops: Vec<(&str, f64)> =
+            runs.iter().filter_map(|(n, r)| Some((*n, r.diagnostics.replay.as_ref()?.replay_stopped_at?))).collect();
         if panel == ComparePanel::Replay && !stops.is_empty() {
-            p.require(format!("The replay stopped, more than 100 mm off the plan: {}.", list(&stops)));
+            let m = p.sentence();
+            p.s("The replay stopped, more than 100 mm off the plan: ");
+            for (i, (n, stop)) in stops.iter().enumerate() {
+                p.item(i, stops.len()).s(n).s(" at ").t(*stop);
+            }
+            p.s(".");
+            p.require(m);
         }
-        if let Some(s) = each(&groups, unit) {
-            p.offer(s);
-        }
+        each(&mut p, &groups, unit);
     } else if panel == ComparePanel::Beam {
         let chart = compare_beam_chart(runs, view)?;
         let unit = unit_of(&chart.y_label);
-        label = format!("{} along link 2, by {what}", chart.title);
-        p.require(format!(
-            "{}: w ({unit}) against x along link 2, 0 to {}, {variants}.",
-            chart.title,
-            with_unit(chart.x_range.1, "m")
-        ));
-        let group =
-            Group { name: "w".to_string(), magnitude: true, lines: names.iter().copied().zip(&chart.lines).collect() };
-        p.require_some(ranking(&group, unit, &|x| format!("x = {}", with_unit(x, "m"))));
-        if let Some(s) = each(std::slice::from_ref(&group), unit) {
-            p.offer(s);
-        }
+        label.s(&chart.title).s(" along link 2, by ").s(what);
+        let m = p.sentence();
+        p.s(&chart.title).s(": w (").s(unit).s(") against x along link 2, 0 to ").n(chart.x_range.1, "m").s(", ");
+        variants(&mut p, what, &names);
+        p.s(".");
+        p.require(m);
+        let group = Group { name: "w", magnitude: true, lines: names.iter().copied().zip(&chart.lines).collect() };
+        ranking(&mut p, &group, unit, true);
+        each(&mut p, std::slice::from_ref(&group), unit);
     } else {
         let (name, r) = runs.iter().find(|(n, _)| Some(*n) == current).unwrap_or(first);
         let scene = scene_description(r, view)?;
-        return Ok(Description {
-            label: format!("{}, {what} {name}", scene.label),
-            description: format!("With {what} {name}: {}", scene.description),
-        });
+        label.s(&scene.label).s(", ").s(what).s(" ").s(name);
+        p.s("With ").s(what).s(" ").s(name).s(": ").s(&scene.description);
     }
-    Ok(Description { label, description: p.text() })
+    Ok(Description { label: label.into_string(), description: p.into_string() })
 }

@@ -1,9 +1,7 @@
 //! The charts of one run in words: the time charts from their lines at full
 //! resolution, the beam shapes from their chart, the scene from the series it draws.
 
-use super::words::{
-    degrees, extremes, list, matching_mode, oscillation, secs, sig3, sign_changes, times, unit_of, with_unit, Paragraph,
-};
+use super::words::{before, extremes, matching_mode, oscillation, sign_changes, unit_of, Extremes, Oscillation, Text};
 use super::Description;
 use crate::model::choice::Choice;
 use crate::model::Results;
@@ -20,14 +18,20 @@ pub(super) fn primary_lines(panel: RunPanel) -> usize {
     }
 }
 
-/// The name of a line in words: its label without the magnification it is drawn
-/// with; the replay's line (labelled by the torques it replays) as the tip error.
-pub(super) fn line_name(panel: RunPanel, line: &Line) -> String {
-    let label = line.label.split(", x ").next().unwrap_or(&line.label);
-    match panel {
-        RunPanel::Replay => format!("the tip error with the {label}"),
-        _ => label.to_string(),
+/// Writes the name of a line in words: its label without the magnification it is
+/// drawn with; the replay's line (labelled by the torques it replays) as the tip error.
+pub(super) fn write_line_name(t: &mut Text, panel: RunPanel, line: &Line) {
+    if panel == RunPanel::Replay {
+        t.s("the tip error with the ");
     }
+    t.s(before(&line.label, ", x "));
+}
+
+/// The name of a line in words, as [`write_line_name`] writes it.
+pub(super) fn line_name(panel: RunPanel, line: &Line) -> String {
+    let mut t = Text::default();
+    write_line_name(&mut t, panel, line);
+    t.into_string()
 }
 
 /// The magnification a line is drawn with (1 for none).
@@ -71,132 +75,168 @@ pub(super) fn hold_of(r: &Results) -> Option<Hold<'_>> {
 }
 
 /// "tau1: lowest -0.123 N m at 0.500 s, highest 0.456 N m at 1.20 s, last 0.0100 N m."
-fn extremes_sentence(name: &str, points: &[(f64, f64)], unit: &str) -> String {
-    let Some(e) = extremes(points) else { return format!("{name} has no values.") };
-    if e.min.1 == e.max.1 {
-        return format!("{name} stays at {}.", with_unit(e.min.1, unit));
-    }
-    format!(
-        "{name}: lowest {} at {}, highest {} at {}, last {}.",
-        with_unit(e.min.1, unit),
-        secs(e.min.0),
-        with_unit(e.max.1, unit),
-        secs(e.max.0),
-        with_unit(e.last.1, unit)
-    )
+fn extremes_sentence(p: &mut Text, name: &str, points: &[(f64, f64)], unit: &str) {
+    let m = p.sentence();
+    p.s(name);
+    match extremes(points) {
+        None => p.s(" has no values."),
+        Some(e) if e.min.1 == e.max.1 => p.s(" stays at ").n(e.min.1, unit).s("."),
+        Some(e) => p
+            .s(": lowest ")
+            .n(e.min.1, unit)
+            .s(" at ")
+            .t(e.min.0)
+            .s(", highest ")
+            .n(e.max.1, unit)
+            .s(" at ")
+            .t(e.max.0)
+            .s(", last ")
+            .n(e.last.1, unit)
+            .s("."),
+    };
+    p.require(m);
 }
 
-/// The shaded spans other than the hold, by label: "contact lost from 1.00 s to
-/// 1.20 s", "contact lost 3 times, first from ...".
-pub(super) fn bands_sentence(chart: &TimeChart) -> Option<String> {
+/// Offers the shaded spans other than the hold, by label: "Shaded: contact lost from
+/// 1.00 s to 1.20 s", "contact lost 3 times, first from ...".
+pub(super) fn bands_sentence(p: &mut Text, chart: &TimeChart) {
     let mut labels: Vec<&str> = Vec::new();
-    for b in chart.bands.iter().filter(|b| b.label != "hold") {
-        if !labels.contains(&b.label.as_str()) {
+    for b in &chart.bands {
+        if b.label != "hold" && !labels.contains(&b.label.as_str()) {
             labels.push(&b.label);
         }
     }
-    let items: Vec<String> = labels
-        .iter()
-        .filter_map(|label| {
-            let spans: Vec<_> = chart.bands.iter().filter(|b| b.label == *label).collect();
-            let first = spans.first()?;
-            let span = format!("from {} to {}", secs(first.from), secs(first.to));
-            Some(match spans.len() {
-                _ if label.starts_with("stopped") => format!("the replay {label}, shaded after"),
-                1 => format!("{label} {span}"),
-                n => format!("{label} {}, first {span}", times(n)),
-            })
-        })
-        .collect();
-    (!items.is_empty()).then(|| format!("Shaded: {}.", list(&items)))
+    let m = p.sentence();
+    for (i, label) in labels.iter().enumerate() {
+        p.s(if i == 0 { "Shaded: " } else { "" }).item(i, labels.len());
+        let mut spans = chart.bands.iter().filter(|b| b.label == *label);
+        let Some(first) = spans.next() else { continue };
+        let count = 1 + spans.count();
+        if label.starts_with("stopped") {
+            p.s("the replay ").s(label).s(", shaded after");
+            continue;
+        }
+        p.s(label).s(" ");
+        if count > 1 {
+            p.count(count).s(", first ");
+        }
+        p.s("from ").t(first.from).s(" to ").t(first.to);
+    }
+    if !labels.is_empty() {
+        p.s(".");
+    }
+    p.offer(m);
 }
 
 /// A time chart in words: its axes, its main lines' extremes and last values, the
 /// warnings' spans, the hold's oscillation, the sign changes, the other lines' peaks.
-pub(super) fn time_description(
-    chart: &TimeChart,
-    primary: usize,
-    name: impl Fn(&Line) -> String,
-    hold: Option<&Hold>,
-) -> Description {
+pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<&Hold>) -> Description {
     let unit = unit_of(&chart.y_label);
-    let span = format!("against time, 0 to {}", secs(chart.t_end));
-    let label = format!("{} {span}", chart.title);
-    let mut p = Paragraph::default();
-    p.require(format!("{} ({unit}) {span}.", chart.title));
+    let mut label = Text::default();
+    label.s(&chart.title).s(" against time, 0 to ").t(chart.t_end);
+    let mut p = Text::default();
+    let m = p.sentence();
+    p.s(&chart.title).s(" (").s(unit).s(") against time, 0 to ").t(chart.t_end).s(".");
+    p.require(m);
     let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
-    let (main, rest) = lines.split_at(primary.min(lines.len()));
-    let main: Vec<(String, Vec<(f64, f64)>)> = main.iter().map(|l| (name(l), data(l))).collect();
-    for (n, points) in &main {
-        p.require(extremes_sentence(n, points, unit));
+    let (main_lines, rest) = lines.split_at(primary_lines(panel).min(lines.len()));
+    let mut main: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for line in main_lines {
+        main.push((line_name(panel, line), data(line)));
+    }
+    for (name, points) in &main {
+        extremes_sentence(&mut p, name, points, unit);
     }
     for line in chart.lines.iter().filter(|l| scale_of(l) != 1.0) {
-        p.require(format!("{} is drawn magnified x {}.", line_name(RunPanel::Torque, line), sig3(scale_of(line))));
+        let m = p.sentence();
+        write_line_name(&mut p, RunPanel::Torque, line);
+        p.s(" is drawn magnified x ").g(scale_of(line)).s(".");
+        p.require(m);
     }
-    if let Some(s) = bands_sentence(chart) {
-        p.offer(s);
-    }
+    bands_sentence(&mut p, chart);
     if let Some(h) = hold {
-        p.offer(hold_sentence(&main, unit, h));
+        hold_sentence(&mut p, &main, unit, h);
     }
-    let changes: Vec<String> = main
-        .iter()
-        .filter_map(|(n, points)| match sign_changes(points) {
-            (0, _) | (_, None) => None,
-            (1, Some(t)) => Some(format!("{n} once, at {}", secs(t))),
-            (k, Some(t)) => Some(format!("{n} {}, first at {}", times(k), secs(t))),
-        })
-        .collect();
-    if !changes.is_empty() {
-        p.offer(format!("Sign changes: {}.", changes.join("; ")));
+    let m = p.sentence();
+    let mut any = false;
+    for (name, points) in &main {
+        let (count, first) = match sign_changes(points) {
+            (0, _) | (_, None) => continue,
+            (count, Some(first)) => (count, first),
+        };
+        p.s(if any { "; " } else { "Sign changes: " }).s(name).s(" ");
+        if count == 1 {
+            p.s("once, at ");
+        } else {
+            p.count(count).s(", first at ");
+        }
+        p.t(first);
+        any = true;
     }
-    let peaks: Vec<String> = rest
-        .iter()
-        .filter_map(|l| {
-            let e = extremes(&data(l))?;
-            let shown = if l.label.starts_with('|') { l.label.clone() } else { format!("|{}|", l.label) };
-            Some(format!("{shown} {} at {}", with_unit(e.peak.1.abs(), unit), secs(e.peak.0)))
-        })
-        .collect();
+    if any {
+        p.s(".");
+    }
+    p.offer(m);
+    let mut peaks: Vec<(&Line, Extremes)> = Vec::new();
+    for line in rest {
+        if let Some(e) = extremes(&data(line)) {
+            peaks.push((line, e));
+        }
+    }
+    let m = p.sentence();
+    for (i, (line, e)) in peaks.iter().enumerate() {
+        p.s(if i == 0 { "Peaks: " } else { "" }).item(i, peaks.len());
+        if line.label.starts_with('|') {
+            p.s(&line.label);
+        } else {
+            p.s("|").s(&line.label).s("|");
+        }
+        p.s(" ").n(e.peak.1.abs(), unit).s(" at ").t(e.peak.0);
+    }
     if !peaks.is_empty() {
-        p.offer(format!("Peaks: {}.", list(&peaks)));
+        p.s(".");
     }
+    p.offer(m);
     for r in chart.lines.iter().filter(|l| is_reference(l)) {
-        p.offer(format!("A dashed line marks the {}.", r.label));
+        let m = p.sentence();
+        p.s("A dashed line marks the ").s(&r.label).s(".");
+        p.offer(m);
     }
-    Description { label, description: p.text() }
+    Description { label: label.into_string(), description: p.into_string() }
 }
 
-/// What the main lines do in the hold: each one's oscillation, its period and the
-/// mode whose period it is, or that the hold shows none.
-fn hold_sentence(main: &[(String, Vec<(f64, f64)>)], unit: &str, h: &Hold) -> String {
-    let parts: Vec<String> = main
-        .iter()
-        .filter_map(|(n, points)| {
-            let scale = extremes(points).map_or(0.0, |e| e.peak.1.abs());
-            let o = oscillation(points.get(h.free_from..)?, scale)?;
-            let mode = match matching_mode(o.period, h.omega) {
-                Some((k, p)) => format!(" (2π/ω{k} = {})", secs(p)),
-                None => String::new(),
-            };
-            Some(format!(
-                "{n} oscillates with period {}{mode}, amplitude {}",
-                secs(o.period),
-                with_unit(o.amplitude, unit)
-            ))
-        })
-        .collect();
-    if parts.is_empty() {
-        return format!("The hold starts at {}.", secs(h.start));
+/// Offers what the main lines do in the hold: each one's oscillation, its period and
+/// the mode whose period it is, or that the hold shows none.
+fn hold_sentence(p: &mut Text, main: &[(String, Vec<(f64, f64)>)], unit: &str, h: &Hold) {
+    let mut swings: Vec<(&str, Oscillation)> = Vec::new();
+    for (name, points) in main {
+        let scale = extremes(points).map_or(0.0, |e| e.peak.1.abs());
+        if let Some(o) = points.get(h.free_from..).and_then(|free| oscillation(free, scale)) {
+            swings.push((name, o));
+        }
     }
-    format!("In the hold from {}, {}.", secs(h.start), list(&parts))
+    let m = p.sentence();
+    if swings.is_empty() {
+        p.s("The hold starts at ").t(h.start).s(".");
+    } else {
+        p.s("In the hold from ").t(h.start).s(", ");
+        for (i, (name, o)) in swings.iter().enumerate() {
+            p.item(i, swings.len()).s(name).s(" oscillates with period ").t(o.period);
+            if let Some((k, period)) = matching_mode(o.period, h.omega) {
+                p.s(" (2π/ω").int(k).s(" = ").t(period).s(")");
+            }
+            p.s(", amplitude ").n(o.amplitude, unit);
+        }
+        p.s(".");
+    }
+    p.offer(m);
 }
 
 /// A chart of one run in words (`Beam` and `Scene` included).
 pub fn run_description(r: &Results, panel: RunPanel, view: &View) -> Result<Description, PlotError> {
     if let Some(chart) = time_chart(r, panel, view, full_width(r)) {
         let hold = hold_of(r);
-        return Ok(time_description(&chart?, primary_lines(panel), |l| line_name(panel, l), hold.as_ref()));
+        return Ok(time_description(&chart?, panel, hold.as_ref()));
     }
     match panel {
         RunPanel::Beam => beam_description(r, view),
@@ -208,77 +248,83 @@ pub fn run_description(r: &Results, panel: RunPanel, view: &View) -> Result<Desc
 fn beam_description(r: &Results, view: &View) -> Result<Description, PlotError> {
     let chart = beam_chart(r, view)?;
     let now = sample_index(r, view)?;
-    let t_now = secs(at(&r.t, now, "t")?);
+    let t_now = at(&r.t, now, "t")?;
     let unit = unit_of(&chart.y_label);
-    let label = format!("Beam shape w(x) along link 2 at six times and now, {t_now}");
-    let mut p = Paragraph::default();
-    p.require(format!(
-        "Beam shape w ({unit}) against x along link 2, 0 to {}, measured from the chord, so zero at both ends: \
-         six times of the motion and now, {t_now}.",
-        with_unit(chart.x_range.1, "m")
-    ));
+    let mut label = Text::default();
+    label.s("Beam shape w(x) along link 2 at six times and now, ").t(t_now);
+    let mut p = Text::default();
+    let m = p.sentence();
+    p.s("Beam shape w (").s(unit).s(") against x along link 2, 0 to ").n(chart.x_range.1, "m");
+    p.s(", measured from the chord, so zero at both ends: six times of the motion and now, ").t(t_now).s(".");
+    p.require(m);
     let peak = |l: &Line| extremes(&l.points).map(|e| e.peak);
     if let Some((x, w)) = chart.lines.last().and_then(peak) {
-        p.require(format!("Now its largest deflection is {} at x = {}.", with_unit(w, unit), with_unit(x, "m")));
+        let m = p.sentence();
+        p.s("Now its largest deflection is ").n(w, unit).s(" at x = ").n(x, "m").s(".");
+        p.require(m);
     }
-    let times_of: Vec<(&Line, (f64, f64))> =
-        chart.lines.iter().take(chart.lines.len().saturating_sub(1)).filter_map(|l| Some((l, peak(l)?))).collect();
-    if let Some((l, (x, w))) = times_of.iter().max_by(|a, b| a.1 .1.abs().total_cmp(&b.1 .1.abs())) {
-        p.offer(format!(
-            "Of the six, the shape at {} bends most: {} at x = {}.",
-            l.label,
-            with_unit(*w, unit),
-            with_unit(*x, "m")
-        ));
+    // The shape that bends most, the last of equals (as `Iterator::max_by`).
+    let mut most: Option<(&Line, (f64, f64))> = None;
+    for l in chart.lines.iter().take(chart.lines.len().saturating_sub(1)) {
+        let Some(q) = peak(l) else { continue };
+        if most.is_none_or(|(_, b)| q.1.abs().total_cmp(&b.1.abs()).is_ge()) {
+            most = Some((l, q));
+        }
     }
-    Ok(Description { label, description: p.text() })
+    if let Some((l, (x, w))) = most {
+        let m = p.sentence();
+        p.s("Of the six, the shape at ").s(&l.label).s(" bends most: ").n(w, unit).s(" at x = ").n(x, "m").s(".");
+        p.offer(m);
+    }
+    Ok(Description { label: label.into_string(), description: p.into_string() })
 }
 
 /// The scene in words: where the arm, the tip, the surface and the contact are now.
 pub(super) fn scene_description(r: &Results, view: &View) -> Result<Description, PlotError> {
     let i = sample_index(r, view)?;
-    let t = secs(at(&r.t, i, "t")?);
-    let point = |x: &[f64], y: &[f64], name: &str| -> Result<String, PlotError> {
-        Ok(format!("({}, {}) m", sig3(at(x, i, name)?), sig3(at(y, i, name)?)))
-    };
+    let t = at(&r.t, i, "t")?;
     let gap = at(&r.gap, i, "gap")?;
     let gain = view.exaggeration.unwrap_or_else(|| auto_exaggeration(r));
     let bend = r.w.row(i).map_or(0.0, |row| row.iter().fold(0.0f64, |m, w| m.max(w.abs())));
     let force = libm::hypot(at(&r.fx, i, "fx")?, at(&r.fy, i, "fy")?);
-    let contact = if gap < 0.0 {
-        format!("the tip {} inside it", with_unit(-1e3 * gap, "mm"))
+    let (theta1, theta2) = (at(&r.theta1, i, "theta1")?, at(&r.theta2, i, "theta2")?);
+    let tip = (at(&r.tip_x, i, "tip")?, at(&r.tip_y, i, "tip")?);
+    let alpha = at(&r.alpha, i, "alpha")?;
+    let contact = (at(&r.contact_x, i, "contact")?, at(&r.contact_y, i, "contact")?);
+    let mut p = Text::default();
+    let m = p.sentence();
+    p.s("At ").t(t).s(" link 1 points at ").deg(theta1).s(" and the chord of link 2 at ").deg(theta2);
+    p.s(", from the X axis; link 2 bends by up to ").n(1e3 * bend, "mm").s(" (drawn x").shortest(gain).s(").");
+    p.require(m);
+    let m = p.sentence();
+    p.s("The tip p is at (").g(tip.0).s(", ").g(tip.1).s(") m; the surface, turned to ").deg(alpha);
+    p.s(", is nearest at r = (").g(contact.0).s(", ").g(contact.1).s(") m: gap g = ").n(gap, "m").s(", ");
+    if gap < 0.0 {
+        p.s("the tip ").n(-1e3 * gap, "mm").s(" inside it.");
     } else if gap > 0.0 {
-        format!("the tip {} off it", with_unit(1e3 * gap, "mm"))
+        p.s("the tip ").n(1e3 * gap, "mm").s(" off it.");
     } else {
-        "the tip on it".to_string()
-    };
-    let mut p = Paragraph::default();
-    p.require(format!(
-        "At {t} link 1 points at {} and the chord of link 2 at {}, from the X axis; link 2 bends by up to {} (drawn x{gain}).",
-        degrees(at(&r.theta1, i, "theta1")?),
-        degrees(at(&r.theta2, i, "theta2")?),
-        with_unit(1e3 * bend, "mm"),
-    ));
-    p.require(format!(
-        "The tip p is at {}; the surface, turned to {}, is nearest at r = {}: gap g = {}, {contact}.",
-        point(&r.tip_x, &r.tip_y, "tip")?,
-        degrees(at(&r.alpha, i, "alpha")?),
-        point(&r.contact_x, &r.contact_y, "contact")?,
-        with_unit(gap, "m"),
-    ));
-    p.require(format!("The contact force is {}.", with_unit(force, "N")));
+        p.s("the tip on it.");
+    }
+    p.require(m);
+    let m = p.sentence();
+    p.s("The contact force is ").n(force, "N").s(".");
+    p.require(m);
     if let Some(s) = r.replay.as_ref().filter(|s| !s.t.is_empty()) {
         let j = i.min(s.t.len().min(s.tip_x.len()).min(s.tip_y.len()).saturating_sub(1));
         let dx = at(&s.tip_x, j, "replay tip_x")? - at(&r.tip_x, j, "tip_x")?;
         let dy = at(&s.tip_y, j, "replay tip_y")? - at(&r.tip_y, j, "tip_y")?;
-        let off = 1e3 * libm::hypot(dx, dy);
-        let when =
-            if j < i { format!(" when it stopped at {}", secs(at(&s.t, j, "replay t")?)) } else { String::new() };
-        p.offer(format!(
-            "The replay of the {} torques puts the tip {} from the plan{when}.",
-            r.params.replay.name(),
-            with_unit(off, "mm")
-        ));
+        let stopped = if j < i { Some(at(&s.t, j, "replay t")?) } else { None };
+        let m = p.sentence();
+        p.s("The replay of the ").s(r.params.replay.name()).s(" torques puts the tip ");
+        p.n(1e3 * libm::hypot(dx, dy), "mm").s(" from the plan");
+        if let Some(stop) = stopped {
+            p.s(" when it stopped at ").t(stop);
+        }
+        p.s(".");
+        p.offer(m);
     }
-    Ok(Description { label: format!("The arm and the surface at {t}"), description: p.text() })
+    let mut label = Text::default();
+    label.s("The arm and the surface at ").t(t);
+    Ok(Description { label: label.into_string(), description: p.into_string() })
 }

@@ -2,7 +2,7 @@
 //! the swept value, where it is largest and smallest, and the refused values (the
 //! chart's gaps).
 
-use super::words::{extremes, parenthesised_unit, unit_of, with_unit, without_unit, Paragraph};
+use super::words::{extremes, parenthesised_unit, unit_of, without_unit, Text};
 use super::Description;
 use crate::model::sweep::SweepRow;
 use crate::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
@@ -15,33 +15,37 @@ const TREND_FLOOR: f64 = 5e-3;
 /// How a figure goes as the swept value grows: "rises", "falls", "rises, then falls" ...
 fn trend(points: &[(f64, f64)]) -> &'static str {
     let span = points.iter().fold(0.0f64, |m, p| m.max(p.1.abs()));
-    let mut turns: Vec<f64> = Vec::new();
+    // The first direction and how many times it turns (counted up to three).
+    let (mut first, mut last, mut turns) = (0.0, 0.0, 0);
     for pair in points.windows(2) {
         let d = pair[1].1 - pair[0].1;
-        if d.abs() > TREND_FLOOR * span && turns.last() != Some(&d.signum()) {
-            turns.push(d.signum());
+        if d.abs() > TREND_FLOOR * span && (turns == 0 || last != d.signum()) {
+            if turns == 0 {
+                first = d.signum();
+            }
+            last = d.signum();
+            turns = (turns + 1).min(3);
         }
     }
-    match turns[..] {
-        [] => "stays level",
-        [s] if s > 0.0 => "rises",
-        [_] => "falls",
-        [s, _] if s > 0.0 => "rises, then falls",
-        [_, _] => "falls, then rises",
+    match (turns, first > 0.0) {
+        (0, _) => "stays level",
+        (1, true) => "rises",
+        (1, false) => "falls",
+        (2, true) => "rises, then falls",
+        (2, false) => "falls, then rises",
         _ => "goes up and down",
     }
 }
 
-/// A swept value with its unit; a whole number (a count such as `steps`) as one.
-fn value_text(v: f64, unit: &str) -> String {
+/// Writes a swept value with its unit; a whole number (a count such as `steps`) as one.
+fn value_text(t: &mut Text, v: f64, unit: &str) {
     if v.fract() == 0.0 && v.abs() < 1e15 {
-        if unit.is_empty() {
-            format!("{v:.0}")
-        } else {
-            format!("{v:.0} {unit}")
+        t.whole(v);
+        if !unit.is_empty() {
+            t.s(" ").s(unit);
         }
     } else {
-        with_unit(v, unit)
+        t.n(v, unit);
     }
 }
 
@@ -58,8 +62,8 @@ fn sort_by_value(points: &mut [(f64, f64)]) {
     }
 }
 
-/// One figure against the swept value in words.
-fn line_sentence(line: &Line, values: &[f64], unit: &str, x_unit: &str) -> String {
+/// Requires one figure against the swept value in words.
+fn line_sentence(p: &mut Text, line: &Line, values: &[f64], unit: &str, x_unit: &str) {
     let mut points: Vec<(f64, f64)> = values
         .iter()
         .zip(&line.points)
@@ -67,21 +71,33 @@ fn line_sentence(line: &Line, values: &[f64], unit: &str, x_unit: &str) -> Strin
         .filter(|(v, y)| v.is_finite() && y.is_finite())
         .collect();
     sort_by_value(&mut points);
-    let name = &line.label;
-    let (Some(e), Some(first)) = (extremes(&points), points.first()) else {
-        return format!("{name} has no value at any swept value.");
+    let m = p.sentence();
+    p.s(&line.label);
+    let (Some(e), Some(&first)) = (extremes(&points), points.first()) else {
+        p.s(" has no value at any swept value.");
+        return p.require(m);
     };
-    let at = |(v, y): (f64, f64)| format!("{} at {}", with_unit(y, unit), value_text(v, x_unit));
+    let at = |w: &mut Text, (v, y): (f64, f64)| {
+        w.n(y, unit).s(" at ");
+        value_text(w, v, x_unit);
+    };
     let how = trend(&points);
     if how == "stays level" {
-        return format!("{name} stays at {}.", with_unit(first.1, unit));
+        p.s(" stays at ").n(first.1, unit).s(".");
+        return p.require(m);
     }
-    let ends = format!("{name} {how} from {} to {}", at(*first), at(e.last));
-    if matches!(how, "rises" | "falls") {
-        format!("{ends}.")
-    } else {
-        format!("{ends}; largest {}, smallest {}.", at(e.max), at(e.min))
+    p.s(" ").s(how).s(" from ");
+    at(p, first);
+    p.s(" to ");
+    at(p, e.last);
+    if !matches!(how, "rises" | "falls") {
+        p.s("; largest ");
+        at(p, e.max);
+        p.s(", smallest ");
+        at(p, e.min);
     }
+    p.s(".");
+    p.require(m);
 }
 
 /// A chart of a sweep in words; `rows` hold the values in the axis's units.
@@ -90,31 +106,57 @@ pub fn sweep_description(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis)
     let values: Vec<f64> = rows.iter().map(|r| r.value).collect();
     let x_unit = parenthesised_unit(&axis.label).unwrap_or("");
     let x_name = without_unit(&axis.label);
-    let range = match (values.first(), values.last()) {
+    let mut range = Text::default();
+    match (values.first(), values.last()) {
         (Some(a), Some(b)) if values.len() > 1 => {
-            format!("{} values from {} to {}", values.len(), value_text(*a, x_unit), value_text(*b, x_unit))
+            range.int(values.len()).s(" values from ");
+            value_text(&mut range, *a, x_unit);
+            range.s(" to ");
+            value_text(&mut range, *b, x_unit);
         }
-        (Some(a), _) => format!("one value, {}", value_text(*a, x_unit)),
-        _ => "no values yet".to_string(),
-    };
+        (Some(a), _) => {
+            range.s("one value, ");
+            value_text(&mut range, *a, x_unit);
+        }
+        _ => {
+            range.s("no values yet");
+        }
+    }
+    let range = range.into_string();
     let spacing = if axis.log { ", spaced logarithmically" } else { "" };
-    let mut p = Paragraph::default();
-    let mut label = String::new();
+    let mut p = Text::default();
+    let mut label = Text::default();
     for chart in &charts {
         let unit = unit_of(&chart.y_label);
-        label = format!("{} against {x_name}, {range}", chart.title);
-        p.require(format!("{} ({unit}) against {}: {range}{spacing}.", chart.title, axis.label));
+        label = Text::default();
+        label.s(&chart.title).s(" against ").s(x_name).s(", ").s(&range);
+        let m = p.sentence();
+        p.s(&chart.title).s(" (").s(unit).s(") against ").s(&axis.label).s(": ").s(&range).s(spacing).s(".");
+        p.require(m);
         for line in &chart.lines {
-            p.require(line_sentence(line, &values, unit, x_unit));
+            line_sentence(&mut p, line, &values, unit, x_unit);
         }
     }
-    let refused: Vec<String> = rows.iter().filter(|r| r.error.is_some()).map(|r| value_text(r.value, x_unit)).collect();
+    let refused: Vec<f64> = rows.iter().filter(|r| r.error.is_some()).map(|r| r.value).collect();
     if !refused.is_empty() {
-        let more = if refused.len() > 3 { format!(" and {} more", refused.len() - 3) } else { String::new() };
-        p.require(format!("Refused, so gaps: {}{more}.", refused[..refused.len().min(3)].join(", ")));
+        let m = p.sentence();
+        p.s("Refused, so gaps: ");
+        for (i, v) in refused.iter().take(3).enumerate() {
+            p.s(if i == 0 { "" } else { ", " });
+            value_text(&mut p, *v, x_unit);
+        }
+        if refused.len() > 3 {
+            p.s(" and ").int(refused.len() - 3).s(" more");
+        }
+        p.s(".");
+        p.require(m);
     }
     if let Some(v) = axis.current.filter(|v| v.is_finite()) {
-        p.offer(format!("A line marks the current value, {}.", value_text(v, x_unit)));
+        let m = p.sentence();
+        p.s("A line marks the current value, ");
+        value_text(&mut p, v, x_unit);
+        p.s(".");
+        p.offer(m);
     }
-    Description { label, description: p.text() }
+    Description { label: label.into_string(), description: p.into_string() }
 }

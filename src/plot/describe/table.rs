@@ -5,7 +5,7 @@
 
 use std::borrow::Cow;
 
-use super::words::{parenthesised_unit, unit_of, with_unit, without_unit};
+use super::words::{parenthesised_unit, unit_of, without_unit, Text};
 use super::{DataTable, TableColumn};
 use crate::model::choice::Choice;
 use crate::model::sweep::SweepRow;
@@ -29,8 +29,8 @@ pub fn thinned_indices(n: usize) -> Vec<usize> {
 /// A column: its name, its unit and a value a sample (fewer where the series ends).
 type Column<'a> = (TableColumn, Cow<'a, [f64]>);
 
-fn column<'a>(name: impl Into<String>, unit: &str, values: Cow<'a, [f64]>) -> Column<'a> {
-    (TableColumn { name: name.into(), unit: unit.to_string() }, values)
+fn column<'a>(name: &str, unit: &str, values: Cow<'a, [f64]>) -> Column<'a> {
+    (TableColumn { name: name.to_string(), unit: unit.to_string() }, values)
 }
 
 /// The CSV's column `name` of a run (docs/model.md §8), named and in its units.
@@ -46,9 +46,13 @@ fn csv<'a>(r: &'a Results, name: &str) -> Result<Column<'a>, PlotError> {
 
 /// tau_j - tau_j_rigid of a run, N m, as the flexible view charts it (unmagnified).
 fn flexible_part<'a>(r: &'a Results, j: usize) -> Column<'a> {
-    let (tau, rigid) = if j == 1 { (&r.tau1, &r.tau1_rigid) } else { (&r.tau2, &r.tau2_rigid) };
+    let (tau, rigid, name) = if j == 1 {
+        (&r.tau1, &r.tau1_rigid, "tau1 - tau1_rigid")
+    } else {
+        (&r.tau2, &r.tau2_rigid, "tau2 - tau2_rigid")
+    };
     let values = tau.iter().zip(rigid).map(|(a, b)| a - b).collect::<Vec<_>>();
-    column(format!("tau{j} - tau{j}_rigid"), "N m", Cow::Owned(values))
+    column(name, "N m", Cow::Owned(values))
 }
 
 /// The rows of `columns` at the given sample indices (null where a series has ended).
@@ -56,38 +60,48 @@ fn rows_at(indices: &[usize], columns: &[Column]) -> Vec<Vec<Option<f64>>> {
     indices.iter().map(|&i| columns.iter().map(|(_, v)| v.get(i).copied()).collect()).collect()
 }
 
-/// A table of whole series, thinned.
-fn series_table(caption: String, n: usize, columns: Vec<Column>) -> DataTable {
+/// A table of whole series, thinned; `caption` says what they are.
+fn series_table(mut caption: Text, n: usize, columns: Vec<Column>) -> DataTable {
     let indices = thinned_indices(n);
     let rows = rows_at(&indices, &columns);
-    let caption = if indices.len() < n {
-        format!("{caption}, at {} of the {n} samples, evenly spaced, first and last included", indices.len())
+    if indices.len() < n {
+        caption.s(", at ").int(indices.len()).s(" of the ").int(n);
+        caption.s(" samples, evenly spaced, first and last included");
     } else {
-        format!("{caption}, every sample")
-    };
-    DataTable { caption, columns: columns.into_iter().map(|(c, _)| c).collect(), rows }
+        caption.s(", every sample");
+    }
+    DataTable { caption: caption.into_string(), columns: columns.into_iter().map(|(c, _)| c).collect(), rows }
+}
+
+/// "The series of the torque chart".
+fn series_caption(panel: &str) -> Text {
+    let mut t = Text::default();
+    t.s("The series of the ").s(panel).s(" chart");
+    t
 }
 
 /// The series a run's time chart draws, with the time first.
 fn run_columns<'a>(r: &'a Results, panel: RunPanel, view: &View) -> Result<Vec<Column<'a>>, PlotError> {
-    let mut out = vec![csv(r, "t")?];
+    let names: &[&str] = match panel {
+        RunPanel::Torque if view.motor => &["t", "motor1", "motor2"],
+        RunPanel::Torque => &["t", "tau1", "tau2", "tau1_rigid", "tau2_rigid"],
+        RunPanel::Force => &["t", "fn", "fx", "fy"],
+        RunPanel::Deflection => &["t", "w_mid"],
+        _ => &["t"],
+    };
+    let mut out = Vec::new();
+    for name in names {
+        out.push(csv(r, name)?);
+    }
     match panel {
-        RunPanel::Torque if view.motor => out.extend([csv(r, "motor1")?, csv(r, "motor2")?]),
-        RunPanel::Torque => {
-            out.extend([csv(r, "tau1")?, csv(r, "tau2")?, csv(r, "tau1_rigid")?, csv(r, "tau2_rigid")?]);
-        }
-        RunPanel::Force => {
-            out.extend([csv(r, "fn")?, csv(r, "fx")?, csv(r, "fy")?]);
-            if view.wrist {
-                let wrist = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect::<Vec<_>>();
-                out.push(column("|wrist|", "N", Cow::Owned(wrist)));
-            }
+        RunPanel::Force if view.wrist => {
+            let wrist = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect::<Vec<_>>();
+            out.push(column("|wrist|", "N", Cow::Owned(wrist)));
         }
         RunPanel::FlexTorque => out.extend([flexible_part(r, 1), flexible_part(r, 2)]),
-        RunPanel::Deflection => out.push(csv(r, "w_mid")?),
         RunPanel::Modal => out.push(column("modal part sum v_k(l2/2) zeta_k", "m", Cow::Owned(modal_mid_span(r)))),
         RunPanel::Replay => out.push(column("tip error |p_replay - p_plan|", "mm", Cow::Owned(tip_error_mm(r)?))),
-        RunPanel::Beam | RunPanel::Scene => {}
+        _ => {}
     }
     Ok(out)
 }
@@ -100,12 +114,15 @@ fn beam_row(r: &Results, i: usize) -> Result<&[f64], PlotError> {
 /// The scene at sample `i` as one row: time, angles, tip, closest point, gap and fn.
 fn scene_table(r: &Results, i: usize) -> Result<DataTable, PlotError> {
     let names = ["t", "theta1", "theta2", "alpha", "tip_x", "tip_y", "contact_x", "contact_y", "gap", "fn"];
-    let columns = names.iter().map(|n| csv(r, n)).collect::<Result<Vec<_>, _>>()?;
+    let mut columns = Vec::new();
+    for name in names {
+        columns.push(csv(r, name)?);
+    }
+    let mut caption = Text::default();
+    caption.s("The scene at t = ").t(at(&r.t, i, "t")?);
+    caption.s(" as one row: the angles, the tip p, the closest surface point r, the gap g and the normal force");
     Ok(DataTable {
-        caption: format!(
-            "The scene at t = {} as one row: the angles, the tip p, the closest surface point r, the gap g and the normal force",
-            with_unit(at(&r.t, i, "t")?, "s")
-        ),
+        caption: caption.into_string(),
         rows: rows_at(&[i], &columns),
         columns: columns.into_iter().map(|(c, _)| c).collect(),
     })
@@ -120,14 +137,11 @@ pub fn run_table(r: &Results, panel: RunPanel, view: &View) -> Result<DataTable,
         RunPanel::Beam => {
             let w = beam_row(r, i)?;
             let columns = vec![column("x", "m", Cow::Borrowed(&r.beam_x[..])), column("w", "m", Cow::Borrowed(w))];
-            let t = with_unit(at(&r.t, i, "t")?, "s");
-            Ok(series_table(format!("The beam shape w(x) at the cursor, t = {t}"), r.beam_x.len(), columns))
+            let mut caption = Text::default();
+            caption.s("The beam shape w(x) at the cursor, t = ").t(at(&r.t, i, "t")?);
+            Ok(series_table(caption, r.beam_x.len(), columns))
         }
-        _ => Ok(series_table(
-            format!("The series of the {} chart", panel.name()),
-            r.t.len(),
-            run_columns(r, panel, view)?,
-        )),
+        _ => Ok(series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?)),
     }
 }
 
@@ -141,6 +155,12 @@ pub fn comparison_table(
 ) -> Result<DataTable, PlotError> {
     let first = runs.first().ok_or_else(|| PlotError("no variant ran".to_string()))?;
     let mut columns: Vec<Column> = Vec::new();
+    // "tau1 (sine)": a column's name with its variant's.
+    let named = |head: &str, variant: &str| {
+        let mut t = Text::default();
+        t.s(head).s(" (").s(variant).s(")");
+        t.into_string()
+    };
     match panel {
         ComparePanel::Scene => {
             let (_, r) = runs.iter().find(|(n, _)| Some(*n) == current).unwrap_or(first);
@@ -150,10 +170,11 @@ pub fn comparison_table(
             let i = sample_index(first.1, view)?;
             columns.push(column("x", "m", Cow::Borrowed(&first.1.beam_x[..])));
             for (name, r) in runs {
-                columns.push(column(format!("w ({name})"), "m", Cow::Borrowed(beam_row(r, i)?)));
+                columns.push(column(&named("w", name), "m", Cow::Borrowed(beam_row(r, i)?)));
             }
-            let t = with_unit(at(&first.1.t, i, "t")?, "s");
-            return Ok(series_table(format!("The beam shapes w(x) at t = {t}"), first.1.beam_x.len(), columns));
+            let mut caption = Text::default();
+            caption.s("The beam shapes w(x) at t = ").t(at(&first.1.t, i, "t")?);
+            return Ok(series_table(caption, first.1.beam_x.len(), columns));
         }
         ComparePanel::Torque | ComparePanel::Force | ComparePanel::Replay => {
             columns.push(csv(first.1, "t")?);
@@ -164,12 +185,14 @@ pub fn comparison_table(
             };
             for (name, r) in runs {
                 for (head, values) in run_columns(r, own, view)?.into_iter().skip(1).take(keep) {
-                    columns.push(column(format!("{} ({name})", head.name), &head.unit, values));
+                    columns.push((TableColumn { name: named(&head.name, name), unit: head.unit }, values));
                 }
             }
         }
     }
-    Ok(series_table(format!("The series of the {} chart of every variant", panel.name()), first.1.t.len(), columns))
+    let mut caption = series_caption(panel.name());
+    caption.s(" of every variant");
+    Ok(series_table(caption, first.1.t.len(), columns))
 }
 
 /// The numbers of a sweep's chart as it plots them: the swept value (in the axis's
@@ -197,12 +220,10 @@ pub fn sweep_table(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> Da
             row
         })
         .collect();
-    let title = charts.first().map_or("the sweep", |c| c.title.as_str());
-    DataTable {
-        caption: format!("{title} at {} of the {} swept values, as the chart plots them", indices.len(), rows.len()),
-        columns,
-        rows: table_rows,
-    }
+    let mut caption = Text::default();
+    caption.s(charts.first().map_or("the sweep", |c| c.title.as_str())).s(" at ").int(indices.len());
+    caption.s(" of the ").int(rows.len()).s(" swept values, as the chart plots them");
+    DataTable { caption: caption.into_string(), columns, rows: table_rows }
 }
 
 #[cfg(test)]
