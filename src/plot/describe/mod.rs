@@ -11,6 +11,7 @@ mod run;
 mod sound;
 mod sweeps;
 mod table;
+pub mod text;
 pub mod words;
 
 use serde::Serialize;
