@@ -1,7 +1,7 @@
 //! The charts of a comparison in words: which variant has the largest and the
 //! smallest peak of each series, and each variant's peak where the words allow.
 
-use super::run::{data, is_reference, scene_description};
+use super::run::{data, data_lines, every, scene_description};
 use super::words::{before, extremes, unit_of, without_unit, Text};
 use super::Description;
 use crate::plot::{
@@ -106,13 +106,13 @@ fn each(p: &mut Text, groups: &[Group], unit: &str) {
 /// The series of a comparison's time chart, each with every variant's line: tau1
 /// solid and tau2 dashed (the torques), or one line a variant.
 fn groups<'a>(chart: &'a TimeChart, names: &[&'a str], panel: ComparePanel) -> Vec<Group<'a>> {
-    let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
+    let lines = data_lines(chart);
     match panel {
         ComparePanel::Torque => (0..2)
             .map(|g| Group {
                 name: chart.extra_legend.get(g).map_or("", |e| before(&e.0, " ")),
                 magnitude: true,
-                lines: names.iter().copied().zip(lines.iter().skip(g).step_by(2).copied()).collect(),
+                lines: names.iter().copied().zip(every(&lines, g, 2)).collect(),
             })
             .collect(),
         _ => vec![Group {

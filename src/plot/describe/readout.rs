@@ -2,7 +2,7 @@
 //! the same lines the charts draw (full resolution, one point a sample), as one
 //! sentence for the page to read out while its time slider moves.
 
-use super::run::{is_reference, primary_lines, scale_of, write_line_name};
+use super::run::{data_lines, every, is_reference, primary_lines, scale_of, write_line_name};
 use super::words::{before, unit_of, without_unit, Text};
 use crate::plot::{
     compare_time_chart, cursor_time, full_width, time_chart, ComparePanel, Line, PlotError, RunPanel, Variant, View,
@@ -62,7 +62,7 @@ pub fn comparison_readout(runs: &[Variant], panels: &[ComparePanel], view: &View
         let Some(chart) = compare_time_chart(runs, "variant", panel, view, full_width(first_run.1)) else { continue };
         let chart = chart?;
         let unit = unit_of(&chart.y_label);
-        let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
+        let lines = data_lines(&chart);
         // The torques chart tau1 solid and tau2 dashed, in pairs; the others one line a variant.
         let (series, stride) = match panel {
             ComparePanel::Torque => (chart.extra_legend.len(), 2),
@@ -76,7 +76,7 @@ pub fn comparison_readout(runs: &[Variant], panels: &[ComparePanel], view: &View
                 _ => t.s(without_unit(&chart.y_label)),
             };
             t.s(" (").s(unit).s(") ");
-            let shown: Vec<&Line> = lines.iter().skip(g).step_by(stride).copied().collect();
+            let shown = every(&lines, g, stride);
             let n = runs.len().min(shown.len());
             for (k, ((variant, _), line)) in runs.iter().zip(shown).enumerate() {
                 t.item(k, n).s(variant);

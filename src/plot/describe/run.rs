@@ -50,9 +50,27 @@ pub(super) fn data(line: &Line) -> Vec<(f64, f64)> {
 }
 
 /// A line of constant value: a reference (the replay's stop), not data.
+#[inline(never)]
 pub(super) fn is_reference(line: &Line) -> bool {
     let mut ys = line.points.iter().map(|p| p.1);
     ys.next().is_some_and(|first| ys.all(|y| y == first)) && line.dashed
+}
+
+/// The lines of a chart but its references (the data lines, in order).
+pub(super) fn data_lines(chart: &TimeChart) -> Vec<&Line> {
+    chart.lines.iter().filter(|l| !is_reference(l)).collect()
+}
+
+/// Every `stride`-th of `lines` from `first` on: one series of a comparison's chart,
+/// which draws each variant's lines together (tau1 and tau2 in pairs).
+pub(super) fn every<'a>(lines: &[&'a Line], first: usize, stride: usize) -> Vec<&'a Line> {
+    let mut out = Vec::new();
+    let mut i = first;
+    while let Some(line) = lines.get(i) {
+        out.push(*line);
+        i += stride;
+    }
+    out
 }
 
 /// The hold after the motion: where the beam's free vibration starts and the modes.
@@ -138,7 +156,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     let m = p.sentence();
     p.s(&chart.title).s(" (").s(unit).s(") against time, 0 to ").t(chart.t_end).s(".");
     p.require(m);
-    let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
+    let lines = data_lines(chart);
     let (main_lines, rest) = lines.split_at(primary_lines(panel).min(lines.len()));
     let mut main: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
     for line in main_lines {

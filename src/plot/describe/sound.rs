@@ -6,8 +6,8 @@
 
 use serde::Serialize;
 
-use super::run::{is_reference, line_name, primary_lines, scale_of};
-use super::words::{unit_of, without_unit};
+use super::run::{data_lines, every, is_reference, line_name, primary_lines, scale_of};
+use super::words::{unit_of, without_unit, Text};
 use crate::plot::{compare_time_chart, time_chart, ComparePanel, Line, PlotError, RunPanel, TimeChart, Variant, View};
 
 /// The time buckets a series is thinned to (at most two points each, the ends kept):
@@ -77,14 +77,15 @@ fn sound_of(chart: &TimeChart, series: Vec<SoundSeries>) -> Sound {
 pub fn run_sound(r: &crate::model::Results, panel: RunPanel, view: &View) -> Result<Option<Sound>, PlotError> {
     let Some(chart) = time_chart(r, panel, view, SOUND_BUCKETS) else { return Ok(None) };
     let chart = chart?;
-    let main = chart.lines.iter().filter(|l| !is_reference(l)).take(primary_lines(panel));
-    let series = main
-        .map(|l| match panel {
-            RunPanel::Replay => series("tip error".to_string(), l),
-            _ => series(line_name(panel, l), l),
-        })
-        .collect();
-    Ok(Some(sound_of(&chart, series)))
+    let mut main = Vec::new();
+    for l in data_lines(&chart).into_iter().take(primary_lines(panel)) {
+        let name = match panel {
+            RunPanel::Replay => "tip error".to_string(),
+            _ => line_name(panel, l),
+        };
+        main.push(series(name, l));
+    }
+    Ok(Some(sound_of(&chart, main)))
 }
 
 /// A comparison's time chart as one series a variant, so that the variants can be
@@ -93,17 +94,17 @@ pub fn run_sound(r: &crate::model::Results, panel: RunPanel, view: &View) -> Res
 pub fn comparison_sound(runs: &[Variant], panel: ComparePanel, view: &View) -> Result<Option<Sound>, PlotError> {
     let Some(chart) = compare_time_chart(runs, "variant", panel, view, SOUND_BUCKETS) else { return Ok(None) };
     let chart = chart?;
-    let lines: Vec<&Line> = chart.lines.iter().filter(|l| !is_reference(l)).collect();
     // The torques chart draws tau1 solid and tau2 dashed for each variant, in pairs.
     let (name, stride) = match panel {
-        ComparePanel::Torque => (if view.motor { "u1" } else { "tau1" }.to_string(), 2),
-        ComparePanel::Replay => ("tip error".to_string(), 1),
-        _ => (without_unit(&chart.y_label).to_string(), 1),
+        ComparePanel::Torque => (if view.motor { "u1" } else { "tau1" }, 2),
+        ComparePanel::Replay => ("tip error", 1),
+        _ => (without_unit(&chart.y_label), 1),
     };
-    let series = runs
-        .iter()
-        .zip(lines.iter().step_by(stride))
-        .map(|((variant, _), line)| series(format!("{name}, {variant}"), line))
-        .collect();
-    Ok(Some(sound_of(&chart, series)))
+    let mut each = Vec::new();
+    for ((variant, _), line) in runs.iter().zip(every(&data_lines(&chart), 0, stride)) {
+        let mut t = Text::default();
+        t.s(name).s(", ").s(variant);
+        each.push(series(t.into_string(), line));
+    }
+    Ok(Some(sound_of(&chart, each)))
 }
