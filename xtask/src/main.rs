@@ -15,6 +15,8 @@
 //!   cargo xtask test --fast
 //!                       the edit loop: formatting, lints, the native and node tests
 //!                       but the slowest, and one page smoke test
+//!   cargo xtask e2e     only the page tests, in Chromium, Firefox and WebKitGTK
+//!                       (after dist and web-testing)
 //!   cargo xtask bench   the speed benchmarks, with their figures printed
 
 mod page;
@@ -25,6 +27,7 @@ use std::process::{Command, ExitCode};
 mod about;
 mod bench_memory;
 mod docs;
+mod e2e;
 mod lint;
 mod markdown;
 mod math;
@@ -47,10 +50,11 @@ fn main() -> ExitCode {
             Some("--fast") => tiers::fast(),
             Some(other) => Err(format!("unknown option {other}: `cargo xtask test` or `cargo xtask test --fast`")),
         },
+        "e2e" => e2e::standalone(),
         "bench" => bench(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  web-testing  the page tests' wasm into target/testing-pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  bench   the speed benchmarks"
+                "usage: cargo xtask <task>\n\n  serve   build the page and serve it on http://127.0.0.1:8080\n  web     build the page into www/pkg/\n  web-testing  the page tests' wasm into target/testing-pkg/\n  dist    the static site in dist/ and dist/flexarm-offline.html\n  about   render docs/about.md into index.html's About panel\n  vnu     the Nu HTML checker on index.html and dist/docs/ (after dist)\n  test    formatting, lints and every test (--fast: the edit loop)\n  e2e     the page tests only (after dist and web-testing)\n  bench   the speed benchmarks"
             );
             return ExitCode::from(2);
         }

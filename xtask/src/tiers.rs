@@ -7,7 +7,7 @@
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
 
-use super::{cargo, dist, ensure_browser, ensure_components, lint, page, root, vnu, wasm};
+use super::{cargo, dist, e2e, ensure_browser, ensure_components, lint, page, root, vnu, wasm};
 
 /// Tests whose path holds this are left to the full suite (`--skip`).
 const SLOW: &str = "::slow::";
@@ -32,8 +32,8 @@ pub fn full() -> Result<(), String> {
         "-D",
         "warnings",
     ])?;
-    ensure_browser()?;
-    std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
+    // Chromium for the bindings' browser tests, and every engine the page tests drive.
+    e2e::ensure_engines()?;
     let mut totals = (0, 0);
     let outcome = cargo_test(&["test", "--workspace", "--exclude", "flexarm-e2e"], &mut totals)
         // The page's pure modules (hash codec, state, protocol) under node's own test runner.
@@ -45,9 +45,10 @@ pub fn full() -> Result<(), String> {
                 &mut totals,
             )
         })
-        // The served page, end to end; the panic test serves the testing wasm.
+        // The page, end to end (the panic test serves the testing wasm): a browser session
+        // per test binary, two binaries at a time.
         .and_then(|()| wasm::build_testing())
-        .and_then(|()| cargo_test(&["test", "-p", "flexarm-e2e", "--", "--test-threads=2"], &mut totals));
+        .and_then(|()| e2e::run(&mut totals));
     println!("\ntests: {} passed, {} failed", totals.0, totals.1);
     outcome
 }
@@ -94,24 +95,29 @@ pub fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), Stri
     for line in BufReader::new(stdout).lines() {
         let line = line.map_err(|e| e.to_string())?;
         println!("{line}");
-        if let Some(rest) = line.strip_prefix("test result: ") {
-            let count = |word: &str| {
-                rest.split(';')
-                    .find_map(|part| {
-                        part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
-                    })
-                    .and_then(|n| n.trim().parse::<usize>().ok())
-                    .unwrap_or(0)
-            };
-            totals.0 += count(" passed");
-            totals.1 += count(" failed");
-        }
+        add_test_results(&line, totals);
     }
     let status = child.wait().map_err(|e| e.to_string())?;
     if status.success() {
         Ok(())
     } else {
         Err(format!("`cargo {}` failed ({status})", args.join(" ")))
+    }
+}
+
+/// Adds the counts of a libtest "test result" line to `totals` (passed, failed).
+pub fn add_test_results(line: &str, totals: &mut (usize, usize)) {
+    if let Some(rest) = line.strip_prefix("test result: ") {
+        let count = |word: &str| {
+            rest.split(';')
+                .find_map(|part| {
+                    part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
+                })
+                .and_then(|n| n.trim().parse::<usize>().ok())
+                .unwrap_or(0)
+        };
+        totals.0 += count(" passed");
+        totals.1 += count(" failed");
     }
 }
 

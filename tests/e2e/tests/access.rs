@@ -2,50 +2,18 @@
 //! Chromium's accessibility tree with the result's own figures, its table equal to
 //! the CSV export, the cursor's values read out, the words asked for only once a
 //! drag ends and announced once, no AudioContext before the listener acts, and the
-//! audio trace, the keyboard help, reduced motion and the About panel's diagram.
+//! audio trace, the keyboard help, reduced motion and the About panel's diagram; the
+//! offline file describes its charts within its policy. (axe-core and the Nu checker
+//! over the live DOM are in `layout.rs`.)
 
 use flexarm_e2e::{key, quantile, Page};
 use serde_json::{json, Value};
 use std::time::{Duration, Instant};
 
-/// Escape, as WebDriver spells it.
-const ESCAPE: &str = "\u{e00c}";
-
-/// A Chrome DevTools Protocol command through chromedriver (`goog/cdp/execute`).
-#[derive(Debug)]
-struct Cdp {
-    cmd: &'static str,
-    params: Value,
-}
-
-impl fantoccini::wd::WebDriverCompatibleCommand for Cdp {
-    fn endpoint(&self, base: &url::Url, session: Option<&str>) -> Result<url::Url, url::ParseError> {
-        base.join(&format!("session/{}/goog/cdp/execute", session.unwrap_or_default()))
-    }
-
-    fn method_and_body(&self, _: &url::Url) -> (http::Method, Option<String>) {
-        (http::Method::POST, Some(json!({ "cmd": self.cmd, "params": self.params }).to_string()))
-    }
-}
-
-async fn cdp(page: &Page, cmd: &'static str, params: Value) -> Value {
-    page.client.issue_cmd(Cdp { cmd, params }).await.unwrap_or_else(|e| panic!("{cmd}: {e}"))
-}
-
-/// Waits until the page is ready and its charts hold the words of the state shown.
-async fn described(page: &Page) {
-    page.wait_state("ready").await;
-    let deadline = Instant::now() + Duration::from_secs(20);
-    while page.js("return window.flexarm.words.described === JSON.stringify(window.flexarm.state())").await != true {
-        assert!(Instant::now() < deadline, "the charts' words never came; errors: {:?}", page.errors().await);
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-}
-
+/// Opens `hash` afresh and waits for its charts' words.
 async fn open(page: &Page, hash: &str) {
-    page.client.goto("about:blank").await.unwrap();
-    page.goto(&format!("{}#{hash}", page.url)).await;
-    described(page).await;
+    assert_eq!(page.open_hash(hash).await, "ready", "#{hash}");
+    page.described().await;
 }
 
 /// Each chart the view shows: [label, description] as the page holds them.
@@ -96,13 +64,13 @@ fn ax_description(tree: &Value, label: &str) -> Option<String> {
 #[tokio::test(flavor = "multi_thread")]
 async fn every_chart_is_described_in_the_accessibility_tree_with_the_results_figures() {
     let page = Page::load(1280, 900).await;
-    described(&page).await;
-    cdp(&page, "Accessibility.enable", json!({})).await;
+    page.described().await;
+    page.cdp("Accessibility.enable", json!({})).await;
     let mut quoted = Vec::new();
     for hash in ["view=paper", "view=paper&replay=flexible", "view=flexible", "view=compare", "view=sweep&n=5"] {
         open(&page, hash).await;
         let shown = charts(&page).await;
-        let tree = cdp(&page, "Accessibility.getFullAXTree", json!({})).await;
+        let tree = page.cdp("Accessibility.getFullAXTree", json!({})).await;
         for (label, description) in &shown {
             let words = description.split_whitespace().count();
             assert!((20..=80).contains(&words), "{hash}: {words} words: {description}");
@@ -190,7 +158,7 @@ async fn table_of(page: &Page, i: usize) -> (Vec<String>, Vec<Vec<Option<f64>>>)
 #[tokio::test(flavor = "multi_thread")]
 async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at_the_cursor() {
     let page = Page::load(1280, 900).await;
-    described(&page).await;
+    page.described().await;
     let (head, rows) = csv_of(page.js("return window.flexarm.export('csv')").await.as_str().unwrap());
     let column = |name: &str| head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no CSV column {name}"));
     let n = rows.len();
@@ -219,7 +187,7 @@ async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at
     page.click("#plots figure.plot:nth-of-type(4) .chart-table-switch").await;
     table_of(&page, 3).await;
     page.keys("#time", key::END).await;
-    described(&page).await;
+    page.described().await;
     let said = page.js("return document.getElementById('time').getAttribute('aria-valuetext')").await;
     let said = said.as_str().unwrap();
     assert!(said.starts_with("t = 5.00 s: tau1 ") && said.contains(" N m, tau2 ") && said.ends_with(" N."), "{said}");
@@ -267,7 +235,7 @@ async fn said(page: &Page) -> Vec<String> {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
     let page = Page::load(1280, 900).await;
-    described(&page).await;
+    page.described().await;
     tokio::time::sleep(Duration::from_millis(500)).await;
     let mut times = Vec::new();
     for view in ["paper", "flexible"] {
@@ -276,7 +244,7 @@ async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
         let before = f(&page.js("return window.flexarm.words.results").await);
         page.js("window.flexarm.inputTimes.length = 0; return 0").await;
         page.drag("#ctl-ks", 40, 16).await;
-        described(&page).await;
+        page.described().await;
         let spoken = spoken(&page).await;
         let inputs = page.input_times().await;
         assert!(inputs.len() >= 20, "{} inputs", inputs.len());
@@ -300,7 +268,7 @@ async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
     page.click("#play").await;
     tokio::time::sleep(Duration::from_millis(700)).await;
     page.click("#play").await;
-    described(&page).await;
+    page.described().await;
     let spoken = spoken(&page).await;
     assert_eq!(f(&page.js("return window.flexarm.words.results").await) - before, 1.0);
     let readout = page.js("return document.getElementById('time').getAttribute('aria-valuetext')").await;
@@ -321,11 +289,11 @@ async fn listening(page: &Page, i: usize) -> String {
 #[tokio::test(flavor = "multi_thread")]
 async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
     let page = Page::open(1280, 900).await;
-    cdp(&page, "Page.addScriptToEvaluateOnNewDocument", json!({ "source": AUDIO_SPY })).await;
+    page.cdp("Page.addScriptToEvaluateOnNewDocument", json!({ "source": AUDIO_SPY })).await;
     page.goto(&page.url.clone()).await;
-    described(&page).await;
+    page.described().await;
     page.keys("#ctl-ks", key::END).await;
-    described(&page).await;
+    page.described().await;
     tokio::time::sleep(Duration::from_millis(500)).await;
     assert_eq!(
         page.js("return window.__audio").await,
@@ -363,7 +331,7 @@ async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
     assert_eq!(audio["contexts"], 1, "one AudioContext, made by the click");
     assert!(f(&audio["oscillators"]) >= 2.0 + tau1_clicks, "a tone a series and a click a crossing: {audio}");
     assert_eq!(listening(&page, 0).await, "true");
-    page.keys("#plots figure.plot:nth-of-type(1) .chart-listen", ESCAPE).await;
+    page.keys("#plots figure.plot:nth-of-type(1) .chart-listen", key::ESCAPE).await;
     assert_eq!(listening(&page, 0).await, "false", "Escape stops it");
     // The key `l` on the force chart, at the fastest speed: it plays and ends by itself.
     page.choose("#listen-seconds", "2").await;
@@ -391,7 +359,7 @@ async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
 #[tokio::test(flavor = "multi_thread")]
 async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     let page = Page::load(1280, 900).await;
-    described(&page).await;
+    page.described().await;
     // `?` on a slider opens the list of keys with the focus in it; Escape closes it and
     // the focus returns.
     page.keys("#ctl-ks", "?").await;
@@ -411,7 +379,7 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     ] {
         assert!(text.contains(what), "the keys list names {what}: {text}");
     }
-    page.keys("#keys-close", ESCAPE).await;
+    page.keys("#keys-close", key::ESCAPE).await;
     let closed = page.js("return [document.getElementById('keys').open, document.activeElement.id]").await;
     assert_eq!(closed, json!([false, "ctl-ks"]));
     // The Keys button opens it too; its single-key shortcuts can be turned off.
@@ -428,15 +396,14 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     // Reduced motion: no transition runs and the animation does not start by itself.
     let animations = "const p = document.getElementById('plots'); p.classList.toggle('stale'); const n = document.getAnimations().length; p.classList.toggle('stale'); return n";
     assert!(f(&page.js(animations).await) > 0.0, "without the preference the greying is a transition");
-    cdp(
-        &page,
+    page.cdp(
         "Emulation.setEmulatedMedia",
         json!({ "features": [{ "name": "prefers-reduced-motion", "value": "reduce" }] }),
     )
     .await;
     page.client.goto("about:blank").await.unwrap();
     page.goto(&page.url.clone()).await;
-    described(&page).await;
+    page.described().await;
     assert_eq!(page.js("return matchMedia('(prefers-reduced-motion: reduce)').matches").await, true);
     assert_eq!(page.js(animations).await, 0, "reduced motion: no transition");
     tokio::time::sleep(Duration::from_millis(1000)).await;
@@ -445,7 +412,7 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
             .await,
         json!([0, "false"])
     );
-    cdp(&page, "Emulation.setEmulatedMedia", json!({ "features": [] })).await;
+    page.cdp("Emulation.setEmulatedMedia", json!({ "features": [] })).await;
 
     // The About panel: the model's diagram as SVG elements, named by its caption.
     page.js("document.getElementById('about').open = true; return 0").await;
@@ -464,71 +431,13 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     page.close().await;
 }
 
-/// Opens every new panel: the tables of the view's charts, the About panel, the more settings.
-async fn open_panels(page: &Page) {
-    page.js("document.getElementById('about').open = true; document.getElementById('more').open = true; for (const f of document.querySelectorAll('#plots figure.plot')) if (!f.hidden) f.querySelector('.chart-table-switch').click(); return 0").await;
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while page.js("return [...document.querySelectorAll('#plots figure.plot')].every(f => f.hidden || !f.querySelector('.chart-table').hidden) && document.querySelector('#about-diagram-art svg') !== null").await != true {
-        assert!(Instant::now() < deadline, "the tables or the diagram never showed");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-}
-
-#[tokio::test(flavor = "multi_thread")]
-async fn axe_and_the_nu_checker_find_nothing_in_any_view_with_every_panel_and_the_dialog_open() {
-    let root = flexarm_e2e::repo_root();
-    let axe = std::fs::read_to_string(root.join("node_modules/axe-core/axe.min.js"))
-        .expect("axe-core (cargo xtask installs it)");
-    let jar = root.join("node_modules/vnu-jar/build/dist/vnu.jar");
-    assert!(jar.exists(), "{} (npm ci installs vnu-jar)", jar.display());
-    let out = root.join("target/vnu-live");
-    std::fs::create_dir_all(&out).unwrap();
-    let page = Page::load(1280, 900).await;
-    let run_axe = "return axe.run(document, { resultTypes: ['violations'] }).then(r => r.violations.map(v => ({ id: v.id, impact: v.impact, nodes: v.nodes.map(n => n.target.join(' ')) })))";
-    let save = |name: String, html: &Value| {
-        let path = out.join(format!("{name}.html"));
-        std::fs::write(&path, format!("<!DOCTYPE html>\n{}", html.as_str().unwrap())).unwrap();
-        path
-    };
-    let mut files = Vec::new();
-    for view in ["paper", "flexible", "compare", "sweep"] {
-        open(&page, &format!("view={view}&replay=flexible&n=5")).await;
-        files.push(save(format!("{view}-ready"), &page.js("return document.documentElement.outerHTML").await));
-        open_panels(&page).await;
-        page.js(&format!("{axe}\nreturn 0")).await;
-        assert_eq!(page.js(run_axe).await, json!([]), "{view} with its tables and the About panel open");
-        page.js("document.getElementById('keys-open').click(); return 0").await;
-        assert_eq!(page.js(run_axe).await, json!([]), "{view} with the keys dialog open");
-        files.push(save(format!("{view}-panels"), &page.js("return document.documentElement.outerHTML").await));
-        page.js("document.getElementById('keys').close(); return 0").await;
-    }
-    assert_eq!(page.errors().await, Vec::<String>::new());
-    page.close().await;
-    let mut args =
-        vec!["-jar".to_string(), jar.display().to_string(), "--format".into(), "json".into(), "--stdout".into()];
-    args.extend(files.iter().map(|f| f.display().to_string()));
-    let output = std::process::Command::new("java").args(&args).output().expect("java (Debian's default-jre-headless)");
-    let report: Value = serde_json::from_slice(&output.stdout)
-        .unwrap_or_else(|e| panic!("vnu's report: {e}; {}", String::from_utf8_lossy(&output.stderr)));
-    let errors: Vec<String> = report["messages"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|m| m["type"] == "error" || m["subType"] == "fatal")
-        .map(|m| {
-            format!("{}:{}: {}", m["url"].as_str().unwrap_or(""), m["lastLine"], m["message"].as_str().unwrap_or(""))
-        })
-        .collect();
-    assert_eq!(errors, Vec::<String>::new(), "the Nu checker on the live DOM of each view");
-}
-
 #[tokio::test(flavor = "multi_thread")]
 async fn the_offline_file_describes_its_charts_and_shows_the_diagram_within_its_policy() {
     let file = flexarm_e2e::repo_root().join("dist/flexarm-offline.html");
     assert!(file.exists(), "run `cargo xtask dist` (cargo xtask test does)");
     let page = Page::open(1280, 900).await;
     page.goto(&format!("file://{}", file.display())).await;
-    described(&page).await;
+    page.described().await;
     for (label, description) in charts(&page).await {
         assert!(label.contains(" at ") || label.contains(" to "), "{label}");
         assert!(description.split_whitespace().count() >= 20, "{label}: {description}");

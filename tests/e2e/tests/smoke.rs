@@ -10,7 +10,7 @@ async fn the_page_loads_draws_and_redraws_after_a_keyboard_change() {
     assert_eq!(page.errors().await, Vec::<String>::new());
     assert_eq!(page.js("return window.flexarm.mode").await, "worker");
     let before = page.canvas_prints().await;
-    assert!(page.canvas_ink().await.iter().all(|&ink| ink > 2000), "a chart is nearly blank: {before:?}");
+    assert!(page.every_canvas_drawn().await, "a chart is nearly blank: {before:?}");
     let figures = page.text("#figures").await;
     let ks = format!("#{}", flexarm::model::spec::find("ks").expect("ks is a parameter").control_id());
     page.keys(&ks, key::END).await;
