@@ -12,6 +12,7 @@ pub mod error;
 pub mod finite_diff;
 pub mod flexible;
 pub mod kinematics;
+mod legendre;
 pub mod params;
 pub mod planning;
 pub mod presets;

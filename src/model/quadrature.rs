@@ -1,8 +1,10 @@
 //! Gauss-Legendre rules on [-1, 1] for the deflection integrals of docs/model.md §6:
-//! gauss-quad's rules bit for bit, computed when the crate is built (build.rs) for
-//! the numbers of basis functions the beam and the replay can have, so that the page's
-//! wasm carries those rules only.
+//! gauss-quad's rules bit for bit, for the numbers of basis functions the beam and the
+//! replay can have, computed by Newton's method (`legendre.rs`) and corrected by the
+//! few ulps build.rs found between those and gauss-quad's, so that the page's wasm
+//! carries four bytes per pair of nodes instead of tables of bits.
 
+use crate::model::legendre::positive_root;
 use crate::model::spec::MAX_MODES;
 
 include!(concat!(env!("OUT_DIR"), "/legendre_rules.rs"));
@@ -14,13 +16,24 @@ const _: () = assert!(MAX_FUNCTIONS >= MAX_MODES + 2, "build.rs must compute a r
 /// points, as (node, weight) in ascending order of node; `None` beyond
 /// [`MAX_FUNCTIONS`].
 pub fn legendre_rule(functions: usize) -> Option<Vec<(f64, f64)>> {
-    let half = *STARTS.get(functions)?..*STARTS.get(functions + 1)?;
-    let lower = half.clone().map(|i| (f64::from_bits(LOWER_NODES[i]), f64::from_bits(WEIGHTS[i])));
-    let upper = half.rev().map(|i| {
-        let mirrored = (-f64::from_bits(LOWER_NODES[i])).to_bits() as i64 + i64::from(UPPER_ULPS[i]);
-        (f64::from_bits(mirrored as u64), f64::from_bits(WEIGHTS[i]))
-    });
-    Some(lower.chain(upper).collect())
+    let points = 4 * functions + 24;
+    let start = usize::from(*STARTS.get(functions)?);
+    let end = usize::from(*STARTS.get(functions + 1)?);
+    let mut rule = vec![(0.0, 0.0); points];
+    for i in start..end {
+        let k = i - start;
+        let (root, weight) = positive_root(points, k);
+        let low = shifted(-root, NODE_ULPS[i]);
+        let weight = shifted(weight, WEIGHT_ULPS[i]);
+        rule[k] = (low, weight);
+        rule[points - 1 - k] = (shifted(-low, UPPER_ULPS[i]), weight);
+    }
+    Some(rule)
+}
+
+/// The f64 `ulps` units in the last place from `x` (bits(x) + ulps).
+fn shifted(x: f64, ulps: impl Into<i64>) -> f64 {
+    f64::from_bits((x.to_bits() as i64 + ulps.into()) as u64)
 }
 
 #[cfg(test)]
