@@ -253,8 +253,12 @@ impl Results {
     /// `replay_`) follow, empty after the replay's stop.
     pub fn to_csv(&self) -> String {
         let mut out = Vec::with_capacity(self.t.len() * COLUMNS.len() * 20);
-        self.write_csv(&mut out).expect("writing to memory cannot fail");
-        String::from_utf8(out).expect("the CSV is ASCII")
+        // Neither error can happen; matching them (not `expect`) keeps the Debug text of
+        // io::Error and FromUtf8Error, and Rust's escaping of strings, out of the wasm.
+        if self.write_csv(&mut out).is_err() {
+            unreachable!("writing to memory cannot fail");
+        }
+        String::from_utf8(out).unwrap_or_else(|_| unreachable!("the CSV is ASCII"))
     }
 
     /// Writes the CSV export to `w`, in chunks.
