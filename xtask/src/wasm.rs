@@ -96,7 +96,11 @@ fn build(extra: &[&str], pkg: &Path) -> Result<Vec<u8>, String> {
     let optimised_dir = root().join("target/wasm-opt");
     std::fs::create_dir_all(&optimised_dir).map_err(|e| e.to_string())?;
     let optimised = optimised_dir.join("flexarm.wasm");
-    run("wasm-opt", &["-O3", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
+    // Rust's wasm keeps its data from 1 MiB up and its 1 MiB stack below, growing down:
+    // only a stack within 1 KiB of overflowing would touch the low 1 KiB, so binaryen
+    // may take it as unused and fold constant addresses into loads' and stores' offsets
+    // (4.6 KB smaller).
+    run("wasm-opt", &["-O3", "--low-memory-unused", "--all-features", path_str(&wasm)?, "-o", path_str(&optimised)?])?;
     run("wasm-bindgen", &["--target", "web", "--out-dir", path_str(pkg)?, path_str(&optimised)?])?;
     let bg = pkg.join("flexarm_bg.wasm");
     let wasm = without_custom_sections(&std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))?)?;
