@@ -239,3 +239,24 @@ fn view_options_are_each_optional_and_a_wrong_type_is_refused_by_name() {
     let refused: Error = sim.draw("torque", context(), 5.into()).unwrap_err().dyn_into().unwrap();
     assert!(String::from(refused.message()).contains("expected an object"));
 }
+
+/// The wasm computes the Gauss-Legendre rules as the native build does (Newton's
+/// method in src/model/legendre.rs, plain arithmetic and libm, corrected by build.rs's
+/// ulps): every rule gauss-quad tabulates (up to 100 points) comes out bit for bit.
+/// Past 100 points gauss-quad computes its rules with the platform's own cos and sin,
+/// so only the native tests compare those.
+#[wasm_bindgen_test]
+fn the_gauss_legendre_rules_are_gauss_quads_bit_for_bit_in_the_wasm_too() {
+    use flexarm::model::quadrature::{legendre_rule, MAX_FUNCTIONS};
+    use std::num::NonZeroUsize;
+    let tabulated = (0..=MAX_FUNCTIONS).filter(|j| 4 * j + 24 <= 100);
+    for functions in tabulated {
+        let points = 4 * functions + 24;
+        let want = gauss_quad::legendre::GaussLegendre::new(NonZeroUsize::new(points).unwrap());
+        let have = legendre_rule(functions).unwrap();
+        assert_eq!(have.len(), points);
+        for (k, (&(x, w), &(want_x, want_w))) in have.iter().zip(want.as_node_weight_pairs()).enumerate() {
+            assert_eq!((x.to_bits(), w.to_bits()), (want_x.to_bits(), want_w.to_bits()), "{points} points, node {k}");
+        }
+    }
+}
