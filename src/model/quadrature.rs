@@ -4,6 +4,8 @@
 //! few ulps build.rs found between those and gauss-quad's, so that the page's wasm
 //! carries four bytes per pair of nodes instead of tables of bits.
 
+use std::sync::OnceLock;
+
 use crate::model::legendre::positive_root;
 use crate::model::spec::MAX_MODES;
 
@@ -12,13 +14,23 @@ include!(concat!(env!("OUT_DIR"), "/legendre_rules.rs"));
 // The beam has at most MAX_MODES functions, the replay's Ritz basis MAX_MODES + 2.
 const _: () = assert!(MAX_FUNCTIONS >= MAX_MODES + 2, "build.rs must compute a rule for every number of modes");
 
+/// Each rule as first computed, for the runs that follow (every run builds a beam, and
+/// a replay its Ritz basis).
+static RULES: [OnceLock<Vec<(f64, f64)>>; MAX_FUNCTIONS + 1] = [const { OnceLock::new() }; MAX_FUNCTIONS + 1];
+
 /// The rule for integrals of products of `functions` basis functions: 4 functions + 24
 /// points, as (node, weight) in ascending order of node; `None` beyond
 /// [`MAX_FUNCTIONS`].
 pub fn legendre_rule(functions: usize) -> Option<Vec<(f64, f64)>> {
+    Some(RULES.get(functions)?.get_or_init(|| computed_rule(functions)).clone())
+}
+
+/// The rule of [`legendre_rule`] (`functions` at most [`MAX_FUNCTIONS`]): each lower
+/// node and weight from [`positive_root`], shifted by build.rs's ulps, and each upper
+/// node from its partner.
+fn computed_rule(functions: usize) -> Vec<(f64, f64)> {
     let points = 4 * functions + 24;
-    let start = usize::from(*STARTS.get(functions)?);
-    let end = usize::from(*STARTS.get(functions + 1)?);
+    let (start, end) = (usize::from(STARTS[functions]), usize::from(STARTS[functions + 1]));
     let mut rule = vec![(0.0, 0.0); points];
     for i in start..end {
         let k = i - start;
@@ -28,7 +40,7 @@ pub fn legendre_rule(functions: usize) -> Option<Vec<(f64, f64)>> {
         rule[k] = (low, weight);
         rule[points - 1 - k] = (shifted(-low, UPPER_ULPS[i]), weight);
     }
-    Some(rule)
+    rule
 }
 
 /// The f64 `ulps` units in the last place from `x` (bits(x) + ulps).
