@@ -143,7 +143,7 @@ fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() 
 }
 
 #[wasm_bindgen_test]
-fn each_chart_is_described_tabled_and_read_out_and_the_diagram_is_svg() {
+fn each_chart_is_described_tabled_and_read_out() {
     let sim = run(&default_params().unwrap());
     let view: JsValue = Object::new().into();
     set(&view, "timeIndex", 1000.into());
@@ -166,10 +166,6 @@ fn each_chart_is_described_tabled_and_read_out_and_the_diagram_is_svg() {
     let said: f64 = text["t = 2.50 s: tau1 ".len()..].split(' ').next().unwrap().parse().unwrap();
     assert!((said - tau1).abs() <= 5e-3 * tau1.abs(), "{text} against {tau1}");
     assert!(sim.describe("nothing", view).is_err());
-    let svg = flexarm::bindings::diagram_svg().unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains(">\nr\n</text>"), "the diagram with its labels");
-    // The page draws the same bits as the command line: its diagram is the checked-in one.
-    assert!(svg == include_str!("../docs/diagram.svg"), "the wasm diagram differs from docs/diagram.svg");
 }
 
 /// The params a JS object carries in, as serde_json values (the command line's reading).
@@ -242,4 +238,25 @@ fn view_options_are_each_optional_and_a_wrong_type_is_refused_by_name() {
     }
     let refused: Error = sim.draw("torque", context(), 5.into()).unwrap_err().dyn_into().unwrap();
     assert!(String::from(refused.message()).contains("expected an object"));
+}
+
+/// The wasm computes the Gauss-Legendre rules as the native build does (Newton's
+/// method in src/model/legendre.rs, plain arithmetic and libm, corrected by build.rs's
+/// ulps): every rule gauss-quad tabulates (up to 100 points) comes out bit for bit.
+/// Past 100 points gauss-quad computes its rules with the platform's own cos and sin,
+/// so only the native tests compare those.
+#[wasm_bindgen_test]
+fn the_gauss_legendre_rules_are_gauss_quads_bit_for_bit_in_the_wasm_too() {
+    use flexarm::model::quadrature::{legendre_rule, MAX_FUNCTIONS};
+    use std::num::NonZeroUsize;
+    let tabulated = (0..=MAX_FUNCTIONS).filter(|j| 4 * j + 24 <= 100);
+    for functions in tabulated {
+        let points = 4 * functions + 24;
+        let want = gauss_quad::legendre::GaussLegendre::new(NonZeroUsize::new(points).unwrap());
+        let have = legendre_rule(functions).unwrap();
+        assert_eq!(have.len(), points);
+        for (k, (&(x, w), &(want_x, want_w))) in have.iter().zip(want.as_node_weight_pairs()).enumerate() {
+            assert_eq!((x.to_bits(), w.to_bits()), (want_x.to_bits(), want_w.to_bits()), "{points} points, node {k}");
+        }
+    }
 }

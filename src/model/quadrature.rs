@@ -1,8 +1,12 @@
 //! Gauss-Legendre rules on [-1, 1] for the deflection integrals of docs/model.md §6:
-//! gauss-quad's rules bit for bit, computed when the crate is built (build.rs) for
-//! the numbers of basis functions the beam and the replay can have, so that the page's
-//! wasm carries those rules only.
+//! gauss-quad's rules bit for bit, for the numbers of basis functions the beam and the
+//! replay can have, computed by Newton's method (`legendre.rs`) and corrected by the
+//! few ulps build.rs found between those and gauss-quad's, so that the page's wasm
+//! carries four bytes per pair of nodes instead of tables of bits.
 
+use std::sync::OnceLock;
+
+use crate::model::legendre::positive_root;
 use crate::model::spec::MAX_MODES;
 
 include!(concat!(env!("OUT_DIR"), "/legendre_rules.rs"));
@@ -10,17 +14,38 @@ include!(concat!(env!("OUT_DIR"), "/legendre_rules.rs"));
 // The beam has at most MAX_MODES functions, the replay's Ritz basis MAX_MODES + 2.
 const _: () = assert!(MAX_FUNCTIONS >= MAX_MODES + 2, "build.rs must compute a rule for every number of modes");
 
+/// Each rule as first computed, for the runs that follow (every run builds a beam, and
+/// a replay its Ritz basis).
+static RULES: [OnceLock<Vec<(f64, f64)>>; MAX_FUNCTIONS + 1] = [const { OnceLock::new() }; MAX_FUNCTIONS + 1];
+
 /// The rule for integrals of products of `functions` basis functions: 4 functions + 24
 /// points, as (node, weight) in ascending order of node; `None` beyond
 /// [`MAX_FUNCTIONS`].
 pub fn legendre_rule(functions: usize) -> Option<Vec<(f64, f64)>> {
-    let half = *STARTS.get(functions)?..*STARTS.get(functions + 1)?;
-    let lower = half.clone().map(|i| (f64::from_bits(LOWER_NODES[i]), f64::from_bits(WEIGHTS[i])));
-    let upper = half.rev().map(|i| {
-        let mirrored = (-f64::from_bits(LOWER_NODES[i])).to_bits() as i64 + i64::from(UPPER_ULPS[i]);
-        (f64::from_bits(mirrored as u64), f64::from_bits(WEIGHTS[i]))
-    });
-    Some(lower.chain(upper).collect())
+    Some(RULES.get(functions)?.get_or_init(|| computed_rule(functions)).clone())
+}
+
+/// The rule of [`legendre_rule`] (`functions` at most [`MAX_FUNCTIONS`]): each lower
+/// node and weight from [`positive_root`], shifted by build.rs's ulps, and each upper
+/// node from its partner.
+fn computed_rule(functions: usize) -> Vec<(f64, f64)> {
+    let points = 4 * functions + 24;
+    let (start, end) = (usize::from(STARTS[functions]), usize::from(STARTS[functions + 1]));
+    let mut rule = vec![(0.0, 0.0); points];
+    for i in start..end {
+        let k = i - start;
+        let (root, weight) = positive_root(points, k);
+        let low = shifted(-root, NODE_ULPS[i]);
+        let weight = shifted(weight, WEIGHT_ULPS[i]);
+        rule[k] = (low, weight);
+        rule[points - 1 - k] = (shifted(-low, UPPER_ULPS[i]), weight);
+    }
+    rule
+}
+
+/// The f64 `ulps` units in the last place from `x` (bits(x) + ulps).
+fn shifted(x: f64, ulps: impl Into<i64>) -> f64 {
+    f64::from_bits((x.to_bits() as i64 + ulps.into()) as u64)
 }
 
 #[cfg(test)]

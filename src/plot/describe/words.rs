@@ -1,6 +1,8 @@
-//! The numbers and phrases of the descriptions: three significant digits with their
-//! unit, and what a series does (its extremes, its sign changes, its oscillation in
-//! the hold), measured on the points a chart draws.
+//! The phrases of the descriptions: the units of the axes' labels, and what a series
+//! does (its extremes, its sign changes, its oscillation in the hold), measured on the
+//! points a chart draws. The text itself is written by [`Text`].
+
+pub use super::text::{sig3, with_unit, Text};
 
 /// The longest description, in words (W3C WAI's long descriptions of complex images
 /// are short paragraphs; about 60 words is the aim).
@@ -13,54 +15,6 @@ pub const SIGN_NOISE: f64 = 1e-9;
 /// An oscillation smaller than this fraction of the series' largest magnitude is
 /// not described (it is rounding, not vibration).
 pub const OSCILLATION_FLOOR: f64 = 1e-6;
-
-/// `x` with three significant digits, trailing zeros kept as JavaScript's
-/// `toPrecision(3)` writes them ("2.50", "0.0123", "1230"), with an exponent below
-/// 1e-4 and from 1e6 ("1.23e-5"); "0" for zero.
-pub fn sig3(x: f64) -> String {
-    if !x.is_finite() {
-        return "undefined".to_string();
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let text = format!("{x:.2e}");
-    let Some((mantissa, exp)) = text.split_once('e') else { return text };
-    let Ok(exp) = exp.parse::<i32>() else { return text };
-    if !(-4..6).contains(&exp) {
-        return format!("{mantissa}e{exp}");
-    }
-    let sign = if x < 0.0 { "-" } else { "" };
-    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
-    let body = if exp >= 2 {
-        format!("{digits}{}", "0".repeat(exp as usize - 2))
-    } else if exp >= 0 {
-        let k = exp as usize + 1;
-        format!("{}.{}", &digits[..k], &digits[k..])
-    } else {
-        format!("0.{}{digits}", "0".repeat((-exp - 1) as usize))
-    };
-    format!("{sign}{body}")
-}
-
-/// A number with its unit ("0.123 N m", "45.0°", "1.2 % of l2", or bare without one).
-pub fn with_unit(x: f64, unit: &str) -> String {
-    match unit {
-        "" => sig3(x),
-        "°" => format!("{}°", sig3(x)),
-        _ => format!("{} {unit}", sig3(x)),
-    }
-}
-
-/// A time, "2.50 s".
-pub fn secs(t: f64) -> String {
-    with_unit(t, "s")
-}
-
-/// An angle in radians as degrees, "45.0°".
-pub fn degrees(rad: f64) -> String {
-    with_unit(rad.to_degrees(), "°")
-}
 
 /// The unit of an axis label: what its last parentheses hold ("torque (N m)" gives
 /// "N m"), or the whole label for a label that is a unit ("mm", "% of l2").
@@ -83,64 +37,14 @@ pub fn without_unit(label: &str) -> &str {
     }
 }
 
-/// Items joined as a sentence lists them: "a", "a and b", "a, b and c".
-pub fn list(items: &[String]) -> String {
-    match items {
-        [] => String::new(),
-        [one] => one.clone(),
-        [init @ .., last] => format!("{} and {last}", init.join(", ")),
-    }
-}
-
-/// "once", "twice", "3 times".
-pub fn times(n: usize) -> String {
-    match n {
-        1 => "once".to_string(),
-        2 => "twice".to_string(),
-        _ => format!("{n} times"),
-    }
+/// What comes before the first `pattern` in `text`, or all of it.
+pub fn before<'a>(text: &'a str, pattern: &str) -> &'a str {
+    text.find(pattern).map_or(text, |i| &text[..i])
 }
 
 /// Words in a text, as a reader counts them (runs of non-space).
 pub fn word_count(text: &str) -> usize {
     text.split_whitespace().count()
-}
-
-/// Sentences within the word limit: the required ones always, the optional ones in
-/// the order given while they fit.
-#[derive(Debug, Default)]
-pub struct Paragraph {
-    sentences: Vec<String>,
-    words: usize,
-}
-
-impl Paragraph {
-    /// Adds a sentence whatever its length.
-    pub fn require(&mut self, sentence: String) {
-        self.words += word_count(&sentence);
-        self.sentences.push(sentence);
-    }
-
-    /// Adds a sentence, if there is one, whatever its length.
-    pub fn require_some(&mut self, sentence: Option<String>) {
-        if let Some(s) = sentence {
-            self.require(s);
-        }
-    }
-
-    /// Adds a sentence if it fits within [`WORD_LIMIT`].
-    pub fn offer(&mut self, sentence: String) {
-        let n = word_count(&sentence);
-        if n > 0 && self.words + n <= WORD_LIMIT {
-            self.words += n;
-            self.sentences.push(sentence);
-        }
-    }
-
-    /// The paragraph.
-    pub fn text(&self) -> String {
-        self.sentences.join(" ")
-    }
 }
 
 /// The extremes of a series as drawn: (t, y) of its smallest, largest, largest in
@@ -257,15 +161,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn three_significant_digits_as_to_precision_writes_them() {
-        // JavaScript's (x).toPrecision(3) for these, and exponents only outside 1e-4 to 1e6.
-        let cases = [(2.5, "2.50"), (0.0123, "0.0123"), (1234.0, "1230"), (9.996, "10.0"), (-0.000456, "-0.000456")];
-        for (x, want) in cases.into_iter().chain([(0.0, "0"), (-0.0, "0"), (1.23456e-5, "1.23e-5"), (2e7, "2.00e7")]) {
-            assert_eq!(sig3(x), want, "{x}");
-        }
-        assert_eq!(sig3(f64::NAN), "undefined");
-        assert_eq!((with_unit(45.04, "°"), with_unit(1.0, "N m")), ("45.0°".to_string(), "1.00 N m".to_string()));
+    fn a_labels_unit_is_what_its_last_parentheses_hold() {
         assert_eq!((unit_of("torque (N m)"), unit_of("mm"), without_unit("fn (N)")), ("N m", "mm", "fn"));
+        assert_eq!((parenthesised_unit("a (b) c"), without_unit("fx (N) (x 2)")), (None, "fx (N)"));
+        assert_eq!((before("tau1, x 10", ", x "), before("fn", ", x ")), ("tau1", "fn"));
     }
 
     #[test]
