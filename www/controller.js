@@ -40,6 +40,7 @@ export function createController({ store, client, views, hooks }) {
   function send(settled = true) {
     if (store.sentId === 0) hooks.startup['first state'] = Math.round(performance.now());
     const id = store.nextId();
+    hooks.sent(id);
     status.set('busy');
     const text = settled ? JSON.stringify(store.state) : null;
     const describe = settled && text !== described;
@@ -77,6 +78,8 @@ export function createController({ store, client, views, hooks }) {
   }
 
   function onResult(msg) {
+    // The engine drew every state it computed: the plots show this one, current or not.
+    if (!msg.error || isCurrent(msg, store.sentId)) hooks.shown(msg.id);
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
     if (!store.playing) url.flush();
     store.setResult(msg);

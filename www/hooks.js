@@ -3,7 +3,13 @@
 // - errors: every console.error, uncaught error and CSP violation (errors.js);
 // - inputTimes: the main-thread time of each input event, from a capturing listener
 //   on document to a bubbling one, ms;
+// - paintTimes: from each input event (its timestamp) to the end of the next frame the
+//   page rendered after it (its handlers, the rendering they caused, and the wait for
+//   the frame: what a person feels), ms;
+// - updateTimes: from each input event to the end of the first frame after the plots
+//   show its state or a newer one (the engine drew it: `shown(id)`), ms;
 // - longFrames: the long animation frames (PerformanceObserver), with their scripts;
+//   longTasks: the main thread's tasks over 50 ms;
 // - startup: when startup steps happened, ms after navigation; firstReady: when the
 //   first plots were shown;
 // - words: the state (as JSON) whose charts' words are shown, and how many results
@@ -12,11 +18,33 @@
 
 /** Creates window.flexarm with its measurements running. */
 export function installHooks() {
-  const hooks = { errors: [], inputTimes: [], longFrames: [], startup: {}, firstReady: undefined, words: { described: null, results: 0 } };
+  const hooks = {
+    errors: [], inputTimes: [], paintTimes: [], updateTimes: [], longFrames: [], longTasks: [], startup: {}, firstReady: undefined, words: { described: null, results: 0 },
+  };
   window.flexarm = hooks;
   let start = 0;
-  document.addEventListener('input', () => { start = performance.now(); }, true);
+  const afterFrame = frames();
+  const waiting = []; // inputs whose state the plots do not show yet: {at, id}
+  document.addEventListener('input', (e) => {
+    start = performance.now();
+    if (!e.isTrusted) return;
+    const at = e.timeStamp;
+    waiting.push({ at, id: null });
+    afterFrame((now) => { hooks.paintTimes.push(now - at); });
+  }, true);
   document.addEventListener('input', () => { hooks.inputTimes.push(performance.now() - start); });
+  /** The page sent state `id`: it carries the inputs before it. */
+  hooks.sent = (id) => {
+    for (const w of waiting) if (w.id === null) w.id = id;
+  };
+  /** The plots show state `id`: the inputs it carries are done once the frame is out. */
+  hooks.shown = (id) => {
+    const done = [];
+    for (let i = waiting.length - 1; i >= 0; i -= 1) {
+      if (waiting[i].id !== null && waiting[i].id <= id) done.push(...waiting.splice(i, 1));
+    }
+    if (done.length) afterFrame((now) => { for (const w of done) hooks.updateTimes.push(now - w.at); });
+  };
   try {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) {
@@ -26,6 +54,13 @@ export function installHooks() {
     }).observe({ type: 'long-animation-frame', buffered: true });
   } catch {
     // Browsers without long-animation-frame entries: nothing to record.
+  }
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) hooks.longTasks.push({ start: e.startTime, duration: e.duration });
+    }).observe({ type: 'longtask', buffered: true });
+  } catch {
+    // Browsers without long-task entries: nothing to record.
   }
   return hooks;
 }
@@ -71,4 +106,24 @@ export function attach(hooks, { store, client, panels, dataUrl, exports, workshe
     /** Makes the print worksheet of the state shown (as Print worksheet does before printing). */
     worksheet: () => worksheet.prepare(),
   });
+}
+
+/** `afterFrame(fn)`: calls `fn(now)` once the next frame is rendered (a task queued from
+ * its animation frame runs after the frame's style, layout, paint and commit). */
+function frames() {
+  const channel = new MessageChannel();
+  const due = []; // waiting for the next animation frame
+  const rendered = []; // batches whose frame ran: each called by the message queued then
+  channel.port1.onmessage = () => {
+    const now = performance.now();
+    for (const fn of rendered.shift()) fn(now);
+  };
+  return (fn) => {
+    due.push(fn);
+    if (due.length > 1) return;
+    requestAnimationFrame(() => {
+      rendered.push(due.splice(0));
+      channel.port2.postMessage(0);
+    });
+  };
 }

@@ -1,13 +1,147 @@
 //! The page's speed figures, measured from outside: real mouse drags
-//! through WebDriver actions (trusted input events), the main-thread time of each
-//! input event (the page's capturing `input` listener on document to its bubbling
-//! one), the long animation frames of the heavy cases, and the first plots after
-//! navigation. Run by `cargo xtask bench`; benchmarks, not timed tests.
+//! through WebDriver actions (trusted input events) on the served `dist/` under a CPU
+//! slowdown (CDP `Emulation.setCPUThrottlingRate`: 1x, 4x as Lighthouse's mobile
+//! preset, 6x), in the paper and flexible views at a laptop's and a phone's size, and
+//! the startup from navigation to the first plots; then the sources' figures, the
+//! heavy cases and Lighthouse. Each drag reports the main-thread time of each input
+//! event (the page's capturing `input` listener on document to its bubbling one), the
+//! time from each input to the end of the next frame, the long animation frames (over
+//! 50 ms) and the time from each input until the plots show its state
+//! (`window.flexarm`, www/hooks.js). Run by `cargo xtask bench`; benchmarks, not timed
+//! tests.
 
 use flexarm_e2e::{quantile, Page};
+use serde_json::json;
 
 fn longest(frames: &[f64]) -> f64 {
     frames.iter().copied().fold(0.0, f64::max)
+}
+
+/// The CPU slowdowns the drags and the startup are measured at.
+const RATES: [u32; 3] = [1, 4, 6];
+
+/// The drags' views and sizes (CSS pixels: a laptop's, and a phone's, emulated).
+const DRAGS: [(&str, u32, u32); 4] =
+    [("paper", 1280, 720), ("flexible", 1280, 720), ("paper", 390, 844), ("flexible", 390, 844)];
+
+/// The links whose startup is measured.
+const STARTS: [(&str, &str); 2] = [("default link", ""), ("heavy link", "steps=200000&modes=10")];
+
+/// A list of numbers the page's script returns.
+async fn numbers(page: &Page, script: &str) -> Vec<f64> {
+    let v = page.js(script).await;
+    v.as_array().map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect()).unwrap_or_default()
+}
+
+/// Slows the page's CPU down `rate` times (1: no slowdown).
+async fn throttle(page: &Page, rate: u32) {
+    page.cdp("Emulation.setCPUThrottlingRate", json!({ "rate": rate })).await;
+}
+
+/// One drag's figures.
+struct Drag {
+    inputs: Vec<f64>,
+    paints: Vec<f64>,
+    frames: Vec<f64>,
+    updates: Vec<f64>,
+}
+
+impl Drag {
+    fn cell(&self) -> String {
+        let over = self.frames.iter().filter(|f| **f > 50.0).count();
+        format!(
+            "{:>5.1} {:>5.0} {:>3} {:>4.0} {:>5.0}",
+            quantile(&self.inputs, 0.95),
+            quantile(&self.paints, 0.95),
+            over,
+            longest(&self.frames),
+            quantile(&self.updates, 0.95)
+        )
+    }
+}
+
+/// Drags ks over 60 input events in `view` of dist/ at `width` x `height`, `rate` times slower.
+async fn drag(view: &str, width: u32, height: u32, rate: u32) -> Drag {
+    let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", width, height).await;
+    page.client.goto(&format!("{}#view={view}", page.url)).await.unwrap();
+    assert_eq!(page.settle(60).await, "ready");
+    throttle(&page, rate).await;
+    tokio::time::sleep(std::time::Duration::from_millis(500)).await;
+    page.js("for (const k of ['inputTimes', 'paintTimes', 'updateTimes', 'longFrames']) window.flexarm[k].length = 0; return 0").await;
+    page.drag("#ctl-ks", 60, 16).await;
+    page.settle(120).await;
+    tokio::time::sleep(std::time::Duration::from_millis(500)).await;
+    let figures = Drag {
+        inputs: page.input_times().await,
+        paints: numbers(&page, "return window.flexarm.paintTimes").await,
+        frames: page.long_frames().await,
+        updates: numbers(&page, "return window.flexarm.updateTimes").await,
+    };
+    if figures.frames.iter().any(|f| *f > 50.0) && std::env::var_os("FLEXARM_BENCH_DETAIL").is_some() {
+        println!("page: {view} at {width} x {height}, {rate}x, the long frames: {}", page.long_frame_details().await);
+    }
+    throttle(&page, 1).await;
+    page.close().await;
+    figures
+}
+
+/// The startup's figures of one load: first plots, and the longest task and animation
+/// frame (with how many were over 50 ms) from navigation to the first plots.
+async fn startup(page: &Page, hash: &str, rate: u32) -> String {
+    // The throttle set on the page's origin stays for the loads that follow.
+    page.client.goto(&page.url.clone()).await.unwrap();
+    page.settle(60).await;
+    throttle(page, rate).await;
+    page.client.goto("about:blank").await.unwrap();
+    page.client.goto(&format!("{}?fresh#{hash}", page.url)).await.unwrap();
+    page.settle(120).await;
+    let first = page.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
+    let before = |list: &str| format!("return window.flexarm.{list}.filter(f => f.start < {first}).map(f => f.duration)");
+    let tasks = numbers(page, &before("longTasks")).await;
+    let frames = numbers(page, &before("longFrames")).await;
+    let over = |v: &[f64]| v.iter().filter(|d| **d > 50.0).count();
+    if (over(&tasks) > 0 || over(&frames) > 0) && std::env::var_os("FLEXARM_BENCH_DETAIL").is_some() {
+        println!("page: startup #{hash} at {rate}x, the long frames: {}", page.long_frame_details().await);
+    }
+    throttle(page, 1).await;
+    format!(
+        "first plots {first:>5.0} ms, tasks over 50 ms {} (longest {:>3.0} ms), frames over 50 ms {} (longest {:>3.0} ms)",
+        over(&tasks),
+        longest(&tasks),
+        over(&frames),
+        longest(&frames)
+    )
+}
+
+/// The load average of the last minute (the machine is shared: figures taken under load are noisier).
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg").map(|s| s.split(' ').next().unwrap_or("?").to_string()).unwrap_or_default()
+}
+
+#[tokio::test(flavor = "multi_thread")]
+#[ignore = "benchmark: run by cargo xtask bench"]
+async fn drags_and_startup_under_cpu_slowdown() {
+    println!("page: dist/, ks dragged over 60 input events; per slowdown: main thread per input p95 (ms), input to the next frame p95 (ms), long animation frames over 50 ms and the longest (ms), input to plots updated p95 (ms)");
+    let mut rows = Vec::new();
+    for (view, width, height) in DRAGS {
+        let mut cells = Vec::new();
+        for rate in RATES {
+            cells.push(format!("{rate}x: {} (load {})", drag(view, width, height, rate).await.cell(), load()));
+        }
+        rows.push(format!("{view:>8} {width:>4} x {height:<4} | {}", cells.join(" | ")));
+    }
+    for row in rows {
+        println!("page: {row}");
+    }
+    let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", 1280, 720).await;
+    for (name, hash) in STARTS {
+        for rate in [1, 4] {
+            for _ in 0..3 {
+                println!("page: startup, {name} at {rate}x: {} (load {})", startup(&page, hash, rate).await, load());
+            }
+        }
+    }
+    page.close().await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
