@@ -17,6 +17,8 @@ import { renderVariants } from './views/compare.js';
 import { showSweepResult } from './views/sweep.js';
 
 const byId = (id) => document.getElementById(id);
+/** How long a single run goes before the page shows it as computing, ms. */
+const SLOW_RUN_MS = 200;
 
 /**
  * The controller of `store` and the engine `client`; `views` holds the views built
@@ -29,6 +31,7 @@ export function createController({ store, client, views, hooks }) {
   let described = null; // the state (as JSON) whose words the charts hold
   let asked = null; // {id, text}: the newest state sent asking for its words
   let announce = null; // what to say once the settled state's words come: 'chart' or 'time'
+  let slowRun = null; // the timer that shows a single run as computing once it lasts
 
   /** Whether the state is settled: no pointer drags a slider and the animation is paused. */
   const calm = () => !store.dragging && !store.playing;
@@ -81,7 +84,7 @@ export function createController({ store, client, views, hooks }) {
     // The engine drew every state it computed: the plots show this one, current or not.
     if (!msg.error || isCurrent(msg, store.sentId)) hooks.shown(msg.id);
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
-    if (!store.playing) url.flush();
+    if (calm()) url.flush();
     store.setResult(msg);
     if (msg.descriptions) {
       described = asked && asked.id === msg.id ? asked.text : null;
@@ -130,7 +133,12 @@ export function createController({ store, client, views, hooks }) {
   const events = {
     ready() {},
     failed() {},
-    computing: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
+    // A single run shows as computing only once it lasts: the runs of a drag come and
+    // go within a frame or two, and a bar shown and hidden for each would only flicker.
+    computing: (msg) => {
+      clearTimeout(slowRun);
+      slowRun = setTimeout(() => { if (isCurrent(msg, store.sentId) && status.get() === 'busy') status.progress(msg); }, SLOW_RUN_MS);
+    },
     progress: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
     result: onResult,
     console: (msg) => { hooks.errors.push(msg.text); },
@@ -173,6 +181,7 @@ export function createController({ store, client, views, hooks }) {
    * then said through the live region.
    */
   function settle(what) {
+    url.flush();
     if (what) announce = what;
     if (JSON.stringify(store.state) === described) {
       if (announce) views.access.announce(announce);

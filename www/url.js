@@ -1,7 +1,9 @@
 // The state in the URL: the hash written from the store (hash.js), at most once per
 // 100 ms while a control moves and at the latest when the result is shown; once a
 // second while the animation plays and when it pauses (the browser throttles history
-// updates, and then drops hash changes, past about 200 in 10 s).
+// updates, and then drops hash changes, past about 200 in 10 s); while a pointer drags
+// a slider, once the drag ends (a history write costs the main thread 4 ms, 17 ms on a
+// 4x slower machine: more than the rest of an input's work).
 
 import { encodeHash } from './hash.js';
 
@@ -21,9 +23,9 @@ export function createUrlSync(store) {
     if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
   }
   return {
-    /** Writes the hash soon: in 100 ms, or 1 s while playing. */
+    /** Writes the hash soon: in 100 ms, or 1 s while playing; not while a drag goes on. */
     schedule() {
-      if (timer === null) timer = setTimeout(flush, store.playing ? 1000 : 100);
+      if (timer === null && !store.dragging) timer = setTimeout(flush, store.playing ? 1000 : 100);
     },
     /** Writes the hash now. */
     flush,
