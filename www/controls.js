@@ -3,6 +3,7 @@
 // lesson locks some (disabled, marked "locked"), hides others and narrows ranges.
 
 import { formatShown, getParam, scaleOf } from './params.js';
+import { writeText } from './text.js';
 
 /**
  * Builds every control into its group's fieldset (`#motion-controls`, `#arm-controls`,
@@ -74,7 +75,7 @@ export function buildControls(ctx, onInput) {
         } else {
           input.value = String(raw / scaleOf(spec));
           const text = formatShown(spec, raw);
-          outputs.get(spec.key).textContent = text;
+          writeText(outputs.get(spec.key), text);
           input.setAttribute('aria-valuetext', text);
         }
       }

@@ -12,7 +12,8 @@ export function showBanner(text) {
 
 /** Hides the banner (the page recovered). */
 export function hideBanner() {
-  banner().hidden = true;
+  const el = banner();
+  if (!el.hidden) el.hidden = true;
 }
 
 /** Collects into `errors` every console.error, uncaught error and CSP violation. */

@@ -3,11 +3,18 @@
 // the engine stopped after crashes, "stopped" after Cancel), the progress bar, the
 // refusal next to the control that caused it, and the time a result took.
 
+import { writeText } from '../text.js';
+
 const byId = (id) => document.getElementById(id);
+/** Hides the progress bar (written only when it shows: a write is a style change). */
+const hideProgress = () => {
+  const bar = byId('progress');
+  if (!bar.hidden) bar.hidden = true;
+};
 
 /** Clears every refusal message and mark. */
 function clearErrors() {
-  for (const el of document.querySelectorAll('.error')) el.textContent = '';
+  for (const el of document.querySelectorAll('.error')) if (el.firstChild) el.textContent = '';
   for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
 }
 
@@ -34,19 +41,19 @@ export const status = {
 
   /** A result arrived: no progress, no refusal, fresh plots; `timing` when not playing. */
   shown(result, { mode, playing }) {
-    byId('progress').hidden = true;
+    hideProgress();
     clearErrors();
     byId('plots').classList.remove('stale');
     if (result.timing && !playing) {
       const where = mode === 'worker' ? 'in a worker' : 'on the page';
-      byId('timing').textContent = `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`;
+      writeText(byId('timing'), `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`);
     }
     status.set(result.stopped ? 'stopped' : 'ready');
   },
 
   /** The solver refused the state: its message by the control that caused it, plots greyed. */
   refused(error) {
-    byId('progress').hidden = true;
+    hideProgress();
     clearErrors();
     const input = error.param ? document.querySelector(`#controls [data-key="${CSS.escape(error.param)}"]`) : null;
     if (input) {
@@ -63,7 +70,7 @@ export const status = {
 
   /** Cancel ended a long run: no result comes for it. */
   stopped() {
-    byId('progress').hidden = true;
+    hideProgress();
     byId('solver-error').textContent = 'Stopped: change a setting to compute again.';
     status.set('stopped');
   },

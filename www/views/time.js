@@ -1,6 +1,8 @@
 // The time controls: the cursor's slider (a sample index) with the time it stands
 // for and, for a screen reader, the charts' values there; and the Play button.
 
+import { writeText } from '../text.js';
+
 const byId = (id) => document.getElementById(id);
 
 export const timeControls = {
@@ -13,8 +15,7 @@ export const timeControls = {
   },
   /** The time of the cursor's sample, s. */
   showTime(seconds) {
-    const text = `${seconds.toFixed(2)} s`;
-    if (byId('time-value').textContent !== text) byId('time-value').textContent = text;
+    writeText(byId('time-value'), `${seconds.toFixed(2)} s`);
   },
   /**
    * What the slider says to a screen reader: the values of the charts at the cursor
