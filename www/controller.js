@@ -178,10 +178,12 @@ export function createController({ store, client, views, hooks }) {
   /**
    * The state settled (a drag ended, the animation paused): its charts in words are
    * asked for unless they are shown or on their way; `what` ('chart' or 'time') is
-   * then said through the live region.
+   * then said through the live region. A pointer's release (`released`) writes the URL
+   * after the frame it causes, which stays short.
    */
-  function settle(what) {
-    url.flush();
+  function settle(what, { released = false } = {}) {
+    if (released) url.flushAfterFrame();
+    else url.flush();
     if (what) announce = what;
     if (JSON.stringify(store.state) === described) {
       if (announce) views.access.announce(announce);

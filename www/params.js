@@ -14,9 +14,14 @@ export function keyPath(key) {
   return path;
 }
 
+/** The value at `path` (a `keyPath`) in `params`. */
+export function getAt(params, path) {
+  return path.reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), params);
+}
+
 /** The value of `key` in `params`. */
 export function getParam(params, key) {
-  return keyPath(key).reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), params);
+  return getAt(params, keyPath(key));
 }
 
 /** Sets the value of `key` in `params` (which must hold the key's parents). */

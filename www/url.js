@@ -29,5 +29,11 @@ export function createUrlSync(store) {
     },
     /** Writes the hash now. */
     flush,
+    /** Writes the hash once the next frame is out (a drag's release: its frame first). */
+    flushAfterFrame() {
+      if (timer !== null) clearTimeout(timer);
+      timer = null;
+      requestAnimationFrame(() => { timer = setTimeout(flush, 0); });
+    },
   };
 }

@@ -79,7 +79,7 @@ function wireDrags(store, controller) {
     const what = held.id === 'time' ? 'time' : 'chart';
     held = null;
     store.setDragging(false);
-    controller.settle(what);
+    controller.settle(what, { released: true });
   };
   window.addEventListener('pointerup', release, true);
   window.addEventListener('pointercancel', release, true);

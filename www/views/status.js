@@ -12,8 +12,13 @@ const hideProgress = () => {
   if (!bar.hidden) bar.hidden = true;
 };
 
-/** Clears every refusal message and mark. */
+/**
+ * Clears every refusal message and mark. Only a refusal (which greys the plots) or a
+ * stop (the solver's message) leaves any: otherwise nothing is looked for, since a
+ * result comes per input of a drag.
+ */
 function clearErrors() {
+  if (!byId('plots').classList.contains('stale') && !byId('solver-error').firstChild) return;
   for (const el of document.querySelectorAll('.error')) if (el.firstChild) el.textContent = '';
   for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
 }
