@@ -111,7 +111,7 @@ export function createController({ store, client, views, hooks }) {
     views.readouts.show(state.view, msg, state.lesson);
     if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
-    status.shown(msg, { mode: client.mode, playing: store.playing });
+    status.shown(msg, { mode: client.mode, settled: calm() });
     for (const panel of Object.values(views.panels)) if (panel.afterResult) panel.afterResult(state);
     if (hooks.firstReady === undefined) hooks.firstReady = performance.now();
   }

@@ -44,12 +44,13 @@ export const status = {
     }
   },
 
-  /** A result arrived: no progress, no refusal, fresh plots; `timing` when not playing. */
-  shown(result, { mode, playing }) {
+  /** A result arrived: no progress, no refusal, fresh plots; `timing` once settled (not
+   * per frame of the animation or per input of a drag: a text changed is a layout). */
+  shown(result, { mode, settled }) {
     hideProgress();
     clearErrors();
     byId('plots').classList.remove('stale');
-    if (result.timing && !playing) {
+    if (result.timing && settled) {
       const where = mode === 'worker' ? 'in a worker' : 'on the page';
       writeText(byId('timing'), `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`);
     }

@@ -96,7 +96,8 @@ async fn startup(page: &Page, hash: &str, rate: u32) -> String {
     page.client.goto(&format!("{}?fresh#{hash}", page.url)).await.unwrap();
     page.settle(120).await;
     let first = page.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
-    let before = |list: &str| format!("return window.flexarm.{list}.filter(f => f.start < {first}).map(f => f.duration)");
+    let before =
+        |list: &str| format!("return window.flexarm.{list}.filter(f => f.start < {first}).map(f => f.duration)");
     let tasks = numbers(page, &before("longTasks")).await;
     let frames = numbers(page, &before("longFrames")).await;
     let over = |v: &[f64]| v.iter().filter(|d| **d > 50.0).count();
@@ -118,6 +119,17 @@ fn load() -> String {
     std::fs::read_to_string("/proc/loadavg").map(|s| s.split(' ').next().unwrap_or("?").to_string()).unwrap_or_default()
 }
 
+/// Waits until the machine is quiet (a 1-minute load under 1.5), at most
+/// `FLEXARM_BENCH_QUIET_SECS` seconds (60 unless set): on a shared machine another
+/// build takes a core from the page, and its figures then measure the build.
+async fn quiet() {
+    let most = std::env::var("FLEXARM_BENCH_QUIET_SECS").ok().and_then(|s| s.parse().ok()).unwrap_or(60u64);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(most);
+    while load().parse::<f64>().is_ok_and(|l| l >= 1.5) && std::time::Instant::now() < deadline {
+        tokio::time::sleep(std::time::Duration::from_secs(5)).await;
+    }
+}
+
 #[tokio::test(flavor = "multi_thread")]
 #[ignore = "benchmark: run by cargo xtask bench"]
 async fn drags_and_startup_under_cpu_slowdown() {
@@ -126,7 +138,10 @@ async fn drags_and_startup_under_cpu_slowdown() {
     for (view, width, height) in DRAGS {
         let mut cells = Vec::new();
         for rate in RATES {
-            cells.push(format!("{rate}x: {} (load {})", drag(view, width, height, rate).await.cell(), load()));
+            quiet().await;
+            let before = load();
+            let figures = drag(view, width, height, rate).await.cell();
+            cells.push(format!("{rate}x: {figures} (load {before} to {})", load()));
         }
         rows.push(format!("{view:>8} {width:>4} x {height:<4} | {}", cells.join(" | ")));
     }
@@ -137,7 +152,10 @@ async fn drags_and_startup_under_cpu_slowdown() {
     for (name, hash) in STARTS {
         for rate in [1, 4] {
             for _ in 0..3 {
-                println!("page: startup, {name} at {rate}x: {} (load {})", startup(&page, hash, rate).await, load());
+                quiet().await;
+                let before = load();
+                let figures = startup(&page, hash, rate).await;
+                println!("page: startup, {name} at {rate}x: {figures} (load {before} to {})", load());
             }
         }
     }
