@@ -17,6 +17,8 @@ import { renderVariants } from './views/compare.js';
 import { showSweepResult } from './views/sweep.js';
 
 const byId = (id) => document.getElementById(id);
+/** How long a single run goes before the page shows it as computing, ms. */
+const SLOW_RUN_MS = 200;
 
 /**
  * The controller of `store` and the engine `client`; `views` holds the views built
@@ -29,6 +31,7 @@ export function createController({ store, client, views, hooks }) {
   let described = null; // the state (as JSON) whose words the charts hold
   let asked = null; // {id, text}: the newest state sent asking for its words
   let announce = null; // what to say once the settled state's words come: 'chart' or 'time'
+  let slowRun = null; // the timer that shows a single run as computing once it lasts
 
   /** Whether the state is settled: no pointer drags a slider and the animation is paused. */
   const calm = () => !store.dragging && !store.playing;
@@ -40,6 +43,7 @@ export function createController({ store, client, views, hooks }) {
   function send(settled = true) {
     if (store.sentId === 0) hooks.startup['first state'] = Math.round(performance.now());
     const id = store.nextId();
+    hooks.sent(id);
     status.set('busy');
     const text = settled ? JSON.stringify(store.state) : null;
     const describe = settled && text !== described;
@@ -77,8 +81,10 @@ export function createController({ store, client, views, hooks }) {
   }
 
   function onResult(msg) {
+    // The engine drew every state it computed: the plots show this one, current or not.
+    if (!msg.error || isCurrent(msg, store.sentId)) hooks.shown(msg.id);
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
-    if (!store.playing) url.flush();
+    if (calm()) url.flush();
     store.setResult(msg);
     if (msg.descriptions) {
       described = asked && asked.id === msg.id ? asked.text : null;
@@ -105,7 +111,7 @@ export function createController({ store, client, views, hooks }) {
     views.readouts.show(state.view, msg, state.lesson);
     if (msg.variants) renderVariants(store.ctx, byId('compare-table'), msg.variants);
     if (msg.sweep) showSweepResult(store.ctx, state, msg.sweep, msg.stopped);
-    status.shown(msg, { mode: client.mode, playing: store.playing });
+    status.shown(msg, { mode: client.mode, settled: calm() });
     for (const panel of Object.values(views.panels)) if (panel.afterResult) panel.afterResult(state);
     if (hooks.firstReady === undefined) hooks.firstReady = performance.now();
   }
@@ -127,7 +133,12 @@ export function createController({ store, client, views, hooks }) {
   const events = {
     ready() {},
     failed() {},
-    computing: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
+    // A single run shows as computing only once it lasts: the runs of a drag come and
+    // go within a frame or two, and a bar shown and hidden for each would only flicker.
+    computing: (msg) => {
+      clearTimeout(slowRun);
+      slowRun = setTimeout(() => { if (isCurrent(msg, store.sentId) && status.get() === 'busy') status.progress(msg); }, SLOW_RUN_MS);
+    },
     progress: (msg) => { if (isCurrent(msg, store.sentId)) status.progress(msg); },
     result: onResult,
     console: (msg) => { hooks.errors.push(msg.text); },
@@ -167,9 +178,12 @@ export function createController({ store, client, views, hooks }) {
   /**
    * The state settled (a drag ended, the animation paused): its charts in words are
    * asked for unless they are shown or on their way; `what` ('chart' or 'time') is
-   * then said through the live region.
+   * then said through the live region. A pointer's release (`released`) writes the URL
+   * after the frame it causes, which stays short.
    */
-  function settle(what) {
+  function settle(what, { released = false } = {}) {
+    if (released) url.flushAfterFrame();
+    else url.flush();
     if (what) announce = what;
     if (JSON.stringify(store.state) === described) {
       if (announce) views.access.announce(announce);

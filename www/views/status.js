@@ -3,11 +3,23 @@
 // the engine stopped after crashes, "stopped" after Cancel), the progress bar, the
 // refusal next to the control that caused it, and the time a result took.
 
-const byId = (id) => document.getElementById(id);
+import { writeText } from '../text.js';
 
-/** Clears every refusal message and mark. */
+const byId = (id) => document.getElementById(id);
+/** Hides the progress bar (written only when it shows: a write is a style change). */
+const hideProgress = () => {
+  const bar = byId('progress');
+  if (!bar.hidden) bar.hidden = true;
+};
+
+/**
+ * Clears every refusal message and mark. Only a refusal (which greys the plots) or a
+ * stop (the solver's message) leaves any: otherwise nothing is looked for, since a
+ * result comes per input of a drag.
+ */
 function clearErrors() {
-  for (const el of document.querySelectorAll('.error')) el.textContent = '';
+  if (!byId('plots').classList.contains('stale') && !byId('solver-error').firstChild) return;
+  for (const el of document.querySelectorAll('.error')) if (el.firstChild) el.textContent = '';
   for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
 }
 
@@ -32,21 +44,22 @@ export const status = {
     }
   },
 
-  /** A result arrived: no progress, no refusal, fresh plots; `timing` when not playing. */
-  shown(result, { mode, playing }) {
-    byId('progress').hidden = true;
+  /** A result arrived: no progress, no refusal, fresh plots; `timing` once settled (not
+   * per frame of the animation or per input of a drag: a text changed is a layout). */
+  shown(result, { mode, settled }) {
+    hideProgress();
     clearErrors();
     byId('plots').classList.remove('stale');
-    if (result.timing && !playing) {
+    if (result.timing && settled) {
       const where = mode === 'worker' ? 'in a worker' : 'on the page';
-      byId('timing').textContent = `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`;
+      writeText(byId('timing'), `computed in ${result.timing.compute.toFixed(1)} ms, drawn in ${result.timing.draw.toFixed(1)} ms (${where})`);
     }
     status.set(result.stopped ? 'stopped' : 'ready');
   },
 
   /** The solver refused the state: its message by the control that caused it, plots greyed. */
   refused(error) {
-    byId('progress').hidden = true;
+    hideProgress();
     clearErrors();
     const input = error.param ? document.querySelector(`#controls [data-key="${CSS.escape(error.param)}"]`) : null;
     if (input) {
@@ -63,7 +76,7 @@ export const status = {
 
   /** Cancel ended a long run: no result comes for it. */
   stopped() {
-    byId('progress').hidden = true;
+    hideProgress();
     byId('solver-error').textContent = 'Stopped: change a setting to compute again.';
     status.set('stopped');
   },
