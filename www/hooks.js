@@ -14,17 +14,36 @@
 //   first plots were shown;
 // - words: the state (as JSON) whose charts' words are shown, and how many results
 //   brought words (a drag brings them once, when it ends).
-// The page adds its methods once the engine runs (`attach`).
+// Each list keeps its newest KEEP entries. The page adds its methods once the engine
+// runs (`attach`).
+
+/** The most entries each list of window.flexarm keeps (its oldest go first). */
+export const KEEP = 2000;
+
+/**
+ * An array whose `push` keeps only its newest `keep` entries: the page runs for a whole
+ * lesson, and its measurements and errors must not grow without bound.
+ */
+export function cappedList(keep = KEEP) {
+  const list = [];
+  list.push = (...values) => {
+    Array.prototype.push.apply(list, values);
+    if (list.length > keep) list.splice(0, list.length - keep);
+    return list.length;
+  };
+  return list;
+}
 
 /** Creates window.flexarm with its measurements running. */
 export function installHooks() {
+  const [errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks] = Array.from({ length: 6 }, () => cappedList());
   const hooks = {
-    errors: [], inputTimes: [], paintTimes: [], updateTimes: [], longFrames: [], longTasks: [], startup: {}, firstReady: undefined, words: { described: null, results: 0 },
+    errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks, startup: {}, firstReady: undefined, words: { described: null, results: 0 },
   };
   window.flexarm = hooks;
   let start = 0;
   const afterFrame = frames();
-  const waiting = []; // inputs whose state the plots do not show yet: {at, id}
+  const waiting = cappedList(); // inputs whose state the plots do not show yet: {at, id}
   document.addEventListener('input', (e) => {
     start = performance.now();
     if (!e.isTrusted) return;
