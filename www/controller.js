@@ -84,7 +84,7 @@ export function createController({ store, client, views, hooks }) {
     // The engine drew every state it computed: the plots show this one, current or not.
     if (!msg.error || isCurrent(msg, store.sentId)) hooks.shown(msg.id);
     if (!isCurrent(msg, store.sentId)) return; // a newer state is on its way
-    if (calm()) url.flush();
+    if (calm()) url.settled();
     store.setResult(msg);
     if (msg.descriptions) {
       described = asked && asked.id === msg.id ? asked.text : null;
@@ -183,7 +183,7 @@ export function createController({ store, client, views, hooks }) {
    */
   function settle(what, { released = false } = {}) {
     if (released) url.flushAfterFrame();
-    else url.flush();
+    else url.settled();
     if (what) announce = what;
     if (JSON.stringify(store.state) === described) {
       if (announce) views.access.announce(announce);

@@ -13,9 +13,10 @@ export function urlOf(store) {
   return `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`;
 }
 
-/** Keeps the store's state in the URL: {schedule(), flush()}. */
+/** Keeps the store's state in the URL: {schedule(), flush(), settled(), flushAfterFrame()}. */
 export function createUrlSync(store) {
   let timer = null;
+  let afterFrame = false; // a write waits for the next frame (a drag's release)
   function flush() {
     if (timer !== null) clearTimeout(timer);
     timer = null;
@@ -27,13 +28,24 @@ export function createUrlSync(store) {
     schedule() {
       if (timer === null && !store.dragging) timer = setTimeout(flush, store.playing ? 1000 : 100);
     },
-    /** Writes the hash now. */
+    /** Writes the hash now (before something reads the link). */
     flush,
+    /**
+     * The state settled: writes the hash now, unless a write already waits for the next
+     * frame (the `change` and the result that follow a release would undo the wait).
+     */
+    settled() {
+      if (!afterFrame) flush();
+    },
     /** Writes the hash once the next frame is out (a drag's release: its frame first). */
     flushAfterFrame() {
       if (timer !== null) clearTimeout(timer);
       timer = null;
-      requestAnimationFrame(() => { timer = setTimeout(flush, 0); });
+      if (afterFrame) return;
+      afterFrame = true;
+      requestAnimationFrame(() => {
+        timer = setTimeout(() => { afterFrame = false; flush(); }, 0);
+      });
     },
   };
 }

@@ -2,6 +2,7 @@
 //! over 50 ms, in the heavy cases, in headless Chromium: 200000 steps and 20 modes from
 //! a link, with an input while it runs (the latest input wins) and then to its end; a
 //! 201-point sweep; a sweep cancelled on the way, whose status says where it stopped.
+//! A pointer drag writes no history until its release has rendered its frame.
 //! A test binary of its own, which `cargo xtask test` runs alone, so that no other
 //! browser competes for the machine's two cores while it measures. The browser's own
 //! first frames of a fresh page (parsing and first layout) are not the page's work:
@@ -59,5 +60,33 @@ async fn heavy_cases_have_no_long_animation_frame() {
     assert!(page.text("#sweep-status").await.starts_with("stopped after"));
     let long = long_work(&page).await;
     assert!(long.is_empty(), "long animation frames around a cancelled sweep: {long:?}");
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn a_drag_writes_the_url_only_after_its_release_has_its_frame() {
+    let page = Page::load(1280, 720).await;
+    // Every history write, and the first frame after the last pointerup, by time.
+    page.js("window.probe = { writes: [], released: null };
+         const write = history.replaceState.bind(history);
+         history.replaceState = (...a) => { window.probe.writes.push(performance.now()); return write(...a); };
+         window.addEventListener('pointerup', () => {
+           window.probe.released = null;
+           requestAnimationFrame(() => { window.probe.released = performance.now(); });
+         });
+         return 0")
+        .await;
+    page.drag("#ctl-ks", 30, 16).await;
+    assert_eq!(page.settle(60).await, "ready");
+    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+    let probe = page.js("return window.probe").await;
+    let released = probe["released"].as_f64().expect("the release had a frame");
+    let writes: Vec<f64> = probe["writes"].as_array().unwrap().iter().filter_map(|w| w.as_f64()).collect();
+    assert!(!writes.is_empty(), "the drag's state reached the URL");
+    assert!(
+        writes.iter().all(|w| *w >= released),
+        "history written before the release's frame: {writes:?}, frame at {released}"
+    );
+    assert!(page.href().await.contains("ks="), "{}", page.href().await);
     page.close().await;
 }
