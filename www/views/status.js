@@ -13,14 +13,15 @@ const hideProgress = () => {
 };
 
 /**
- * Clears every refusal message and mark. Only a refusal (which greys the plots) or a
- * stop (the solver's message) leaves any: otherwise nothing is looked for, since a
- * result comes per input of a drag.
+ * Clears every refusal message and mark (the controls' and the solver's; the Customise
+ * panel keeps its own marks). Only a refusal (which greys the plots) or a stop (the
+ * solver's message) leaves any: otherwise nothing is looked for, since a result comes
+ * per input of a drag.
  */
 function clearErrors() {
   if (!byId('plots').classList.contains('stale') && !byId('solver-error').firstChild) return;
-  for (const el of document.querySelectorAll('.error')) if (el.firstChild) el.textContent = '';
-  for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+  for (const el of document.querySelectorAll('#controls .error, #solver-error')) if (el.firstChild) el.textContent = '';
+  for (const el of document.querySelectorAll('#controls [aria-invalid]')) el.removeAttribute('aria-invalid');
 }
 
 export const status = {
