@@ -146,6 +146,8 @@ fn write_teaching() {
 fn js_qr_modules(texts: &[String]) -> Vec<Option<Vec<String>>> {
     use std::io::Write;
     let module = Path::new(env!("CARGO_MANIFEST_DIR")).join("www/lesson/qr.js");
+    let vendored = Path::new(env!("CARGO_MANIFEST_DIR")).join("www/vendor/qr.js");
+    assert!(vendored.is_file(), "{} is missing: `cargo xtask web` copies it from node_modules", vendored.display());
     let script = format!(
         "import {{ readFileSync }} from 'node:fs'; import {{ qrModules }} from '{}';\n\
          const texts = JSON.parse(readFileSync(0, 'utf8'));\n\

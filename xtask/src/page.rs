@@ -64,11 +64,12 @@ pub fn bundle(entry: &str, out: &Path, format: &str) -> Result<(), String> {
 }
 
 /// The files `dist/` holds, relative to it, with where each comes from: the page,
-/// its style, icon and wasm as they are, and the two bundles (page and worker).
+/// its style, icon, wasm and the About panel's diagram as they are, and the two
+/// bundles (page and worker).
 pub fn dist_files(dist: &Path) -> Result<Vec<PathBuf>, String> {
     let root = root();
     let mut written = Vec::new();
-    for file in ["index.html", "www/style.css", "www/favicon.svg", "www/pkg/flexarm_bg.wasm"] {
+    for file in ["index.html", "www/style.css", "www/favicon.svg", "www/pkg/flexarm_bg.wasm", "docs/diagram.svg"] {
         let to = dist.join(file);
         std::fs::create_dir_all(to.parent().expect("a file has a folder")).map_err(|e| e.to_string())?;
         std::fs::copy(root.join(file), &to).map_err(|e| format!("{file}: {e}"))?;
