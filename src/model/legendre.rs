@@ -25,7 +25,8 @@ fn derivative(n: usize, x: f64, p: f64, previous: f64) -> f64 {
 /// The `k`-th positive root of P_n (k = 0 is the largest, n even, k < n / 2) and its
 /// weight 2 / ((1 - x^2) P_n'(x)^2): Newton's method from Tricomi's estimate
 /// cos(pi (4k + 3) / (4n + 2)) (1 - (n - 1) / (8 n^3)), stopped when a step moves x by
-/// under 1e-15 (about 4 ulps) and then stepped once more. The weight is taken at the
+/// under 1e-15 (a few ulps near |x| = 1, more for the small roots: build.rs's corrections
+/// take up what is left) and then stepped once more. The weight is taken at the
 /// root, not at its nearest f64 x: the last Newton step s = P_n / P_n' at x gives
 /// 1 - (x - s)^2 and P_n'(x - s) = P_n' - s P_n'' with P_n'' = 2 x P_n' / (1 - x^2)
 /// (Legendre's equation where P_n = 0), as 1 - x^2 near x = 1 would carry x's
