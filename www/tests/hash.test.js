@@ -6,19 +6,7 @@ import test from 'node:test';
 import { decodeHash, encodeHash, parseNumber } from '../hash.js';
 import { getParam, scaleOf, setParam } from '../params.js';
 import { DEFAULT_SWEEP_POINTS, MAX_SWEEP_POINTS, defaultState, sweepOf } from '../state.js';
-import { ctx } from './context.js';
-
-/** A small seeded generator, so a failure can be repeated. */
-function rng(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { ctx, rng } from './context.js';
 
 const pick = (r, list) => list[Math.floor(r() * list.length)];
 

@@ -11,7 +11,7 @@ import { enforce, fixedKeys, relock, restricts } from '../lesson/rules.js';
 import { EXPERIMENTS } from '../lesson/table.js';
 import { cloneParams, getParam, scaleOf, setParam, shownText } from '../params.js';
 import { defaultState } from '../state.js';
-import { ctx } from './context.js';
+import { ctx, rng } from './context.js';
 
 /** The params a list of [key, shown text] settings gives, read here on their own. */
 function paramsOf(settings) {
@@ -80,18 +80,6 @@ test('bad lesson entries are listed and the rest of the link is used', () => {
     assert.deepEqual(decodeHash(`#${encodeHash(state, ctx)}`, ctx).problems, [], hash);
   }
 });
-
-/** A small seeded generator, so a failure can be repeated. */
-function rng(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 test('states with lessons survive the round trip, and every entry is used or listed', () => {
   const r = rng(16);
