@@ -4,13 +4,19 @@
 // the worksheet's plots are the pictures the canvases show, drawn by the same plot
 // code, at no cost to the wasm.
 
-/** `<`, `>`, `&` and `"` as entities. */
-const escape = (text) => String(text).replace(/[<>&"]/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;' })[c]);
+/** `<`, `>`, `&` and `"` as entities, for SVG text and attribute values. */
+export const escapeXml = (text) => String(text).replace(/[<>&"]/g, (c) => ({ '<': '&lt;', '>': '&gt;', '&': '&amp;', '"': '&quot;' })[c]);
+
+/** SVG markup as an element of this document (parsed as SVG, never as HTML). */
+export function svgElement(markup) {
+  const doc = new DOMParser().parseFromString(markup, 'image/svg+xml');
+  return document.importNode(doc.documentElement, true);
+}
 
 /** A CSS colour as SVG paint attributes: `rgba(r,g,b,a)` -> rgb and an opacity. */
 function paint(color, what) {
   const m = /^rgba?\(([^)]*)\)$/.exec(color);
-  if (!m) return `${what}="${escape(color)}"`;
+  if (!m) return `${what}="${escapeXml(color)}"`;
   const [r, g, b, a = '1'] = m[1].split(',').map((x) => x.trim());
   return Number(a) < 1 ? `${what}="rgb(${r},${g},${b})" ${what}-opacity="${a}"` : `${what}="rgb(${r},${g},${b})"`;
 }
@@ -21,8 +27,8 @@ const num = (x) => String(Math.round(x * 100) / 100);
 function fontAttributes(font) {
   const m = /^(\S+)\s+([\d.]+)px\s+(.+)$/.exec(font);
   if (!m) return `font-family="sans-serif" font-size="10"`;
-  const style = m[1] === 'normal' ? '' : ` font-style="${escape(m[1])}"`;
-  return `font-family="${escape(m[3])}" font-size="${m[2]}"${style}`;
+  const style = m[1] === 'normal' ? '' : ` font-style="${escapeXml(m[1])}"`;
+  return `font-family="${escapeXml(m[3])}" font-size="${m[2]}"${style}`;
 }
 
 const ANCHOR = { left: 'start', start: 'start', center: 'middle', right: 'end', end: 'end' };
@@ -54,7 +60,7 @@ export function createSvgContext(width, height, measure) {
     },
     fillText(text, x, y) {
       const transform = current.transform ? ` transform="${current.transform}"` : '';
-      parts.push(`<text x="${num(x)}" y="${num(y)}"${transform} ${fontAttributes(current.font)} text-anchor="${ANCHOR[current.textAlign] ?? 'start'}" dominant-baseline="${BASELINE[current.textBaseline] ?? 'alphabetic'}" ${paint(current.fillStyle, 'fill')}>${escape(text)}</text>`);
+      parts.push(`<text x="${num(x)}" y="${num(y)}"${transform} ${fontAttributes(current.font)} text-anchor="${ANCHOR[current.textAlign] ?? 'start'}" dominant-baseline="${BASELINE[current.textBaseline] ?? 'alphabetic'}" ${paint(current.fillStyle, 'fill')}>${escapeXml(text)}</text>`);
     },
     measureText(text) {
       measure.font = current.font;
@@ -66,8 +72,8 @@ export function createSvgContext(width, height, measure) {
     rotate(angle) { current.transform += `rotate(${num((angle * 180) / Math.PI)})`; },
     /** The drawing as an SVG document, titled `title`. */
     toSvg(title = '') {
-      const label = title ? ` role="img" aria-label="${escape(title)}"` : '';
-      const named = title ? `<title>${escape(title)}</title>` : '';
+      const label = title ? ` role="img" aria-label="${escapeXml(title)}"` : '';
+      const named = title ? `<title>${escapeXml(title)}</title>` : '';
       return `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}"${label}>${named}${parts.join('')}</svg>`;
     },
   };

@@ -4,6 +4,7 @@
 // worksheet prints it as SVG; tests/lesson.rs reads it back with an independent decoder
 // (rqrr) through node.
 import encodeQR from '../vendor/qr.js';
+import { escapeXml } from '../svgcontext.js';
 
 /** Modules of white margin the standard asks for around the symbol. */
 export const QUIET_ZONE = 4;
@@ -33,6 +34,5 @@ export function qrSvg(text, sizePx, label) {
       d += `M${start + QUIET_ZONE} ${y + QUIET_ZONE}h${x - start}v1h-${x - start}z`;
     }
   });
-  const safe = label.replace(/[&<"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '"': '&quot;' })[c]);
-  return `<svg xmlns="http://www.w3.org/2000/svg" width="${sizePx}" height="${sizePx}" viewBox="0 0 ${side} ${side}" shape-rendering="crispEdges" role="img" aria-label="${safe}"><rect width="${side}" height="${side}" fill="#fff"/><path d="${d}" fill="#000"/></svg>`;
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${sizePx}" height="${sizePx}" viewBox="0 0 ${side} ${side}" shape-rendering="crispEdges" role="img" aria-label="${escapeXml(label)}"><rect width="${side}" height="${side}" fill="#fff"/><path d="${d}" fill="#000"/></svg>`;
 }

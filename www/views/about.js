@@ -3,6 +3,7 @@
 // is below the fold).
 
 import { getParam } from '../params.js';
+import { svgElement } from '../svgcontext.js';
 
 /** Fills `tbody` with a row per parameter: key, default with its unit, label. */
 export function buildAbout(ctx, tbody) {
@@ -43,12 +44,11 @@ export async function buildDiagram(holder, captionId) {
     const text = await diagramText();
     // Parsed as SVG, never as HTML: the policy allows no inline script or style, and the
     // file has none (presentation attributes only).
-    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-    const svg = doc.documentElement;
+    const svg = svgElement(text);
     if (svg.localName !== 'svg') throw new Error('the diagram is not SVG');
     svg.setAttribute('role', 'img');
     svg.setAttribute('aria-labelledby', captionId);
-    holder.replaceChildren(document.importNode(svg, true));
+    holder.replaceChildren(svg);
     holder.dataset.built = 'built';
   } catch (e) {
     delete holder.dataset.built;

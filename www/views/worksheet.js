@@ -5,18 +5,13 @@
 
 import { experimentOf, promptsOf } from './experiment.js';
 import { panelsOf } from '../state.js';
+import { svgElement } from '../svgcontext.js';
 
 const el = (tag, props = {}, children = []) => {
   const node = Object.assign(document.createElement(tag), props);
   node.append(...children);
   return node;
 };
-
-/** SVG markup as an element of this document. */
-function svgElement(markup) {
-  const doc = new DOMParser().parseFromString(markup, 'image/svg+xml');
-  return document.importNode(doc.documentElement, true);
-}
 
 /** Chart size on the worksheet, px (two charts a row on A4). */
 const FIGURE = { width: 520, height: 390 };
