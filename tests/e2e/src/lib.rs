@@ -238,13 +238,17 @@ impl Page {
     /// The main-thread time of each input event so far (from the page's capturing
     /// `input` listener on document to its bubbling one), ms.
     pub async fn input_times(&self) -> Vec<f64> {
-        let v = self.js("return window.flexarm.inputTimes").await;
-        v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
+        self.numbers("return window.flexarm.inputTimes").await
     }
 
     /// The durations of the long animation frames seen so far, ms.
     pub async fn long_frames(&self) -> Vec<f64> {
-        let v = self.js("return window.flexarm.longFrames.map(f => f.duration)").await;
+        self.numbers("return window.flexarm.longFrames.map(f => f.duration)").await
+    }
+
+    /// The numbers of the list `script` returns (none if it returns no list).
+    pub async fn numbers(&self, script: &str) -> Vec<f64> {
+        let v = self.js(script).await;
         v.as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default()
     }
 

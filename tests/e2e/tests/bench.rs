@@ -27,12 +27,6 @@ const DRAGS: [(&str, u32, u32); 4] =
 /// The links whose startup is measured.
 const STARTS: [(&str, &str); 2] = [("default link", ""), ("heavy link", "steps=200000&modes=10")];
 
-/// A list of numbers the page's script returns.
-async fn numbers(page: &Page, script: &str) -> Vec<f64> {
-    let v = page.js(script).await;
-    v.as_array().map(|a| a.iter().filter_map(serde_json::Value::as_f64).collect()).unwrap_or_default()
-}
-
 /// Slows the page's CPU down `rate` times (1: no slowdown).
 async fn throttle(page: &Page, rate: u32) {
     page.cdp("Emulation.setCPUThrottlingRate", json!({ "rate": rate })).await;
@@ -73,9 +67,9 @@ async fn drag(view: &str, width: u32, height: u32, rate: u32) -> Drag {
     tokio::time::sleep(std::time::Duration::from_millis(500)).await;
     let figures = Drag {
         inputs: page.input_times().await,
-        paints: numbers(&page, "return window.flexarm.paintTimes").await,
+        paints: page.numbers("return window.flexarm.paintTimes").await,
         frames: page.long_frames().await,
-        updates: numbers(&page, "return window.flexarm.updateTimes").await,
+        updates: page.numbers("return window.flexarm.updateTimes").await,
     };
     if figures.frames.iter().any(|f| *f > 50.0) && std::env::var_os("FLEXARM_BENCH_DETAIL").is_some() {
         println!("page: {view} at {width} x {height}, {rate}x, the long frames: {}", page.long_frame_details().await);
@@ -98,8 +92,8 @@ async fn startup(page: &Page, hash: &str, rate: u32) -> String {
     let first = page.js("return window.flexarm.firstReady").await.as_f64().unwrap_or(f64::NAN);
     let before =
         |list: &str| format!("return window.flexarm.{list}.filter(f => f.start < {first}).map(f => f.duration)");
-    let tasks = numbers(page, &before("longTasks")).await;
-    let frames = numbers(page, &before("longFrames")).await;
+    let tasks = page.numbers(&before("longTasks")).await;
+    let frames = page.numbers(&before("longFrames")).await;
     let over = |v: &[f64]| v.iter().filter(|d| **d > 50.0).count();
     if (over(&tasks) > 0 || over(&frames) > 0) && std::env::var_os("FLEXARM_BENCH_DETAIL").is_some() {
         println!("page: startup #{hash} at {rate}x, the long frames: {}", page.long_frame_details().await);
