@@ -5,6 +5,7 @@
 
 import { panelsOf } from '../state.js';
 import { renderTable } from './datatable.js';
+import { writeText } from '../text.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -88,7 +89,7 @@ export function createCharts(ctx, { onTable, onListen }) {
         if (!p) return;
         const canvas = p.figure.querySelector('canvas');
         if (canvas.getAttribute('aria-label') !== d.label) canvas.setAttribute('aria-label', d.label);
-        if (p.words.textContent !== d.description) p.words.textContent = d.description;
+        writeText(p.words, d.description);
       });
     },
     /** The state was refused: the charts are greyed and still show the last result. */
