@@ -10,7 +10,7 @@ import { createController } from './controller.js';
 import { startEngine } from './client.js';
 import { collectErrors, showBanner } from './errors.js';
 import { createExports, dataUrl, wireExport } from './export.js';
-import { attach, installHooks, mark } from './hooks.js';
+import { attach, installHooks, mark, noteEvent } from './hooks.js';
 import { watchSizes } from './sizes.js';
 import { panelsOf } from './state.js';
 import { createStore } from './store.js';
@@ -36,7 +36,10 @@ async function main(hooks) {
   const client = await startEngine({
     canvases: [...document.querySelectorAll('#plots canvas')],
     useWorker: new URLSearchParams(location.search).get('worker') !== '0',
-    onEvent: (msg) => { if (page.controller) page.controller.events[msg.type](msg); },
+    onEvent: (msg) => {
+      noteEvent(hooks, msg);
+      if (page.controller) page.controller.events[msg.type](msg);
+    },
     // The canvases were replaced (a fresh worker): label and watch the new ones.
     onCanvases: () => {
       if (page.tabs) page.tabs.relabel();

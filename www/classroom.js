@@ -32,19 +32,11 @@ export function wireClassroom({ store, client, controller }) {
   const worksheet = createWorksheet({ store, client, flushUrl: controller.flushUrl });
   const experiment = createExperimentPanel(() => { worksheet.print().catch(() => {}); });
   const customise = createCustomise(store.ctx, store, copyText);
-  (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiment'), (e) => {
-    if (location.hash === `#${e.link}`) controller.loadFromHash();
-    else location.hash = e.link;
-  }));
+  (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiments'), byId('experiments-list'), controller.loadFromHash));
   const open = byId('customise-open');
   open.addEventListener('click', () => open.setAttribute('aria-expanded', String(customise.toggle())));
   const pasted = byId('open-link');
-  const go = () => {
-    const hash = hashOfPasted(pasted.value);
-    // A new hash comes back as a hashchange; the same one is opened again here.
-    if (location.hash.slice(1) === hash) controller.loadFromHash();
-    else location.hash = hash;
-  };
+  const go = () => controller.openLink(hashOfPasted(pasted.value));
   byId('open-link-go').addEventListener('click', go);
   pasted.addEventListener('keydown', (e) => { if (e.key === 'Enter') go(); });
   window.addEventListener('beforeprint', () => { worksheet.prepare().catch(() => {}); });

@@ -168,6 +168,20 @@ export function createController({ store, client, views, hooks }) {
     if (store.sizes) send();
   }
 
+  /**
+   * Opens a link's hash within the page (a menu's choice, a pasted link): a new entry
+   * of the history (Back returns), then the state loaded at once. Not through a
+   * `hashchange`, which comes a task later: the `change` event of the menu chosen
+   * settles the state before it, and writing the URL then would put the old state
+   * back in place of the link.
+   */
+  function openLink(hash) {
+    if (location.hash.slice(1) !== hash) {
+      history.pushState(null, '', `${location.pathname}${location.search}${hash ? `#${hash}` : ''}`);
+    }
+    loadFromHash();
+  }
+
   /** The time cursor moved (the slider or the animation). */
   function moveTime(t) {
     store.setTime(t);
@@ -199,6 +213,7 @@ export function createController({ store, client, views, hooks }) {
     commit,
     send,
     loadFromHash,
+    openLink,
     moveTime,
     settle,
     flushUrl: url.flush,

@@ -49,7 +49,9 @@ export function buildControls(ctx, onInput) {
     input.setAttribute('aria-describedby', error.id);
     row.append(head, input, error);
     box.append(row);
-    input.addEventListener('input', () => {
+    // A slider moves on `input`; a menu's choice is its `change` (a pointer, the keys,
+    // or WebDriver's option click, which sends only `change`).
+    input.addEventListener(spec.domain.type === 'choice' ? 'change' : 'input', () => {
       let value = input.value;
       if (spec.domain.type === 'count') value = Math.round(Number(value));
       else if (spec.domain.type === 'real') value = Number(value) * scaleOf(spec) + 0; // + 0: never -0

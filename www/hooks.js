@@ -13,7 +13,12 @@
 // - startup: when startup steps happened, ms after navigation; firstReady: when the
 //   first plots were shown;
 // - words: the state (as JSON) whose charts' words are shown, and how many results
-//   brought words (a drag brings them once, when it ends).
+//   brought words (a drag brings them once, when it ends);
+// - lastSent: the id of the newest state sent to the engine (one per input, one per
+//   frame of the animation);
+// - events: every event of the engine, in the order it came ({type, id, and for a
+//   result: whether it is stopped or refused, and for a sweep whether it finished}), so a
+//   test can check what came before what without a clock.
 // Each list keeps its newest KEEP entries. The page adds its methods once the engine
 // runs (`attach`).
 
@@ -36,9 +41,9 @@ export function cappedList(keep = KEEP) {
 
 /** Creates window.flexarm with its measurements running. */
 export function installHooks() {
-  const [errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks] = Array.from({ length: 6 }, () => cappedList());
+  const [errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks, events] = Array.from({ length: 7 }, () => cappedList());
   const hooks = {
-    errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks, startup: {}, firstReady: undefined, words: { described: null, results: 0 },
+    errors, inputTimes, paintTimes, updateTimes, longFrames, longTasks, events, lastSent: 0, startup: {}, firstReady: undefined, words: { described: null, results: 0 },
   };
   window.flexarm = hooks;
   let start = 0;
@@ -54,6 +59,7 @@ export function installHooks() {
   document.addEventListener('input', () => { hooks.inputTimes.push(performance.now() - start); });
   /** The page sent state `id`: it carries the inputs before it. */
   hooks.sent = (id) => {
+    hooks.lastSent = id;
     for (const w of waiting) if (w.id === null) w.id = id;
   };
   /** The plots show state `id`: the inputs it carries are done once the frame is out. */
@@ -82,6 +88,13 @@ export function installHooks() {
     // Browsers without long-task entries: nothing to record.
   }
   return hooks;
+}
+
+/** Notes an event of the engine in `hooks.events` (see the list at the top). */
+export function noteEvent(hooks, msg) {
+  const note = { type: msg.type, id: msg.id };
+  if (msg.type === 'result') Object.assign(note, { stopped: Boolean(msg.stopped), error: Boolean(msg.error), finished: msg.sweep ? msg.sweep.finished : null });
+  hooks.events.push(note);
 }
 
 /** Marks a startup step. */

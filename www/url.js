@@ -1,9 +1,9 @@
 // The state in the URL: the hash written from the store (hash.js), at most once per
-// 100 ms while a control moves and at the latest when the result is shown; once a
-// second while the animation plays and when it pauses (the browser throttles history
-// updates, and then drops hash changes, past about 200 in 10 s); while a pointer drags
-// a slider, once the drag ends (a history write costs the main thread 4 ms, 17 ms on a
-// 4x slower machine: more than the rest of an input's work).
+// 100 ms while a control moves and at the latest when the result is shown; once in
+// `playFramesPerUrlWrite` frames while the animation plays, and when it pauses (the
+// browser throttles history updates, and then drops hash changes, past about 200 in
+// 10 s); while a pointer drags a slider, once the drag ends (a history write costs the
+// main thread 4 ms, 17 ms on a 4x slower machine: more than the rest of an input's work).
 
 import { encodeHash } from './hash.js';
 
@@ -17,6 +17,7 @@ export function urlOf(store) {
 export function createUrlSync(store) {
   let timer = null;
   let afterFrame = false; // a write waits for the next frame (a drag's release)
+  let played = 0; // frames played since the last write
   function flush() {
     if (timer !== null) clearTimeout(timer);
     timer = null;
@@ -24,9 +25,18 @@ export function createUrlSync(store) {
     if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
   }
   return {
-    /** Writes the hash soon: in 100 ms, or 1 s while playing; not while a drag goes on. */
+    /** Writes the hash soon: in 100 ms, or after the frame that completes a round of
+     * frames while playing; not while a drag goes on. */
     schedule() {
-      if (timer === null && !store.dragging) timer = setTimeout(flush, store.playing ? 1000 : 100);
+      if (store.playing) {
+        played += 1;
+        if (played < store.ctx.facts.playFramesPerUrlWrite) return;
+        played = 0;
+        if (timer !== null) clearTimeout(timer);
+        timer = setTimeout(flush, 0);
+        return;
+      }
+      if (timer === null && !store.dragging) timer = setTimeout(flush, 100);
     },
     /** Writes the hash now (before something reads the link). */
     flush,

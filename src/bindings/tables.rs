@@ -13,7 +13,7 @@ use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::spec::{ParamSpec, PARAMS};
 use crate::model::sweep::{Figure, SWEEP_FIGURES};
 use crate::model::{Params, WarningKind};
-use crate::plot::views::{MAX_CANVASES, THEMES, VIEWS};
+use crate::plot::views::{MAX_CANVASES, PLAY_FRAMES_PER_URL_WRITE, THEMES, VIEWS};
 
 /// The figures of the compare view's table, in its column order (keys of [`SWEEP_FIGURES`]).
 pub const COMPARE_FIGURES: [&str; 8] = [
@@ -84,8 +84,15 @@ pub fn page_facts() -> Result<JsValue, JsValue> {
         min_hold_steps: usize,
         /// The most canvases a view draws on.
         max_canvases: usize,
+        /// While playing, the link is written once in this many frames.
+        play_frames_per_url_write: usize,
     }
-    to_js(&Facts { replay_stop_m: STOP_DISTANCE_M, min_hold_steps: MIN_HOLD_STEPS, max_canvases: MAX_CANVASES })
+    to_js(&Facts {
+        replay_stop_m: STOP_DISTANCE_M,
+        min_hold_steps: MIN_HOLD_STEPS,
+        max_canvases: MAX_CANVASES,
+        play_frames_per_url_write: PLAY_FRAMES_PER_URL_WRITE,
+    })
 }
 
 /// The default params (docs/model.md §2) as a JS object.

@@ -227,7 +227,7 @@ pub static PARAMS: &[ParamSpec] = &[
     real!("l2", "Link 2 length l2", "m", More, false, [0.01, 10.0], slider(0.1, 2.0, 0.01, "m"), l2),
     real!(
         "m1",
-        "Link 1 mass m1 (enters only through I1)",
+        "Link 1 mass m1 (no effect: the torques use I1, set below)",
         "kg",
         More,
         false,

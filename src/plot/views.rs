@@ -96,6 +96,11 @@ pub const VIEWS: [ViewSpec; 4] = [
 /// The most canvases a view draws on: its charts and the replay's.
 pub const MAX_CANVASES: usize = 5;
 
+/// While the animation plays, the page writes its link once in this many frames (and
+/// when it pauses): a history write costs the main thread milliseconds, and browsers
+/// throttle, then drop, more than about 200 in 10 s.
+pub const PLAY_FRAMES_PER_URL_WRITE: usize = 30;
+
 /// A theme of the page (`theme=...` in its link) and what it asks of the charts.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]

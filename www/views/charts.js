@@ -25,12 +25,14 @@ export function createCharts(ctx, { onTable, onListen }) {
     tools.className = 'chart-tools';
     const table = document.createElement('button');
     table.type = 'button';
+    table.id = `${canvas.id}-table-switch`;
     table.className = 'chart-table-switch';
     table.setAttribute('role', 'switch');
     table.setAttribute('aria-checked', 'false');
     table.textContent = 'Table';
     const listen = document.createElement('button');
     listen.type = 'button';
+    listen.id = `${canvas.id}-listen`;
     listen.className = 'chart-listen';
     listen.setAttribute('aria-pressed', 'false');
     listen.textContent = 'Listen';

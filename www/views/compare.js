@@ -13,7 +13,7 @@ export function buildCompare(ctx, onChoose) {
     return new Option(`${spec.label} (${spec.domain.options.length})`, key);
   };
   select.append(...ctx.compareKeys.map(option));
-  select.addEventListener('input', () => onChoose(select.value));
+  select.addEventListener('change', () => onChoose(select.value));
   return {
     /** The choices a lesson leaves to compare, in the menu's order. */
     restrict(keys) {

@@ -150,12 +150,14 @@ export function createCustomise(ctx, store, copy) {
     play.checked = lesson.play;
     theme.checked = Boolean(lesson.theme);
     embed.checked = lesson.embed;
-    mystery.addEventListener('input', () => {
+    mystery.addEventListener('change', () => {
       const s = ctx.byKey.get(mystery.value);
       mysteryValue.value = s ? shownText(s, getParam(store.state.params, s.key)) : '';
       mysteryUnit.textContent = s ? shownUnit(s) : '';
     });
+    // Fields and boxes say `input`; a menu's choice is its `change`.
     section.addEventListener('input', refresh);
+    section.addEventListener('change', refresh);
     copyLink.addEventListener('click', () => copy(link.value, copied));
     copyFrame.addEventListener('click', () => copy(iframe.value, copied));
     built = true;

@@ -1,6 +1,7 @@
-// The "Experiments" menu beside "Paper case" (filled when the page is idle; choosing
-// one opens its link) and the panel of the experiment a link names (`exp=`): its
-// title, question and prompts, where its teaching notes are, and Print worksheet.
+// The "Experiments" menu beside "Paper case" (filled when the page is idle; each entry
+// is the experiment's link, and the last the teacher's notes) and the panel of the
+// experiment a link names (`exp=`): its title, question and prompts, and Print worksheet
+// (never the teacher's notes, which hold the answers).
 
 import { EXPERIMENTS } from '../lesson/table.js';
 
@@ -12,13 +13,45 @@ export const experimentOf = (state) => EXPERIMENTS.find((e) => e.id === state.le
 /** The prompts of an experiment as [term, text]. */
 export const promptsOf = (e) => [['Predict', e.predict], ['Run', e.run], ['Explain', e.explain]];
 
-/** Fills the menu `select`; `onChoose(experiment)` gets the one chosen. */
-export function fillExperimentMenu(select, onChoose) {
-  select.append(...EXPERIMENTS.map((e, i) => new Option(`${i + 1}. ${e.title}`, e.id)));
-  select.addEventListener('input', () => {
-    const e = EXPERIMENTS.find((x) => x.id === select.value);
-    select.value = '';
-    if (e) onChoose(e);
+/**
+ * Fills the Experiments menu (a disclosure: its summary opens a list of links, each an
+ * experiment's link, then the teacher's notes). A link followed changes the hash, which
+ * opens its state; one already open is opened again from its start (`reopen()`). A
+ * choice, or Escape, closes the menu.
+ */
+export function fillExperimentMenu(menu, list, reopen) {
+  const close = () => {
+    menu.open = false;
+  };
+  const items = EXPERIMENTS.map((e, i) => {
+    const a = document.createElement('a');
+    a.href = `#${e.link}`;
+    a.textContent = `${i + 1}. ${e.title}`;
+    a.addEventListener('click', (event) => {
+      close();
+      if (location.hash === a.hash) {
+        event.preventDefault();
+        reopen();
+      }
+    });
+    return a;
+  });
+  const notes = document.createElement('a');
+  notes.href = 'docs/teaching.html';
+  notes.textContent = 'For teachers: the lesson plans, the answers and what to expect';
+  notes.className = 'teacher';
+  // Another page: a new tab, so the page's own state stays (and so in a course page's frame).
+  notes.target = '_blank';
+  notes.rel = 'noopener';
+  list.replaceChildren(...[...items, notes].map((a) => {
+    const li = document.createElement('li');
+    li.append(a);
+    return li;
+  }));
+  menu.addEventListener('keydown', (e) => {
+    if (e.key !== 'Escape' || !menu.open) return;
+    close();
+    menu.querySelector('summary').focus();
   });
 }
 
@@ -47,16 +80,11 @@ export function createExperimentPanel(onPrint) {
     print.id = 'print-worksheet';
     print.textContent = 'Print worksheet';
     print.addEventListener('click', onPrint);
-    const notes = document.createElement('a');
-    notes.href = 'docs/teaching.html#experiments';
-    notes.textContent = 'Teaching notes: what you should see';
-    if (document.body.dataset.embed === 'true') {
-      notes.target = '_blank';
-      notes.rel = 'noopener';
-    }
+    // No link to the teacher's notes: they hold the answers (the Experiments menu's
+    // last entry and Customise for class lead a teacher there).
     const actions = document.createElement('p');
     actions.className = 'actions';
-    actions.append(print, ' ', notes);
+    actions.append(print);
     panel.replaceChildren(title, question, prompts, actions);
   }
   return {

@@ -28,14 +28,15 @@ export function createLessonView(ctx, { controls, sweep, compare }) {
       sweep.restrict(sweepKeysOf(lesson, ctx));
       compare.restrict(compareKeysOf(lesson, ctx));
       const restricted = restricts(lesson);
-      for (const id of ['experiment-choice', 'customise-open']) byId(id).hidden = restricted;
+      for (const id of ['experiments', 'customise-open']) byId(id).hidden = restricted;
       byId('open-link-panel').hidden = restricted || !globalThis.FLEXARM_OFFLINE;
       const leave = byId('leave-lesson');
       leave.hidden = !restricted;
       leave.href = `${location.pathname}${location.search}`;
       byId('reset').textContent = isLesson(lesson) ? "Reset to the lesson's start" : 'Reset to defaults';
       if (lesson.embed) {
-        for (const a of document.querySelectorAll('a[href]')) {
+        // Links to other pages open in a new tab; the page's own (#...) stay in the frame.
+        for (const a of document.querySelectorAll('a[href]:not([href^="#"])')) {
           a.target = '_blank';
           a.rel = 'noopener';
         }

@@ -15,7 +15,7 @@ export function createPresets(ctx, select, onChoose) {
     }
     group.append(new Option(p.title, p.id));
   }
-  select.addEventListener('input', () => {
+  select.addEventListener('change', () => {
     const id = select.value;
     if (!id) return;
     const p = ctx.presets.find((x) => x.id === id);

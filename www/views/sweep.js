@@ -24,7 +24,8 @@ export function buildSweep(ctx, onChange) {
     if (!(count >= 2 && count <= MAX_SWEEP_POINTS)) return null;
     return { key: key.value, from: f, to: t, n: count, log: log.checked };
   };
-  key.addEventListener('input', () => onChange(sweepOf(ctx, key.value, current ? current.n : undefined, false)));
+  // A menu's choice is its `change` (a pointer, the keys, or WebDriver's option click).
+  key.addEventListener('change', () => onChange(sweepOf(ctx, key.value, current ? current.n : undefined, false)));
   for (const el of [from, to, n]) {
     el.addEventListener('change', () => {
       const s = read();

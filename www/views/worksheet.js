@@ -28,9 +28,13 @@ export function createWorksheet({ store, client, flushUrl }) {
 
   async function prepare() {
     flushUrl();
+    section.dataset.ready = 'false';
     const { state, result } = store;
     const href = location.href;
-    if (made && made.href === href && made.result === result) return;
+    if (made && made.href === href && made.result === result) {
+      section.dataset.ready = 'true';
+      return;
+    }
     const panels = panelsOf(store.ctx, state);
     const [{ qrSvg }, ...svgs] = await Promise.all([
       import('../lesson/qr.js'),
@@ -54,6 +58,8 @@ export function createWorksheet({ store, client, flushUrl }) {
     ]))));
     section.replaceChildren(...parts);
     made = { href, result };
+    // For the page tests: the worksheet holds the state shown.
+    section.dataset.ready = String(location.href === href && store.result === result);
   }
 
   return {
