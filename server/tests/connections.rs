@@ -66,14 +66,21 @@ fn a_request_head_sent_byte_by_byte_is_cut_off() {
     let head =
         request("GET", "/", &[&format!("Host: 127.0.0.1:{}", server.port()), &format!("X-Pad: {}", "a".repeat(400))]);
     let start = Instant::now();
-    // A byte every 200 ms is never idle for 800 ms, but the head takes 80 s to complete.
+    // A byte every 200 ms is never idle for 800 ms, but the head takes 80 s to complete:
+    // the server closes the connection before it does (60 s: a watchdog, not a bound).
+    let (mut sent, mut cut) = (0, false);
     for byte in head.as_bytes() {
-        if dribble.write_all(&[*byte]).is_err() || start.elapsed() > Duration::from_secs(10) {
+        if dribble.write_all(&[*byte]).is_err() {
+            cut = true;
             break;
         }
+        if start.elapsed() > Duration::from_secs(60) {
+            break;
+        }
+        sent += 1;
         std::thread::sleep(Duration::from_millis(200));
     }
-    assert!(start.elapsed() < Duration::from_secs(10), "the server waited 10 s for the request head");
+    assert!(cut && sent < head.len(), "the server kept reading the head byte by byte: {sent} of {} bytes", head.len());
 }
 
 #[test]

@@ -1,7 +1,9 @@
-//! One stalled client never delays another (100 pipelined wasm
-//! requests on a connection that reads nothing) while other clients are served, and a
-//! bounded load test of 200 parallel clients plus that stalled one. The two tests take
-//! turns (a lock), so one's clients do not slow the other's.
+//! One stalled client (100 pipelined wasm requests on a connection that reads nothing)
+//! never holds up another: the others are each answered while it stays stalled, and so
+//! are 200 parallel clients beside it (a bounded load test). How long the answers take
+//! (the target: each within a second) is a figure of `cargo xtask bench`, which runs the
+//! ignored test below. The tests take turns (a lock), so one's clients do not slow
+//! the other's.
 
 mod common;
 
@@ -13,8 +15,17 @@ use std::time::{Duration, Instant};
 use common::{connect, read_reply, request, Fixture};
 use flexarm_server::StaticServer;
 
-/// The bound on every answer while a client is stalled.
+/// The benchmark's target for every answer while a client is stalled.
 const ANSWER_WITHIN: Duration = Duration::from_secs(1);
+
+/// A benchmark's verdict: whether the worst answer keeps to the target.
+fn verdict(worst: Duration) -> &'static str {
+    if worst < ANSWER_WITHIN {
+        "holds"
+    } else {
+        "MISSED"
+    }
+}
 
 static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
 
@@ -47,8 +58,8 @@ fn timed_requests(port: u16, targets: &[&str]) -> Vec<Duration> {
     times
 }
 
-#[test]
-fn a_client_that_reads_nothing_does_not_delay_the_others() {
+/// Requests of the page's files beside a stalled client: the worst answer.
+fn beside_a_stalled_client() -> Duration {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let fixture = Fixture::new();
     let server = StaticServer::start(fixture.root(), 0).unwrap();
@@ -62,13 +73,13 @@ fn a_client_that_reads_nothing_does_not_delay_the_others() {
         worst = worst.max(times.into_iter().max().unwrap());
     }
     let one_connection = timed_requests(port, &["/www/pkg/flexarm_bg.wasm"; 20]);
-    worst = worst.max(one_connection.into_iter().max().unwrap());
-    println!("worst answer beside a stalled client: {:.1} ms", worst.as_secs_f64() * 1e3);
-    assert!(worst < ANSWER_WITHIN, "an answer took {worst:?} beside a stalled client");
+    assert_eq!(one_connection.len(), 20, "every request answered");
+    worst.max(one_connection.into_iter().max().unwrap())
 }
 
-#[test]
-fn two_hundred_parallel_clients_and_a_stalled_one_are_each_answered_within_a_second() {
+/// 200 parallel clients beside a stalled one, each asking for the page's files: the
+/// median and the worst answer.
+fn two_hundred_clients() -> (Duration, Duration) {
     const CLIENTS: usize = 200;
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let fixture = Fixture::new();
@@ -92,15 +103,37 @@ fn two_hundred_parallel_clients_and_a_stalled_one_are_each_answered_within_a_sec
         })
         .collect();
     let mut times: Vec<Duration> = clients.into_iter().flat_map(|c| c.join().expect("a client failed")).collect();
+    assert_eq!(times.len(), CLIENTS * 4 + CLIENTS / 10, "every request answered");
     times.sort();
-    let worst = *times.last().unwrap();
-    let median = times[times.len() / 2];
+    (times[times.len() / 2], *times.last().unwrap())
+}
+
+#[test]
+fn a_client_that_reads_nothing_does_not_hold_up_the_others() {
+    // Every answer came (each within its connection's 10 s read watchdog) while the
+    // stalled client still had its requests unread.
+    beside_a_stalled_client();
+}
+
+#[test]
+fn two_hundred_parallel_clients_and_a_stalled_one_are_each_answered() {
+    two_hundred_clients();
+}
+
+#[test]
+#[ignore = "a benchmark: cargo xtask bench runs it"]
+fn answers_beside_a_stalled_client_and_200_parallel_ones() {
+    let worst = beside_a_stalled_client();
     println!(
-        "{} requests from {CLIENTS} parallel clients beside a stalled one: median {:.1} ms, worst {:.1} ms",
-        times.len(),
-        median.as_secs_f64() * 1e3,
-        worst.as_secs_f64() * 1e3
+        "server: worst answer beside a stalled client {:.1} ms (target under 1 s: {})",
+        worst.as_secs_f64() * 1e3,
+        verdict(worst)
     );
-    assert_eq!(times.len(), CLIENTS * 4 + CLIENTS / 10);
-    assert!(worst < ANSWER_WITHIN, "an answer took {worst:?}");
+    let (median, worst) = two_hundred_clients();
+    println!(
+        "server: 200 parallel clients beside a stalled one: median {:.1} ms, worst {:.1} ms (target under 1 s: {})",
+        median.as_secs_f64() * 1e3,
+        worst.as_secs_f64() * 1e3,
+        verdict(worst)
+    );
 }

@@ -128,10 +128,24 @@ proptest! {
     #![proptest_config(config(1500))]
 
     #[test]
-    fn arbitrary_bytes_are_refused_or_read(bytes in prop::collection::vec(any::<u8>(), 0..512)) {
+    fn arbitrary_bytes_are_refused_with_a_message_naming_the_key_or_read(bytes in prop::collection::vec(any::<u8>(), 0..512)) {
         let text = String::from_utf8_lossy(&bytes);
-        let _ = Params::from_json(&text);
-        let _ = params_value("-", &text);
+        match Params::from_json(&text) {
+            // Read: the command line reads the same text, to the same params.
+            Ok(p) => {
+                let v = params_value("-", &text);
+                prop_assert!(v.is_ok(), "{:?}", v);
+                prop_assert_eq!(params_of(v.ok(), &[]), Ok(p));
+            }
+            // Refused: the message names the key (`params` for the text as a whole), and
+            // the command line's says the same of its source.
+            Err(e) => {
+                let key = e.param().to_string();
+                prop_assert!(!key.is_empty() && e.to_string().starts_with(&format!("{key}: ")), "{}", e);
+                let cli = params_value("-", &text);
+                prop_assert_eq!(cli, Err(format!("--params -: {e}")));
+            }
+        }
     }
 
     #[test]

@@ -1,8 +1,9 @@
 //! The page tests (`tests/e2e/`): the browsers and WebDriver servers they drive, then
 //! each test binary as a process of its own, two at a time on the machine's two cores
 //! (each binary keeps one browser session per engine and runs its tests one after
-//! another), and the frames binary alone, so that no other browser competes while it
-//! measures.
+//! another), recording every control they drive with real input in `target/e2e/driven/`;
+//! then the coverage binary, `controls`, which fails naming any control the page shows
+//! that none of them drove.
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -14,8 +15,8 @@ use super::{cargo, ensure_apt, output_of, root};
 /// geckodriver, built from crates.io by `cargo install`, at this version.
 const GECKODRIVER_VERSION: &str = "0.37.1";
 
-/// The binaries that run alone (they measure frame times).
-const ALONE: [&str; 1] = ["frames"];
+/// The binary that runs after all the others: it reads what they drove.
+const LAST: &str = "controls";
 
 /// The binaries that take longest (about 2, 1.5 and 1 minutes), started first so that
 /// the two slots finish close together; the others follow in the order of their names.
@@ -96,6 +97,7 @@ struct Running {
 /// Starts a binary with its tests one at a time, its output in target/e2e/NAME.log.
 fn start(binary: &Binary) -> Result<Running, String> {
     let dir = root().join("target/e2e");
+    let driven = dir.join("driven");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let log = dir.join(format!("{}.log", binary.name));
     let file = std::fs::File::create(&log).map_err(|e| format!("{}: {e}", log.display()))?;
@@ -104,6 +106,7 @@ fn start(binary: &Binary) -> Result<Running, String> {
     let child = Command::new(&binary.path)
         .arg("--test-threads=1")
         .env("CARGO", env!("CARGO"))
+        .env("FLEXARM_E2E_DRIVEN", &driven)
         .current_dir(root().join("tests/e2e"))
         .stdout(file)
         .stderr(err)
@@ -124,20 +127,17 @@ fn finish(run: &Running, status: std::process::ExitStatus, totals: &mut (usize, 
     status.success()
 }
 
-/// Builds and runs every page test binary: those of [`ALONE`] one by one, then the
-/// others [`SLOTS`] at a time; adds their counts to `totals` (passed, failed).
+/// Builds and runs every page test binary, [`SLOTS`] at a time, then [`LAST`]; adds
+/// their counts to `totals` (passed, failed).
 pub fn run(totals: &mut (usize, usize)) -> Result<(), String> {
     let binaries = build()?;
     let started = Instant::now();
+    let driven = root().join("target/e2e/driven");
+    // Only this run's records count.
+    let _ = std::fs::remove_dir_all(&driven);
+    std::fs::create_dir_all(&driven).map_err(|e| format!("{}: {e}", driven.display()))?;
     let mut failed = Vec::new();
-    let (alone, shared): (Vec<&Binary>, Vec<&Binary>) = binaries.iter().partition(|b| ALONE.contains(&b.name.as_str()));
-    for binary in alone {
-        let mut running = start(binary)?;
-        let status = running.child.wait().map_err(|e| e.to_string())?;
-        if !finish(&running, status, totals) {
-            failed.push(running.name.clone());
-        }
-    }
+    let (last, shared): (Vec<&Binary>, Vec<&Binary>) = binaries.iter().partition(|b| b.name == LAST);
     let mut queue = shared.into_iter();
     let mut running: Vec<Running> = Vec::new();
     loop {
@@ -163,6 +163,13 @@ pub fn run(totals: &mut (usize, usize)) -> Result<(), String> {
             }
         }
         std::thread::sleep(Duration::from_millis(100));
+    }
+    for binary in last {
+        let mut running = start(binary)?;
+        let status = running.child.wait().map_err(|e| e.to_string())?;
+        if !finish(&running, status, totals) {
+            failed.push(running.name.clone());
+        }
     }
     println!("e2e: every page test binary ran in {:.1} s", started.elapsed().as_secs_f64());
     if failed.is_empty() {

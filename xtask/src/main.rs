@@ -99,7 +99,9 @@ fn bench() -> Result<(), String> {
     cargo(&["build", "--release", "--bin", "flexarm"])?;
     bench_memory::largest_run(&root())?;
     dist()?;
-    cargo(&["test", "-p", "flexarm-server", "--release", "--test", "throughput", "--", "--ignored", "--nocapture"])?;
+    for bench in ["throughput", "load", "descriptors"] {
+        cargo(&["test", "-p", "flexarm-server", "--release", "--test", bench, "--", "--ignored", "--nocapture"])?;
+    }
     ensure_browser()?;
     std::env::set_var("CHROMEDRIVER", "/usr/bin/chromedriver");
     // The page's figures (tests/e2e/tests/bench.rs): input and frame times, then Lighthouse.

@@ -4,7 +4,6 @@
 //! purpose).
 
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
 
 use serde_json::Value;
 
@@ -47,15 +46,29 @@ impl Page {
             .unwrap_or_else(|e| panic!("resize to {width} x {height}: {e}"));
     }
 
+    /// Makes the viewport `width` x `height` and waits until the page has drawn its
+    /// charts at their new sizes (each shown chart's drawing as wide and high, in device
+    /// pixels, as its canvas's box) and settled.
+    pub async fn resize_and_draw(&self, width: u32, height: u32) {
+        self.resize(width, height).await;
+        self.until(
+            120,
+            "const r = window.flexarm.result(); const s = document.body.dataset.state;
+             if (!r || !r.layouts || !['ready', 'error', 'stopped'].includes(s)) return false;
+             const ratio = window.devicePixelRatio || 1;
+             const shown = [...document.querySelectorAll('#plots canvas')].filter(c => c.getClientRects().length > 0);
+             return shown.length === r.layouts.length && shown.every((c, i) => {
+               const b = c.getBoundingClientRect();
+               return r.layouts[i].width === Math.max(200, Math.round(b.width * ratio)) && r.layouts[i].height === Math.max(150, Math.round(b.height * ratio));
+             });",
+        )
+        .await;
+    }
+
     /// Waits until the page is ready and its charts hold the words of the state shown.
     pub async fn described(&self) {
         self.wait_state("ready").await;
-        let deadline = Instant::now() + Duration::from_secs(20);
-        while self.js("return window.flexarm.words.described === JSON.stringify(window.flexarm.state())").await != true
-        {
-            assert!(Instant::now() < deadline, "the charts' words never came; errors: {:?}", self.errors().await);
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
+        self.until(20, "return window.flexarm.words.described === JSON.stringify(window.flexarm.state())").await;
     }
 
     /// As `load`, with the page tests' wasm in place of `www/pkg/`: the repository's

@@ -9,6 +9,7 @@
 //! own, on a new port); dropping the page (or [`Page::close`]) ends the turn. A test
 //! holds one page of an engine at a time.
 
+mod driven;
 mod extra;
 mod session;
 
@@ -20,6 +21,7 @@ use fantoccini::{Client, Locator};
 use flexarm_server::StaticServer;
 use serde_json::Value;
 
+pub use driven::{driven, DRIVEN_DIR, NAME_OF};
 pub use session::{Engine, CHROME_FLAGS};
 
 /// The repository root.
@@ -109,15 +111,88 @@ impl Page {
 
     /// Waits up to `secs` until the page is drawn, refused or stopped, and returns which.
     pub async fn settle(&self, secs: u64) -> String {
-        let deadline = Instant::now() + Duration::from_secs(secs);
-        loop {
-            let state = self.state().await;
-            if SETTLED.contains(&state.as_str()) {
-                return state;
-            }
-            assert!(Instant::now() < deadline, "the page stayed {state:?}; errors {:?}", self.errors().await);
-            tokio::time::sleep(Duration::from_millis(50)).await;
+        let settled = serde_json::to_string(&SETTLED).expect("a list of states");
+        let state = self
+            .until(secs, &format!("const s = document.body.dataset.state; return {settled}.includes(s) && s"))
+            .await;
+        state.as_str().unwrap_or_default().to_string()
+    }
+
+    /// The one way the page tests wait: runs the function body `script` every 50 ms
+    /// until it returns (or resolves to) a value that is truthy in JavaScript, and
+    /// returns that value; fails after `secs` seconds, naming the script and the
+    /// page's errors. A watchdog against a hang, never a measure of speed: give it
+    /// 10 s at least, and ten times what the wait takes on an idle machine.
+    pub async fn until(&self, secs: u64, script: &str) -> Value {
+        let probe = format!("return Promise.resolve((() => {{ {script} }})()).then(v => v || null)");
+        let value = poll(secs, || async { Some(self.js(&probe).await).filter(|v| !v.is_null()) }).await;
+        match value {
+            Some(value) => value,
+            None => panic!(
+                "still not true after {secs} s: {script}; page state {:?}, errors {:?}",
+                self.state().await,
+                self.errors().await
+            ),
         }
+    }
+
+    /// Waits (up to 20 s) for a window other than `before` (a link opened in a new tab)
+    /// and returns it.
+    pub async fn new_window(&self, before: &[fantoccini::wd::WindowHandle]) -> fantoccini::wd::WindowHandle {
+        let found = poll(20, || async {
+            let now = self.client.windows().await.ok()?;
+            now.into_iter().find(|w| !before.contains(w))
+        })
+        .await;
+        found.unwrap_or_else(|| panic!("no new window after {before:?}"))
+    }
+
+    /// Edits the page's address to `hash` as a person at the address bar does (a
+    /// WebDriver navigation to the same page with another fragment: a `hashchange`,
+    /// no reload) and returns the state the page settles in once it has read it (the
+    /// state is marked "editing" first, so the old "ready" does not count).
+    pub async fn edit_hash(&self, hash: &str) -> String {
+        self.js("document.body.dataset.state = 'editing'; return 0").await;
+        let base = self.href().await.split('#').next().unwrap_or_default().to_string();
+        let url = format!("{base}#{hash}");
+        self.client.goto(&url).await.unwrap_or_else(|e| panic!("{url}: {e}"));
+        self.settle(60).await
+    }
+
+    /// Clicks at (`x`, `y`) CSS pixels from the top left corner of element `css` with a
+    /// real pointer (WebDriver actions: a move there, a press and a release).
+    pub async fn click_at(&self, css: &str, x: f64, y: f64) {
+        self.record(css).await;
+        let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
+        let quoted = serde_json::json!(css);
+        let size = self
+            .js(&format!("const e = document.querySelector({quoted}); e.scrollIntoView({{block: 'nearest'}}); const r = e.getBoundingClientRect(); return [r.width, r.height]"))
+            .await;
+        let (w, h) = (size[0].as_f64().unwrap_or(0.0), size[1].as_f64().unwrap_or(0.0));
+        let mouse = MouseActions::new("mouse".to_string())
+            .then(PointerAction::MoveToElement {
+                element: el,
+                duration: None,
+                x: (x - w / 2.0).round(),
+                y: (y - h / 2.0).round(),
+            })
+            .then(PointerAction::Down { button: MOUSE_BUTTON_LEFT })
+            .then(PointerAction::Up { button: MOUSE_BUTTON_LEFT });
+        self.client.perform_actions(mouse).await.unwrap_or_else(|e| panic!("click in {css}: {e}"));
+    }
+
+    /// Follows "Open the page without the lesson" (a real click) and waits until the
+    /// page without it is drawn.
+    pub async fn leave_lesson(&self) {
+        self.click("#leave-lesson").await;
+        self.until(60, "return !location.hash && document.body.dataset.state === 'ready' && document.getElementById('leave-lesson').hidden").await;
+    }
+
+    /// Replaces the page's `window.print` with a count of its calls
+    /// (`window.__printed`): the browser's print dialog is outside the page, and a
+    /// headless browser's print would hold the next WebDriver print command up.
+    pub async fn spy_print(&self) {
+        self.js("window.__printed = 0; window.print = () => { window.__printed += 1; }; return 0").await;
     }
 
     /// The page's current URL.
@@ -125,12 +200,14 @@ impl Page {
         self.js("return location.href").await.as_str().unwrap_or_default().to_string()
     }
 
-    /// Sets a select's value and fires its input event (as choosing an option does).
+    /// Chooses the option `value` of a select as a person does: a click on the menu,
+    /// then on its option (WebDriver's element click on an `<option>`, which the
+    /// engines turn into the choice and its `input` and `change` events).
     pub async fn choose(&self, css: &str, value: &str) {
-        self.js(&format!(
-            "const s = document.querySelector('{css}'); s.value = '{value}'; s.dispatchEvent(new Event('input')); return s.value"
-        ))
-        .await;
+        self.record(css).await;
+        let option = format!("{css} option[value={}]", serde_json::json!(value));
+        let el = self.client.find(Locator::Css(&option)).await.unwrap_or_else(|e| panic!("{option}: {e}"));
+        el.click().await.unwrap_or_else(|e| panic!("choose {option}: {e}"));
     }
 
     /// Runs a script and returns its value (a promise's, once it settles).
@@ -150,19 +227,7 @@ impl Page {
 
     /// Waits (up to `secs`) until the page state is `want`.
     pub async fn wait_state_for(&self, want: &str, secs: u64) {
-        let deadline = Instant::now() + Duration::from_secs(secs);
-        loop {
-            let state = self.state().await;
-            if state == want {
-                return;
-            }
-            assert!(
-                Instant::now() < deadline,
-                "page state stayed {state:?}, wanted {want:?}; errors: {:?}",
-                self.errors().await
-            );
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
+        self.until(secs, &format!("return document.body.dataset.state === {}", serde_json::json!(want))).await;
     }
 
     /// The errors the page collected (console.error, uncaught errors, CSP violations).
@@ -195,18 +260,49 @@ impl Page {
 
     /// Focuses an element and types keys into it: real keyboard events (WebDriver key
     /// actions), which every engine sends to a slider or a select as a person's keys.
+    /// (The focus is the preparation: a person would Tab there or click.)
     pub async fn keys(&self, css: &str, keys: &str) {
-        let found = self.js(&format!("const e = document.querySelector('{css}'); if (e) e.focus(); return !!e")).await;
-        assert_eq!(found, true, "no element {css}");
+        self.focus(css).await;
+        self.record(css).await;
+        self.type_keys(keys).await;
+    }
+
+    /// Types keys into whatever has the focus (real keyboard events).
+    pub async fn type_keys(&self, keys: &str) {
         let mut typing = KeyActions::new("keyboard".to_string());
         for key in keys.chars() {
             typing = typing.then(KeyAction::Down { value: key }).then(KeyAction::Up { value: key });
         }
-        self.client.perform_actions(typing).await.unwrap_or_else(|e| panic!("keys into {css}: {e}"));
+        self.client.perform_actions(typing).await.unwrap_or_else(|e| panic!("keys {keys:?}: {e}"));
     }
 
-    /// Clicks an element.
+    /// Gives an element the keyboard focus (the preparation of the keys that follow).
+    pub async fn focus(&self, css: &str) {
+        let quoted = serde_json::json!(css);
+        let found = self.js(&format!("const e = document.querySelector({quoted}); if (e) e.focus(); return !!e")).await;
+        assert_eq!(found, true, "no element {css}");
+    }
+
+    /// Replaces the text of a field as a person does: the focus in it, Ctrl+A, then the
+    /// new text typed key by key (each key an `input` event); no Enter.
+    pub async fn fill(&self, css: &str, text: &str) {
+        self.focus(css).await;
+        self.record(css).await;
+        let all = KeyActions::new("keyboard".to_string())
+            .then(KeyAction::Down { value: key::CONTROL })
+            .then(KeyAction::Down { value: 'a' })
+            .then(KeyAction::Up { value: 'a' })
+            .then(KeyAction::Up { value: key::CONTROL })
+            .then(KeyAction::Down { value: key::BACKSPACE })
+            .then(KeyAction::Up { value: key::BACKSPACE });
+        self.client.perform_actions(all).await.unwrap_or_else(|e| panic!("clear {css}: {e}"));
+        self.type_keys(text).await;
+    }
+
+    /// Clicks an element (WebDriver's element click: scrolled into view, a real pointer
+    /// press and release at its centre).
     pub async fn click(&self, css: &str) {
+        self.record(css).await;
         let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
         el.click().await.unwrap_or_else(|e| panic!("{css}: {e}"));
     }
@@ -215,6 +311,7 @@ impl Page {
     /// turns into trusted events): presses at its left end and moves right in `steps`
     /// moves of `step_ms` each.
     pub async fn drag(&self, css: &str, steps: usize, step_ms: u64) {
+        self.record(css).await;
         let el = self.client.find(Locator::Css(css)).await.unwrap_or_else(|e| panic!("{css}: {e}"));
         let width = self
             .js(&format!(
@@ -267,8 +364,54 @@ impl Page {
         path
     }
 
+    /// Clicks `css` and returns the files it downloads, by name (Chromium: they land in
+    /// the session's folder), once every one of `names` is there and complete.
+    pub async fn download(&self, css: &str, names: &[&str]) -> Vec<Vec<u8>> {
+        let dir = session::downloads_of(&self._turn.scratch);
+        for name in names {
+            let _ = std::fs::remove_file(dir.join(name));
+        }
+        self.click(css).await;
+        let complete = || async {
+            let partial = std::fs::read_dir(&dir)
+                .map(|d| d.flatten().any(|e| e.file_name().to_string_lossy().ends_with(".crdownload")))
+                .unwrap_or(false);
+            (!partial && names.iter().all(|n| dir.join(n).exists())).then_some(())
+        };
+        if poll(30, complete).await.is_none() {
+            panic!("{css} did not download {names:?} into {}", dir.display());
+        }
+        names.iter().map(|n| std::fs::read(dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"))).collect()
+    }
+
+    /// As [`Page::download`], one text file.
+    pub async fn download_text(&self, css: &str, name: &str) -> String {
+        let bytes = self.download(css, &[name]).await.remove(0);
+        String::from_utf8(bytes).unwrap_or_else(|e| panic!("{name} is not UTF-8: {e}"))
+    }
+
     /// Ends the test's turn with the browser (as dropping the page does).
     pub async fn close(self) {}
+}
+
+/// The one wait of the page tests: runs `check` every 50 ms until it gives a value, for
+/// `secs` seconds at least 10 (a watchdog against a hang, never a measure of speed);
+/// None if it never did.
+pub async fn poll<T, F, Fut>(secs: u64, mut check: F) -> Option<T>
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Option<T>>,
+{
+    let deadline = Instant::now() + Duration::from_secs(secs.max(10));
+    loop {
+        if let Some(value) = check().await {
+            return Some(value);
+        }
+        if Instant::now() >= deadline {
+            return None;
+        }
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
 }
 
 /// The value at quantile `q` (0 to 1) of a list.
@@ -289,8 +432,22 @@ pub mod key {
     pub const HOME: &str = "\u{e011}";
     /// Arrow right: a slider's next step.
     pub const RIGHT: &str = "\u{e014}";
+    /// Arrow left: a slider's step back, the previous tab.
+    pub const LEFT: &str = "\u{e012}";
     /// Escape: closes a dialog, stops what plays.
     pub const ESCAPE: &str = "\u{e00c}";
     /// Arrow down: the next option of a select.
     pub const DOWN: &str = "\u{e015}";
+    /// Page Up: a slider's larger step (a tenth of its range).
+    pub const PAGE_UP: &str = "\u{e00e}";
+    /// Arrow up: the previous option of a select.
+    pub const UP: &str = "\u{e013}";
+    /// Enter: presses a button, sets a field.
+    pub const ENTER: &str = "\u{e007}";
+    /// Tab: the next control.
+    pub const TAB: &str = "\u{e004}";
+    /// Control, held for a shortcut.
+    pub const CONTROL: char = '\u{e009}';
+    /// Backspace: deletes the selected text.
+    pub const BACKSPACE: char = '\u{e003}';
 }

@@ -99,7 +99,13 @@ impl Engine {
                 args.push(format!("--user-data-dir={}", scratch.join("profile").display()));
                 args.push("--window-size=1280,1000".to_string());
                 let binary = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_string());
-                caps.insert("goog:chromeOptions".into(), json!({ "binary": binary, "args": args }));
+                // Downloads land in the session's folder, without asking, several from one click.
+                let prefs = json!({
+                    "download.default_directory": downloads_of(scratch).display().to_string(),
+                    "download.prompt_for_download": false,
+                    "profile.default_content_setting_values.automatic_downloads": 1,
+                });
+                caps.insert("goog:chromeOptions".into(), json!({ "binary": binary, "args": args, "prefs": prefs }));
             }
             Engine::Firefox => {
                 let profile = scratch.join("profile");
@@ -118,6 +124,12 @@ impl Engine {
         }
         caps
     }
+}
+
+/// The folder a session's downloads land in (Chromium's; the other engines' tests
+/// read no downloads).
+pub(crate) fn downloads_of(scratch: &Path) -> std::path::PathBuf {
+    scratch.join("downloads")
 }
 
 /// WebKitGTK's MiniBrowser, in the multiarch folder Debian installs it to.
@@ -154,6 +166,8 @@ impl Drop for Driver {
 /// An open session: its client and the server behind it.
 struct Session {
     client: Client,
+    /// The session's scratch folder (its profile, its downloads).
+    scratch: std::path::PathBuf,
     _driver: Driver,
 }
 
@@ -171,6 +185,8 @@ fn holders() -> std::sync::MutexGuard<'static, [Option<String>; 3]> {
 /// One test's turn with an engine's session; the next test's turn starts when it drops.
 pub(crate) struct Turn {
     engine: Engine,
+    /// The session's scratch folder.
+    pub(crate) scratch: std::path::PathBuf,
     _guard: OwnedMutexGuard<Option<Session>>,
 }
 
@@ -196,8 +212,9 @@ pub(crate) async fn take_turn(engine: Engine, width: u32, height: u32) -> (Clien
             *guard = Some(open_session(engine).await);
         }
         let client = guard.as_ref().expect("a session").client.clone();
+        let scratch = guard.as_ref().expect("a session").scratch.clone();
         match tokio::time::timeout(Duration::from_secs(15), fresh_page(&client, engine, width, height)).await {
-            Ok(Ok(())) => return (client, Turn { engine, _guard: guard }),
+            Ok(Ok(())) => return (client, Turn { engine, scratch, _guard: guard }),
             Ok(Err(e)) => last_error = e,
             Err(_) => last_error = "no blank page within 15 s".to_string(),
         }
@@ -300,6 +317,7 @@ async fn open_session(engine: Engine) -> Session {
     std::fs::create_dir_all(&scratch).expect("a scratch folder");
     let command = engine.driver(port);
     let driver = spawn_watched(&command, &scratch);
+    std::fs::create_dir_all(downloads_of(&scratch)).expect("a downloads folder");
     let caps = engine.capabilities(&scratch);
     let webdriver = format!("http://127.0.0.1:{port}");
     let client = RUNTIME
@@ -316,7 +334,7 @@ async fn open_session(engine: Engine) -> Session {
         .await
         .expect("the WebDriver runtime runs")
         .unwrap_or_else(|e| panic!("no {} session through `{}`: {e}", engine.name(), command.join(" ")));
-    Session { client, _driver: driver }
+    Session { client, scratch, _driver: driver }
 }
 
 /// Runs `command` under the watchdog, in a process group of its own.

@@ -2,13 +2,12 @@
 //! Chromium's accessibility tree with the result's own figures, its table equal to
 //! the CSV export, the cursor's values read out, the words asked for only once a
 //! drag ends and announced once, no AudioContext before the listener acts, and the
-//! audio trace, the keyboard help, reduced motion and the About panel's diagram; the
+//! audio trace (which ends by itself; its length is the benchmark's), the keyboard help, reduced motion and the About panel's diagram; the
 //! offline file describes its charts within its policy. (axe-core and the Nu checker
 //! over the live DOM are in `layout.rs`.)
 
-use flexarm_e2e::{key, quantile, Page};
+use flexarm_e2e::{key, Page};
 use serde_json::{json, Value};
-use std::time::{Duration, Instant};
 
 /// Opens `hash` afresh and waits for its charts' words.
 async fn open(page: &Page, hash: &str) {
@@ -137,15 +136,11 @@ fn csv_of(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
 /// The table under chart `i`: its header texts and its cells' exact values (data elements).
 async fn table_of(page: &Page, i: usize) -> (Vec<String>, Vec<Vec<Option<f64>>>) {
     let css = format!("#plots figure.plot:nth-of-type({}) .chart-table", i + 1);
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while page
-        .js(&format!("const b = document.querySelector('{css}'); return !b.hidden && !!b.querySelector('tbody tr')"))
-        .await
-        != true
-    {
-        assert!(Instant::now() < deadline, "chart {i}'s table never showed");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    page.until(
+        20,
+        &format!("const b = document.querySelector('{css}'); return !b.hidden && !!b.querySelector('tbody tr')"),
+    )
+    .await;
     let v = page
         .js(&format!("const b = document.querySelector('{css}'); return [[...b.querySelectorAll('thead th')].map(t => t.textContent), [...b.querySelectorAll('tbody tr')].map(r => [...r.children].map(c => {{ const d = c.querySelector('data'); if (d && d.textContent !== String(Number(Number(d.value).toPrecision(4)))) throw new Error('shown ' + d.textContent + ' for ' + d.value); return d ? Number(d.value) : null; }}))]"))
         .await;
@@ -159,12 +154,12 @@ async fn table_of(page: &Page, i: usize) -> (Vec<String>, Vec<Vec<Option<f64>>>)
 async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at_the_cursor() {
     let page = Page::load(1280, 900).await;
     page.described().await;
-    let (head, rows) = csv_of(page.js("return window.flexarm.export('csv')").await.as_str().unwrap());
+    let (head, rows) = csv_of(&page.download_text("#export-csv", "flexarm.csv").await);
     let column = |name: &str| head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no CSV column {name}"));
     let n = rows.len();
     // At most 50 evenly spaced samples, first and last included: round(k (n - 1) / 49).
     let samples: Vec<usize> = (0..50).map(|k| ((k * (n - 1)) as f64 / 49.0).round() as usize).collect();
-    page.click("#plots figure.plot:nth-of-type(1) .chart-table-switch").await;
+    page.click("#plot-0-table-switch").await;
     let (shown_head, table) = table_of(&page, 0).await;
     assert_eq!(shown_head, ["t (s)", "tau1 (N m)", "tau2 (N m)", "tau1_rigid (N m)", "tau2_rigid (N m)"]);
     assert_eq!(table.len(), 50);
@@ -177,14 +172,14 @@ async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at
     let caption = page.text("#plots figure.plot:nth-of-type(1) caption").await;
     assert!(caption.contains("50 of the 2001 samples"), "{caption}");
     // The switch by keyboard: off, and on again.
-    let switch = "#plots figure.plot:nth-of-type(1) .chart-table-switch";
+    let switch = "#plot-0-table-switch";
     page.keys(switch, " ").await;
     let off = page.js(&format!("return [document.querySelector('{switch}').getAttribute('aria-checked'), document.querySelector('#plot-0-table').hidden]")).await;
     assert_eq!(off, json!(["false", true]));
 
     // The cursor at the end, by keyboard: the slider reads out the values there, and
     // the open scene table follows it.
-    page.click("#plots figure.plot:nth-of-type(4) .chart-table-switch").await;
+    page.click("#plot-3-table-switch").await;
     table_of(&page, 3).await;
     page.keys("#time", key::END).await;
     page.described().await;
@@ -196,17 +191,17 @@ async fn the_tables_hold_the_csvs_numbers_and_the_slider_reads_out_the_values_at
         let csv: f64 = last[column(key)].parse().unwrap();
         assert!(close(numbers_after(said, &format!("{name} "))[0], csv), "{name} in {said}");
     }
-    let deadline = Instant::now() + Duration::from_secs(10);
-    loop {
-        let (_, scene) = table_of(&page, 3).await;
-        if scene[0][0] == Some(rows[n - 1][column("t")].parse().unwrap()) {
-            let gap: f64 = rows[n - 1][column("gap")].parse().unwrap();
-            assert_eq!(scene[0][8], Some(gap), "the scene's gap at the cursor");
-            break;
-        }
-        assert!(Instant::now() < deadline, "the scene table did not follow the cursor");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    let end: f64 = rows[n - 1][column("t")].parse().unwrap();
+    page.until(
+        20,
+        &format!(
+            "const d = document.querySelector('#plot-3-table tbody tr data'); return d && Number(d.value) === {end}"
+        ),
+    )
+    .await;
+    let (_, scene) = table_of(&page, 3).await;
+    let gap: f64 = rows[n - 1][column("gap")].parse().unwrap();
+    assert_eq!(scene[0][8], Some(gap), "the scene's gap at the cursor");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }
@@ -216,14 +211,11 @@ async fn watch_announcer(page: &Page) {
     page.js("window.__said = []; new MutationObserver(() => { const t = document.getElementById('announcer').textContent; if (t) window.__said.push(t); }).observe(document.getElementById('announcer'), { childList: true, characterData: true, subtree: true }); return 0").await;
 }
 
-/// What the live region was given once it spoke (and half a second more, for a second message).
+/// What the live region was given once it spoke, read once the page has answered one
+/// more request (the engine's prints: a second message would have come before).
 async fn spoken(page: &Page) -> Vec<String> {
-    let deadline = Instant::now() + Duration::from_secs(5);
-    while said(page).await.is_empty() {
-        assert!(Instant::now() < deadline, "the live region said nothing");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-    tokio::time::sleep(Duration::from_millis(500)).await;
+    page.until(20, "return window.__said.length > 0").await;
+    page.canvas_prints().await;
     said(page).await
 }
 
@@ -236,8 +228,6 @@ async fn said(page: &Page) -> Vec<String> {
 async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
     let page = Page::load(1280, 900).await;
     page.described().await;
-    tokio::time::sleep(Duration::from_millis(500)).await;
-    let mut times = Vec::new();
     for view in ["paper", "flexible"] {
         open(&page, &format!("view={view}")).await;
         watch_announcer(&page).await;
@@ -248,25 +238,17 @@ async fn a_drag_asks_for_the_words_once_it_ends_and_announces_the_chart_once() {
         let spoken = spoken(&page).await;
         let inputs = page.input_times().await;
         assert!(inputs.len() >= 20, "{} inputs", inputs.len());
-        times.extend(inputs);
         let after = f(&page.js("return window.flexarm.words.results").await);
         assert_eq!(after - before, 1.0, "{view}: the words of one state, the last of the drag");
         let (label, description) = charts(&page).await.swap_remove(0);
         assert_eq!(spoken, [format!("{label}. {description}")], "{view}: one announcement");
     }
-    println!(
-        "main thread per input event during a drag of ks ({} events): p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
-        times.len(),
-        quantile(&times, 0.5),
-        quantile(&times, 0.95),
-        quantile(&times, 1.0)
-    );
     // The animation: no words while it plays; at the pause, the values at the cursor.
     open(&page, "view=paper").await;
     watch_announcer(&page).await;
     let before = f(&page.js("return window.flexarm.words.results").await);
     page.click("#play").await;
-    tokio::time::sleep(Duration::from_millis(700)).await;
+    page.until(20, "return window.flexarm.state().t > 20").await;
     page.click("#play").await;
     page.described().await;
     let spoken = spoken(&page).await;
@@ -294,19 +276,14 @@ async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
     page.described().await;
     page.keys("#ctl-ks", key::END).await;
     page.described().await;
-    tokio::time::sleep(Duration::from_millis(500)).await;
     assert_eq!(
         page.js("return window.__audio").await,
         json!({ "contexts": 0, "oscillators": 0 }),
         "no audio before Listen"
     );
     watch_announcer(&page).await;
-    page.click("#plots figure.plot:nth-of-type(1) .chart-listen").await;
-    let deadline = Instant::now() + Duration::from_secs(5);
-    while said(&page).await.is_empty() {
-        assert!(Instant::now() < deadline, "nothing was said");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    page.click("#plot-0-listen").await;
+    page.until(20, "return window.__said.length > 0").await;
     let words = said(&page).await.remove(0);
     assert!(
         words.starts_with("Listening to Joint torques, 3 s a series")
@@ -331,22 +308,15 @@ async fn no_audio_starts_before_the_listener_acts_and_listen_plays_the_chart() {
     assert_eq!(audio["contexts"], 1, "one AudioContext, made by the click");
     assert!(f(&audio["oscillators"]) >= 2.0 + tau1_clicks, "a tone a series and a click a crossing: {audio}");
     assert_eq!(listening(&page, 0).await, "true");
-    page.keys("#plots figure.plot:nth-of-type(1) .chart-listen", key::ESCAPE).await;
+    page.keys("#plot-0-listen", key::ESCAPE).await;
     assert_eq!(listening(&page, 0).await, "false", "Escape stops it");
-    // The key `l` on the force chart, at the fastest speed: it plays and ends by itself.
+    // The key `l` on the force chart, at the fastest speed: it plays and ends by itself
+    // (how long it plays is the benchmark's figure).
     page.choose("#listen-seconds", "2").await;
-    page.keys("#plots figure.plot:nth-of-type(2) .chart-table-switch", "l").await;
-    let started = Instant::now();
+    page.keys("#plot-1-table-switch", "l").await;
     assert_eq!(listening(&page, 1).await, "true");
-    while !said(&page).await.iter().any(|s| s.starts_with("Listening to Contact force, 2 s a series")) {
-        assert!(started.elapsed() < Duration::from_secs(5), "{:?}", said(&page).await);
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-    while listening(&page, 1).await == "true" {
-        assert!(started.elapsed() < Duration::from_secs(8), "it does not end by itself");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-    assert!(started.elapsed() > Duration::from_millis(1900), "it played its 2 s");
+    page.until(20, "return window.__said.some(s => s.startsWith('Listening to Contact force, 2 s a series'))").await;
+    page.until(30, "return document.getElementById('plot-1-listen').getAttribute('aria-pressed') === 'false'").await;
     assert_eq!(page.js("return window.__audio.contexts").await, 1, "the same AudioContext again");
     // The sweep's charts are not against time: no Listen there.
     page.goto(&format!("{}#view=sweep&n=3", page.url)).await;
@@ -406,7 +376,9 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     page.described().await;
     assert_eq!(page.js("return matchMedia('(prefers-reduced-motion: reduce)').matches").await, true);
     assert_eq!(page.js(animations).await, 0, "reduced motion: no transition");
-    tokio::time::sleep(Duration::from_millis(1000)).await;
+    // Had it started by itself, its first frames would have moved the time by now: the
+    // page has drawn and described the state, and answers one more request.
+    page.canvas_prints().await;
     assert_eq!(
         page.js("return [window.flexarm.state().t, document.getElementById('play').getAttribute('aria-pressed')]")
             .await,
@@ -414,13 +386,11 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     );
     page.cdp("Emulation.setEmulatedMedia", json!({ "features": [] })).await;
 
-    // The About panel: the model's diagram as SVG elements, named by its caption.
-    page.js("document.getElementById('about').open = true; return 0").await;
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while page.js("return document.querySelector('#about-diagram-art svg') !== null").await != true {
-        assert!(Instant::now() < deadline, "no diagram");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    // The About panel, opened by its summary: the model's diagram as SVG elements,
+    // named by its caption.
+    page.click("#about summary").await;
+    assert_eq!(page.js("return document.getElementById('about').open").await, true);
+    page.until(20, "return document.querySelector('#about-diagram-art svg') !== null").await;
     let svg = page.js("const s = document.querySelector('#about-diagram-art svg'); return [s.getAttribute('role'), s.getAttribute('aria-labelledby'), s.querySelectorAll('text').length, s.querySelectorAll('polyline').length, s.getBoundingClientRect().width > 300]").await;
     let file = std::fs::read_to_string(flexarm_e2e::repo_root().join("docs/diagram.svg")).unwrap();
     assert_eq!(
@@ -442,14 +412,41 @@ async fn the_offline_file_describes_its_charts_and_shows_the_diagram_within_its_
         assert!(label.contains(" at ") || label.contains(" to "), "{label}");
         assert!(description.split_whitespace().count() >= 20, "{label}: {description}");
     }
-    page.js("document.getElementById('about').open = true; return 0").await;
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while page.js("return document.querySelector('#about-diagram-art svg') !== null").await != true {
-        assert!(Instant::now() < deadline, "no diagram offline; errors: {:?}", page.errors().await);
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-    page.click("#plots figure.plot:nth-of-type(2) .chart-table-switch").await;
+    page.click("#about summary").await;
+    page.until(20, "return document.querySelector('#about-diagram-art svg') !== null").await;
+    page.click("#plot-1-table-switch").await;
     table_of(&page, 1).await;
     assert_eq!(page.errors().await, Vec::<String>::new(), "no CSP violation offline");
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_time_charts_listen_button_plays_its_chart_and_escape_stops_it() {
+    let page = Page::open(1280, 900).await;
+    for hash in ["view=paper&replay=flexible", "view=flexible&dwell=1&replay=flexible"] {
+        open(&page, hash).await;
+        watch_announcer(&page).await;
+        let shown = page
+            .js("return [...document.querySelectorAll('.chart-listen')].filter(b => b.getClientRects().length > 0).map(b => [b.id, b.getAttribute('aria-label')])")
+            .await;
+        let shown = shown.as_array().unwrap().clone();
+        assert!(shown.len() >= 2, "{hash}: {shown:?}");
+        for button in shown {
+            let (id, label) = (button[0].as_str().unwrap(), button[1].as_str().unwrap());
+            page.js("window.__said.length = 0; return 0").await;
+            page.click(&format!("#{id}")).await;
+            let pressed = format!("return document.getElementById('{id}').getAttribute('aria-pressed')");
+            assert_eq!(page.js(&pressed).await, "true", "{hash}: {id}");
+            let said = page.until(20, "return window.__said.length > 0 && window.__said[0]").await;
+            let said = said.as_str().unwrap();
+            assert!(
+                said.starts_with("Listening to ") && said.ends_with("Escape stops."),
+                "{hash}: {id} ({label}): {said}"
+            );
+            page.keys(&format!("#{id}"), key::ESCAPE).await;
+            assert_eq!(page.js(&pressed).await, "false", "{hash}: {id}: Escape stops it");
+        }
+    }
+    assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }

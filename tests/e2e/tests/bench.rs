@@ -306,3 +306,116 @@ fn lighthouse_scores() {
         );
     }
 }
+
+/// A figure beside its target, and whether the target holds.
+fn against(figure: f64, unit: &str, target: &str, holds: bool) -> String {
+    format!("{figure:.1} {unit} (target {target}: {})", if holds { "holds" } else { "MISSED" })
+}
+
+/// Long animation frames after the first plots, and scripts of the page that ran for
+/// more than 50 ms within any frame (the browser's own first frames, while it parses
+/// and lays out a fresh page, are the startup's figures above).
+async fn long_work(page: &Page) -> Vec<f64> {
+    page.numbers(
+        "const first = window.flexarm.firstReady || 0;
+         return window.flexarm.longFrames.filter(f => f.start > first
+           || f.scripts.some(s => Number(s.split(' ').slice(-2)[0]) > 50)).map(f => f.duration)",
+    )
+    .await
+}
+
+/// The targets the page tests do not time (they check the order of events instead):
+/// no long animation frame in the heavy cases; a refusal of a link over the budget
+/// shown within 5 s; 1 to 6 history writes in 3 s of playing; the Paper view shown
+/// within 5 s while a long sweep computes; Listen's 2 s trace playing its 2 s and
+/// ending by itself; the main thread per input of a drag.
+#[tokio::test(flavor = "multi_thread")]
+#[ignore = "benchmark: run by cargo xtask bench"]
+async fn the_heavy_cases_and_the_timed_targets() {
+    use flexarm_e2e::key;
+    use std::time::{Duration, Instant};
+    let page = Page::open(1280, 720).await;
+    let heavy = [
+        ("a link of 200000 steps and 20 modes, a key while it runs", "steps=200000&modes=20", true),
+        ("the same run to its end, a toggle while it runs", "steps=200000&modes=20&ks=20", false),
+        ("a 201-point sweep", "view=sweep&n=201", false),
+    ];
+    for (what, hash, key_while) in heavy {
+        quiet().await;
+        page.client.goto("about:blank").await.unwrap();
+        page.client.goto(&format!("{}#{hash}", page.url)).await.unwrap();
+        page.until(60, "return window.flexarm.events && window.flexarm.events.length > 0").await;
+        if key_while {
+            page.keys("#ctl-ks", key::END).await;
+        } else if hash.contains("ks=20") {
+            page.click("#view-wrist").await;
+        }
+        page.settle(300).await;
+        let frames = long_work(&page).await;
+        println!(
+            "page: {what}: long animation frames after the first plots {} (longest {})",
+            frames.len(),
+            against(longest(&frames), "ms", "none over 50 ms", frames.is_empty())
+        );
+    }
+    // A link over the output budget: refused, at once.
+    quiet().await;
+    page.client.goto("about:blank").await.unwrap();
+    let started = Instant::now();
+    page.client.goto(&format!("{}#steps=200000&modes=10&beam_points=1001&compare=1", page.url)).await.unwrap();
+    page.settle(60).await;
+    let secs = started.elapsed().as_secs_f64();
+    println!("page: a link over the output budget refused in {}", against(secs, "s", "under 5 s", secs < 5.0));
+    // Playing writes the URL a few times, not once a frame.
+    page.client.goto("about:blank").await.unwrap();
+    page.goto(&page.url.clone()).await;
+    page.js("window.replaced = 0; const r = history.replaceState.bind(history); history.replaceState = (...a) => { window.replaced += 1; r(...a); }; return 0").await;
+    page.click("#play").await;
+    tokio::time::sleep(Duration::from_secs(3)).await;
+    page.click("#play").await;
+    let writes = page.js("return window.replaced").await.as_f64().unwrap_or(f64::NAN);
+    println!(
+        "page: history writes in 3 s of playing: {}",
+        against(writes, "", "1 to 6", (1.0..=6.0).contains(&writes))
+    );
+    // The Paper view while a long sweep computes.
+    quiet().await;
+    page.client.goto("about:blank").await.unwrap();
+    page.client.goto(&format!("{}#steps=20000&view=sweep&n=201", page.url)).await.unwrap();
+    page.until(60, "return !document.getElementById('progress').hidden").await;
+    let started = Instant::now();
+    page.click("#tab-paper").await;
+    page.settle(60).await;
+    let secs = started.elapsed().as_secs_f64();
+    println!("page: the Paper view shown during a 201-point sweep in {}", against(secs, "s", "under 5 s", secs < 5.0));
+    // Listen at 2 s a series: it plays its 2 s and ends by itself.
+    page.client.goto("about:blank").await.unwrap();
+    page.goto(&page.url.clone()).await;
+    page.choose("#listen-seconds", "2").await;
+    let started = Instant::now();
+    page.click("#plot-1-listen").await;
+    page.until(20, "return document.getElementById('plot-1-listen').getAttribute('aria-pressed') === 'false'").await;
+    let secs = started.elapsed().as_secs_f64();
+    println!(
+        "page: Listen's 2 s trace of the force chart ended after {}",
+        against(secs, "s", "1.9 s to 8 s", (1.9..8.0).contains(&secs))
+    );
+    // The main thread per input event during drags, with the words once the drag ends.
+    let mut times = Vec::new();
+    for view in ["paper", "flexible"] {
+        page.client.goto("about:blank").await.unwrap();
+        page.goto(&format!("{}#view={view}", page.url)).await;
+        page.js("window.flexarm.inputTimes.length = 0; return 0").await;
+        page.drag("#ctl-ks", 40, 16).await;
+        page.settle(60).await;
+        times.extend(page.input_times().await);
+    }
+    let p95 = quantile(&times, 0.95);
+    println!(
+        "page: main thread per input event during a drag of ks ({} events, sources): p50 {:.2} ms, p95 {}",
+        times.len(),
+        quantile(&times, 0.5),
+        against(p95, "ms", "under 12 ms", p95 < 12.0)
+    );
+    page.close().await;
+}

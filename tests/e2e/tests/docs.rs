@@ -78,3 +78,41 @@ async fn the_stylesheets_and_math_font_load_and_the_page_fits_a_phone() {
     assert!(scroll <= inner + 1.0, "the page is {scroll} px wide in a {inner} px window");
     page.close().await;
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_link_of_the_page_to_the_docs_opens_its_section() {
+    let dist = repo_root().join("dist");
+    let page = Page::open_serving(&dist, "/", 1280, 900).await;
+    // Where each link shows: the hold's note in the Flexible view, the About panel, the footer.
+    async fn open(page: &Page) {
+        page.client.goto("about:blank").await.unwrap();
+        page.goto(&format!("{}#view=flexible&dwell=1", page.url)).await;
+        page.click("#about summary").await;
+    }
+    open(&page).await;
+    let links = page
+        .js("return [...document.querySelectorAll('a[href^=\"docs/\"]')].filter(a => a.getClientRects().length > 0 && a.checkVisibility()).map(a => a.getAttribute('href'))")
+        .await;
+    let links: Vec<String> = links.as_array().unwrap().iter().map(|l| l.as_str().unwrap().to_string()).collect();
+    assert!(links.len() >= 6, "{links:?}");
+    for (k, href) in links.iter().enumerate() {
+        if k > 0 {
+            open(&page).await;
+        }
+        // The k-th shown link, marked for the click (a preparation: the click is real).
+        page.js(&format!("[...document.querySelectorAll('a[href^=\"docs/\"]')].filter(a => a.getClientRects().length > 0 && a.checkVisibility())[{k}].dataset.probe = 'here'; return 0")).await;
+        page.click("a[data-probe='here']").await;
+        let (path, fragment) = href.split_once('#').unwrap_or((href.as_str(), ""));
+        let arrived = format!(
+            "return location.pathname.endsWith('/{path}') && document.readyState === 'complete' && ({} || document.getElementById({}) !== null)",
+            fragment.is_empty(),
+            serde_json::json!(fragment)
+        );
+        page.until(30, &arrived).await;
+        assert_eq!(
+            page.js("return location.hash").await.as_str().unwrap(),
+            if fragment.is_empty() { String::new() } else { format!("#{fragment}") }
+        );
+    }
+    page.close().await;
+}

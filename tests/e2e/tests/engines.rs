@@ -7,9 +7,12 @@
 //! - a keyboard change (Home) and a pointer drag of a slider change its value and
 //!   redraw the plots;
 //! - a link's hash opens its state (the values, the view, the toggles, the time);
-//! - the CSV export equals the native core's for the exported params, bit for bit, and
-//!   every chart exports as a PNG;
-//! - each of the four views draws every chart, each unlike the others;
+//! - the CSV download equals the native core's for the exported params, bit for bit,
+//!   and every chart downloads as a PNG (real clicks; the files read where the page
+//!   saves them);
+//! - the Experiments menu opens an experiment by pointer and by keyboard, Print
+//!   worksheet makes the worksheet, Customise for class opens and writes its link;
+//! - each of the four views draws every chart, each unlike the others (by its tab);
 //! - the main-thread fallback (`?worker=0`) draws and reacts to a control.
 //!
 //! Chromium runs these and more in the other files. Each engine has one session for the
@@ -121,29 +124,113 @@ async fn a_link_opens_its_state(engine: Engine) {
     }
 }
 
+/// Watches the page's downloads: each `<a download>` the page clicks is kept with its
+/// file's bytes as base64 (read from the blob its URL was made of), in place of the
+/// browser's saving, which the engines' drivers do not expose alike.
+const DOWNLOAD_SPY: &str = "window.__downloads = [];
+    const blobs = new Map();
+    const make = URL.createObjectURL;
+    URL.createObjectURL = (blob) => { const url = make(blob); blobs.set(url, blob); return url; };
+    HTMLAnchorElement.prototype.click = function () {
+      const name = this.download;
+      blobs.get(this.href).arrayBuffer().then(b => {
+        let s = ''; for (const x of new Uint8Array(b)) s += String.fromCharCode(x);
+        window.__downloads.push([name, btoa(s)]);
+      });
+    };
+    return 0";
+
+/// Clicks `css` and returns the files it downloads (`count` of them), by name.
+async fn downloads(page: &Page, css: &str, count: usize) -> Vec<(String, Vec<u8>)> {
+    page.js("window.__downloads.length = 0; return 0").await;
+    page.click(css).await;
+    let files = page.until(30, &format!("return window.__downloads.length >= {count} && window.__downloads")).await;
+    files
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            let bytes = base64::engine::general_purpose::STANDARD.decode(f[1].as_str().unwrap()).unwrap();
+            (f[0].as_str().unwrap().to_string(), bytes)
+        })
+        .collect()
+}
+
 async fn csv_and_png_export(engine: Engine) {
     for origin in ORIGINS {
         let (page, base) = open(engine, origin).await;
         assert_eq!(load(&page, &format!("{base}#ks=25&modes=5")).await, "ready", "{}", context(&page, origin).await);
-        let json = page.js("return window.flexarm.export('json')").await;
-        let exported: Value = serde_json::from_str(json.as_str().expect("the JSON export")).unwrap();
+        page.js(DOWNLOAD_SPY).await;
+        let (name, json) = downloads(&page, "#export-json", 1).await.remove(0);
+        assert_eq!(name, "flexarm.json");
+        let exported: Value = serde_json::from_slice(&json).expect("the JSON download");
         let params = flexarm::Params::from_value(exported["params"].clone()).unwrap();
         assert_eq!((params.ks, params.modes), (25.0, 5));
         let native = flexarm::simulate(&params).unwrap();
-        let csv = page.js("return window.flexarm.export('csv')").await;
-        assert!(
-            csv.as_str().unwrap() == native.to_csv(),
-            "{}: the CSV is not the core's",
-            context(&page, origin).await
-        );
-        for panel in VIEWS[0].panels {
-            let url = page.js(&format!("return window.flexarm.export('{}')", panel.id)).await;
-            let data = url.as_str().and_then(|u| u.strip_prefix("data:image/png;base64,"));
-            let data = data.unwrap_or_else(|| panic!("{}: {} is not a PNG data URL", panel.id, engine.name()));
-            let png = base64::engine::general_purpose::STANDARD.decode(data).unwrap();
+        let (_, csv) = downloads(&page, "#export-csv", 1).await.remove(0);
+        assert!(csv == native.to_csv().into_bytes(), "{}: the CSV is not the core's", context(&page, origin).await);
+        let pngs = downloads(&page, "#export-png", VIEWS[0].panels.len()).await;
+        for (panel, (name, png)) in VIEWS[0].panels.iter().zip(&pngs) {
+            assert_eq!(name, &format!("flexarm-paper-{}.png", panel.id));
             assert_eq!(&png[1..4], b"PNG", "{}", panel.id);
             assert!(png.len() > 5000, "{}: {} bytes, {}", panel.id, png.len(), context(&page, origin).await);
         }
+        assert_eq!(page.errors().await, Vec::<String>::new(), "{} {origin:?}", engine.name());
+    }
+}
+
+/// What a lesson needs of the page: the Experiments menu (by pointer and by keyboard),
+/// Print worksheet, Customise for class.
+async fn lesson_controls(engine: Engine) {
+    use flexarm::lesson::EXPERIMENTS;
+    for origin in ORIGINS {
+        let (page, base) = open(engine, origin).await;
+        assert_eq!(load(&page, &base).await, "ready", "{}", context(&page, origin).await);
+        page.until(30, "return document.querySelectorAll('#experiments-list a').length > 2").await;
+        for (i, e) in EXPERIMENTS.iter().take(2).enumerate() {
+            if i > 0 {
+                page.leave_lesson().await;
+                page.until(30, "return document.querySelectorAll('#experiments-list a').length > 2").await;
+            }
+            let link = format!("#experiments-list a[href=\"#{}\"]", e.link());
+            if i == 0 {
+                page.click("#experiments summary").await;
+                page.click(&link).await;
+            } else {
+                page.keys("#experiments summary", key::ENTER).await;
+                page.type_keys(&key::TAB.repeat(i + 1)).await;
+                page.record(&link).await;
+                page.type_keys(key::ENTER).await;
+            }
+            page.until(
+                60,
+                &format!(
+                    "return window.flexarm.state().lesson.exp === '{}' && document.body.dataset.state === 'ready'",
+                    e.id
+                ),
+            )
+            .await;
+            assert_eq!(
+                page.js("return document.getElementById('experiment-panel').hidden").await,
+                false,
+                "{}",
+                context(&page, origin).await
+            );
+            assert!(page.text("#experiment-title").await.contains(e.title), "{}", context(&page, origin).await);
+        }
+        page.spy_print().await;
+        page.click("#print-worksheet").await;
+        page.until(30, "return window.__printed === 1 && document.getElementById('worksheet').dataset.ready === 'true' && document.querySelector('#worksheet .ws-link svg') !== null").await;
+        page.leave_lesson().await;
+        page.click("#customise-open").await;
+        assert_eq!(
+            page.js("return document.getElementById('customise').hidden").await,
+            false,
+            "{}",
+            context(&page, origin).await
+        );
+        page.click("#cust-theme").await;
+        page.until(20, "return document.getElementById('cust-link').value.includes('theme=projector')").await;
         assert_eq!(page.errors().await, Vec::<String>::new(), "{} {origin:?}", engine.name());
     }
 }
@@ -207,6 +294,11 @@ macro_rules! in_engine {
             #[tokio::test(flavor = "multi_thread")]
             async fn the_csv_is_the_cores_and_every_chart_exports_as_png() {
                 csv_and_png_export($engine).await;
+            }
+
+            #[tokio::test(flavor = "multi_thread")]
+            async fn the_experiments_menu_print_worksheet_and_customise_work() {
+                lesson_controls($engine).await;
             }
 
             #[tokio::test(flavor = "multi_thread")]

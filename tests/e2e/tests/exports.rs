@@ -1,67 +1,48 @@
 //! Exports and the offline file, in headless Chromium.
-//! - The JSON export is the native core's `Results` for the exported params, byte for
-//!   byte (the same code in wasm, the same libm), and so is the CSV; each chart exports
-//!   as a PNG; the buttons download the files from blob URLs.
-//! - The sweep's CSV equals the core's `sweep_csv` and `flexarm sweep` with the same
+//! - The JSON download is the native core's `Results` for the exported params, byte for
+//!   byte (the same code in wasm, the same libm), and so is the CSV; each chart
+//!   downloads as a PNG and as an SVG with its caption (real clicks, real downloads).
+//! - The sweep's CSV download equals the core's `sweep_csv` and `flexarm sweep` with the same
 //!   arguments, linear and log-spaced (refused values are gaps, each listed on the page).
 //! - `dist/` works under a sub-path (`/flexarm/`): every request stays under it, the
 //!   worker runs, every chart is drawn.
 //! - The offline file opens from disk: one inline script and style under a CSP with no
 //!   `unsafe-inline`, its worker from a blob URL, every chart drawn, and a control redraws.
 
-use base64::Engine;
 use flexarm::model::sweep::{sweep, sweep_csv, SweepRequest};
 use flexarm::model::Params;
 use flexarm_e2e::{dist_dir, key, offline_url, repo_root, Page};
 use serde_json::Value;
 
 #[tokio::test(flavor = "multi_thread")]
-async fn exports_give_the_command_lines_numbers_and_each_plot_as_png() {
+async fn the_download_buttons_give_the_command_lines_numbers_and_each_plot_as_png_and_svg() {
     let page = Page::open(1280, 1000).await;
     page.goto(&format!("{}#ks=25&surface.profile=parabolic&planning=task&modes=5", page.url)).await;
-    let json = page.js("return window.flexarm.export('json')").await;
-    let exported: Value = serde_json::from_str(json.as_str().unwrap()).unwrap();
+    // Each button downloads its file (real clicks; the files land in the browser's
+    // download folder).
+    let json = page.download_text("#export-json", "flexarm.json").await;
+    let exported: Value = serde_json::from_str(&json).unwrap();
     let params = Params::from_value(exported["params"].clone()).unwrap();
     assert_eq!((params.ks, params.modes), (25.0, 5));
     let native = flexarm::simulate(&params).unwrap();
     // The page's solver is the same code compiled to wasm, with the same libm: the same bits.
-    assert_eq!(json.as_str().unwrap(), serde_json::to_string(&native).unwrap());
-    let csv = page.js("return window.flexarm.export('csv')").await;
-    assert_eq!(csv.as_str().unwrap(), native.to_csv());
-    assert!(csv.as_str().unwrap().contains("# peak_penetration = "));
-    for plot in ["torque", "force", "beam", "scene"] {
-        let url = page.js(&format!("return window.flexarm.export('{plot}')")).await;
-        let data = url.as_str().unwrap().strip_prefix("data:image/png;base64,").expect("a PNG data URL");
-        let png = base64::engine::general_purpose::STANDARD.decode(data).unwrap();
+    assert_eq!(json, serde_json::to_string(&native).unwrap());
+    let csv = page.download_text("#export-csv", "flexarm.csv").await;
+    assert_eq!(csv, native.to_csv());
+    assert!(csv.contains("# peak_penetration = "));
+    let plots = ["torque", "force", "beam", "scene"];
+    let names: Vec<String> = plots.iter().map(|p| format!("flexarm-paper-{p}.png")).collect();
+    let pngs = page.download("#export-png", &names.iter().map(String::as_str).collect::<Vec<_>>()).await;
+    for (plot, png) in plots.iter().zip(&pngs) {
         assert_eq!(&png[1..4], b"PNG", "{plot}");
         assert!(png.len() > 5000, "{plot}: {} bytes", png.len());
     }
-    // The buttons download files, offline, from blob URLs.
-    page.js("window.downloads = [];
-         HTMLAnchorElement.prototype.click = function () { window.downloads.push([this.download, this.href]); };
-         return 0")
-        .await;
-    for id in ["#export-csv", "#export-json", "#export-png"] {
-        page.click(id).await;
+    let names: Vec<String> = plots.iter().map(|p| format!("flexarm-paper-{p}.svg")).collect();
+    let svgs = page.download("#export-svg", &names.iter().map(String::as_str).collect::<Vec<_>>()).await;
+    for (plot, svg) in plots.iter().zip(&svgs) {
+        let svg = std::str::from_utf8(svg).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("Link:"), "{plot}: an SVG with its caption");
     }
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
-    while page.js("return window.downloads.length").await.as_u64().unwrap() < 6 && std::time::Instant::now() < deadline
-    {
-        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
-    }
-    let downloads = page.js("return window.downloads").await;
-    let names: Vec<&str> = downloads.as_array().unwrap().iter().map(|d| d[0].as_str().unwrap()).collect();
-    for name in [
-        "flexarm.csv",
-        "flexarm.json",
-        "flexarm-paper-torque.png",
-        "flexarm-paper-force.png",
-        "flexarm-paper-beam.png",
-        "flexarm-paper-scene.png",
-    ] {
-        assert!(names.contains(&name), "{name} not downloaded: {names:?}");
-    }
-    assert!(downloads.as_array().unwrap().iter().all(|d| d[1].as_str().unwrap().starts_with("blob:")));
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -79,9 +60,9 @@ async fn the_sweep_csv_equals_the_cores() {
         ),
     ] {
         assert_eq!(page.open_hash(hash).await, "ready", "{hash}");
-        let csv = page.js("return window.flexarm.export('sweep-csv')").await;
+        let csv = page.download_text("#export-sweep", "flexarm-sweep.csv").await;
         let native = sweep_csv(&sweep(&Params::default(), &req).unwrap());
-        assert_eq!(csv.as_str().unwrap(), native, "{hash}");
+        assert_eq!(csv, native, "{hash}");
         // And the command line with the same arguments, byte for byte.
         let (from, to, n) = (req.from.to_string(), req.to.to_string(), req.n.to_string());
         let mut args = vec!["run", "-q", "--bin", "flexarm", "--", "sweep", "--param", &req.key, "--from", &from];
@@ -92,11 +73,7 @@ async fn the_sweep_csv_equals_the_cores() {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
         let out = std::process::Command::new(cargo).args(&args).current_dir(repo_root()).output().unwrap();
         assert!(out.status.success(), "flexarm sweep: {}", String::from_utf8_lossy(&out.stderr));
-        assert_eq!(
-            csv.as_str().unwrap(),
-            String::from_utf8(out.stdout).unwrap(),
-            "{hash}: the page and `flexarm sweep`"
-        );
+        assert_eq!(csv, String::from_utf8(out.stdout).unwrap(), "{hash}: the page and `flexarm sweep`");
         let refused = native.lines().skip(1).filter(|l| l.split(',').nth(1).is_some_and(|e| !e.is_empty())).count();
         let listed = page.js("return document.querySelectorAll('#sweep-refused li').length").await;
         assert_eq!(listed.as_u64().unwrap() as usize, refused, "{hash}: every refused value is listed");

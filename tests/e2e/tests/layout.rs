@@ -12,8 +12,6 @@
 //!   open; axe-core finds nothing at a phone's 390 px either (the notice, the About
 //!   panel and "More" open).
 
-use std::time::{Duration, Instant};
-
 use flexarm_e2e::{key, repo_root, Page};
 use serde_json::Value;
 
@@ -31,7 +29,7 @@ const SMALLEST_TEXT: &str = "let min = 1e9, what = '';
 async fn the_page_fits_a_projector_and_a_phone() {
     for (width, height, name) in [(1280, 720, "projector-1280x720.png"), (390, 844, "phone-390x844.png")] {
         let page = Page::load(width, height).await;
-        page.js("document.getElementById('about').open = true; return 0").await;
+        page.click("#about summary").await;
         let overflow = page.js("return [document.documentElement.scrollWidth, window.innerWidth]").await;
         let (scroll, inner) = (overflow[0].as_f64().unwrap(), overflow[1].as_f64().unwrap());
         assert!(scroll <= inner, "{width}x{height}: the page is {scroll} px wide in a {inner} px window");
@@ -40,7 +38,7 @@ async fn the_page_fits_a_projector_and_a_phone() {
         if width < 600 {
             // At phone width the controls wrap under the plots.
             let order = page
-                .js("return document.getElementById('controls').getBoundingClientRect().top > document.getElementById('plots').getBoundingClientRect().bottom")
+                .js("window.scrollTo(0, 0); return document.getElementById('controls').getBoundingClientRect().top > document.getElementById('plots').getBoundingClientRect().bottom")
                 .await;
             assert_eq!(order, true, "the controls are not under the plots");
         }
@@ -94,9 +92,7 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
         let charts = if replay == "replay=none" { 4 } else { 5 };
         assert_eq!(page.js("return window.flexarm.layout().then(l => l.length)").await, charts, "{view} {replay}");
         for width in [360u32, 390, 480, 768, 1024, 1280, 1600, 1920] {
-            page.resize(width, 900).await;
-            tokio::time::sleep(std::time::Duration::from_millis(200)).await;
-            page.settle(120).await;
+            page.resize_and_draw(width, 900).await;
             let layouts = page.js("return window.flexarm.layout()").await;
             for (i, l) in layouts.as_array().unwrap().iter().enumerate() {
                 let (w, h) = (l["width"].as_f64().unwrap(), l["height"].as_f64().unwrap());
@@ -155,14 +151,22 @@ async fn the_about_panel_shows_the_model_its_defaults_and_every_decision() {
     assert_eq!(rule, true);
 }
 
-/// Opens every new panel: the tables of the view's charts, the About panel, the more settings.
+/// Opens every panel as a person does, by real clicks: the About panel and "More
+/// settings" (their summaries) and each shown chart's Table switch; waits until the
+/// tables and the diagram show.
 async fn open_panels(page: &Page) {
-    page.js("document.getElementById('about').open = true; document.getElementById('more').open = true; for (const f of document.querySelectorAll('#plots figure.plot')) if (!f.hidden) f.querySelector('.chart-table-switch').click(); return 0").await;
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while page.js("return [...document.querySelectorAll('#plots figure.plot')].every(f => f.hidden || !f.querySelector('.chart-table').hidden) && document.querySelector('#about-diagram-art svg') !== null").await != true {
-        assert!(Instant::now() < deadline, "the tables or the diagram never showed");
-        tokio::time::sleep(Duration::from_millis(50)).await;
+    for details in ["about", "more"] {
+        if page.js(&format!("return document.getElementById('{details}').open")).await != true {
+            page.click(&format!("#{details} summary")).await;
+        }
     }
+    let shown = page.js("return [...document.querySelectorAll('#plots figure.plot')].map(f => !f.hidden)").await;
+    for (i, on) in shown.as_array().unwrap().iter().enumerate() {
+        if on == true {
+            page.click(&format!("#plot-{i}-table-switch")).await;
+        }
+    }
+    page.until(20, "return [...document.querySelectorAll('#plots figure.plot')].every(f => f.hidden || !f.querySelector('.chart-table').hidden) && document.querySelector('#about-diagram-art svg') !== null").await;
 }
 
 #[tokio::test(flavor = "multi_thread")]
@@ -189,10 +193,12 @@ async fn axe_and_the_nu_checker_find_nothing_in_any_view_with_every_panel_and_th
         open_panels(&page).await;
         page.js(&format!("{axe}\nreturn 0")).await;
         assert_eq!(page.js(run_axe).await, serde_json::json!([]), "{view} with its tables and the About panel open");
-        page.js("document.getElementById('keys-open').click(); return 0").await;
+        page.click("#keys-open").await;
+        assert_eq!(page.js("return document.getElementById('keys').open").await, true, "Keys opens its dialog");
         assert_eq!(page.js(run_axe).await, serde_json::json!([]), "{view} with the keys dialog open");
         files.push(save(format!("{view}-panels"), &page.js("return document.documentElement.outerHTML").await));
-        page.js("document.getElementById('keys').close(); return 0").await;
+        page.click("#keys-close").await;
+        assert_eq!(page.js("return document.getElementById('keys').open").await, false, "Close closes it");
     }
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
@@ -223,6 +229,7 @@ async fn axe_finds_no_accessibility_issue_in_any_view_on_a_phone() {
         let page = Page::open(width, height).await;
         for view in ["paper", "flexible", "compare", "sweep"] {
             page.goto(&format!("{}#view={view}&n=5&bogus=1&replay=flexible", page.url)).await;
+            // Prepared by script: these summaries' clicks are tested above.
             page.js(
                 "document.getElementById('about').open = true; document.getElementById('more').open = true; return 0",
             )

@@ -3,8 +3,6 @@
 //! worksheet printed to two A4 pages; the projector theme under axe; the embedded mode
 //! in an 800 x 500 iframe; and the offline file's Open a link field.
 
-use std::time::{Duration, Instant};
-
 use fantoccini::wd::PrintConfiguration;
 use fantoccini::Locator;
 use flexarm::lesson::{mystery_code, EXPERIMENTS};
@@ -12,19 +10,9 @@ use flexarm_e2e::{key, repo_root, Page};
 use flexarm_server::StaticServer;
 use serde_json::Value;
 
-/// Waits (up to 20 s) until `script` returns true.
-async fn wait_for(page: &Page, script: &str) {
-    let deadline = Instant::now() + Duration::from_secs(20);
-    while page.js(script).await != Value::Bool(true) {
-        assert!(Instant::now() < deadline, "still false: {script}");
-        tokio::time::sleep(Duration::from_millis(100)).await;
-    }
-}
-
-/// Sets the hash as a person editing the address would, and waits for the plots.
+/// Edits the address as a person would, and waits for the plots.
 async fn edit_link(page: &Page, hash: &str) {
-    page.js(&format!("document.body.dataset.state = 'editing'; location.hash = '{hash}'; return 0")).await;
-    page.wait_state("ready").await;
+    assert_eq!(page.edit_hash(hash.trim_start_matches('#')).await, "ready", "{hash}");
 }
 
 async fn param(page: &Page, key: &str) -> Value {
@@ -42,7 +30,7 @@ async fn a_locked_control_cannot_be_changed_by_drag_keyboard_or_an_edited_link()
     // A disabled control takes no keys: WebDriver may refuse them, the value stays.
     let ks = page.client.find(Locator::Css("#ctl-ks")).await.unwrap();
     let _ = ks.send_keys(key::END).await;
-    page.js("document.getElementById('ctl-ks').focus(); return 0").await;
+    page.focus("#ctl-ks").await;
     assert_eq!(page.js("return document.activeElement.id").await, "", "a locked control takes no focus");
     assert_eq!(param(&page, "ks").await, 20.0);
     // Every other path: a preset, the sweep's menu and click, Reset, edited links.
@@ -67,7 +55,7 @@ async fn a_locked_control_cannot_be_changed_by_drag_keyboard_or_an_edited_link()
     page.click("#copy-link").await;
     assert!(page.text("#link-output").await.contains("lock=ks"), "a student's copied link carries the lock");
     // While a lesson restricts the page, nothing offers another setup but leaving it.
-    for id in ["experiment-choice", "customise-open"] {
+    for id in ["experiments", "customise-open"] {
         assert_eq!(page.js(&format!("return document.getElementById('{id}').hidden")).await, true, "{id}");
     }
     assert_eq!(page.js("return document.getElementById('leave-lesson').hidden").await, false);
@@ -98,7 +86,14 @@ async fn the_mystery_value_appears_in_no_dom_text_no_export_and_no_readout() {
     for view in ["flexible", "compare", "sweep", "paper"] {
         page.click(&format!("#tab-{view}")).await;
         page.wait_state("ready").await;
-        page.js("window.flexarm.worksheet && window.flexarm.worksheet(); return 0").await;
+        // The worksheet as Print worksheet makes it, then prints it.
+        page.spy_print().await;
+        page.click("#print-worksheet").await;
+        page.until(
+            20,
+            "return window.__printed === 1 && document.getElementById('worksheet').dataset.ready === 'true'",
+        )
+        .await;
         for text in page.js(DOM_TEXTS).await.as_array().unwrap() {
             let text = text.as_str().unwrap();
             assert!(!text.contains("37.3"), "{view}: the mystery value shows in {}", &text[..text.len().min(300)]);
@@ -107,16 +102,16 @@ async fn the_mystery_value_appears_in_no_dom_text_no_export_and_no_readout() {
     }
     let sweepable = page.js("return [...document.querySelectorAll('#sweep-key option')].map(o => o.value)").await;
     assert!(!sweepable.as_array().unwrap().iter().any(|v| v == "ks"), "the mystery cannot be swept");
-    let json: Value =
-        serde_json::from_str(page.js("return window.flexarm.export('json')").await.as_str().unwrap()).unwrap();
+    let json: Value = serde_json::from_str(&page.download_text("#export-json", "flexarm.json").await).unwrap();
     assert!(json["params"].get("ks").is_none() && json["mystery"].as_str().unwrap().contains("ks is left out"));
-    let csv = page.js("return window.flexarm.export('csv')").await;
-    let csv = csv.as_str().unwrap();
+    let csv = page.download_text("#export-csv", "flexarm.csv").await;
     assert!(csv.starts_with("# ks is left out"), "{}", &csv[..80]);
     assert!(csv.lines().filter(|l| l.starts_with('#')).all(|l| !l.contains("37.3")));
-    for plot in ["torque", "force"] {
-        let svg = page.js(&format!("return window.flexarm.export('svg:{plot}')")).await;
-        let svg = svg.as_str().unwrap();
+    let names: Vec<String> =
+        ["torque", "force", "beam", "scene"].iter().map(|p| format!("flexarm-paper-{p}.svg")).collect();
+    let svgs = page.download("#export-svg", &names.iter().map(String::as_str).collect::<Vec<_>>()).await;
+    for (plot, svg) in ["torque", "force"].iter().zip(&svgs) {
+        let svg = std::str::from_utf8(svg).unwrap();
         let texts: Vec<&str> = svg.split('>').filter_map(|p| p.split('<').next()).filter(|t| !t.is_empty()).collect();
         assert!(texts.iter().any(|t| t.contains("Link:")), "{plot}: a caption with the link: {texts:?}");
         assert!(texts.iter().all(|t| !t.contains("37.3") && !t.contains("Contact stiffness")), "{plot}: {texts:?}");
@@ -133,24 +128,33 @@ async fn the_mystery_value_appears_in_no_dom_text_no_export_and_no_readout() {
 #[tokio::test(flavor = "multi_thread")]
 async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
     let page = Page::load(1280, 1000).await;
-    wait_for(
-        &page,
-        &format!("return document.querySelectorAll('#experiment option').length === {}", EXPERIMENTS.len() + 1),
-    )
-    .await;
+    let filled =
+        format!("return document.querySelectorAll('#experiments-list a').length === {}", EXPERIMENTS.len() + 1);
+    page.until(20, &filled).await;
     for (i, e) in EXPERIMENTS.iter().enumerate() {
         if i > 0 {
-            // The lesson before restricts the page: it is left for the next.
-            page.js("location.href = document.getElementById('leave-lesson').href; return 0").await;
-            page.wait_state("ready").await;
-            wait_for(&page, "return document.querySelectorAll('#experiment option').length > 1").await;
+            // The lesson before restricts the page: its link leaves it for the next.
+            page.leave_lesson().await;
+            page.until(20, &filled).await;
         }
-        page.choose("#experiment", e.id).await;
-        wait_for(
-            &page,
-            &format!("return location.hash === '#{}' && document.body.dataset.state === 'ready'", e.link()),
-        )
-        .await;
+        let link = format!("#experiments-list a[href=\"#{}\"]", e.link());
+        if i % 2 == 1 {
+            // By pointer: the menu, then the experiment.
+            page.click("#experiments summary").await;
+            assert_eq!(page.js("return document.getElementById('experiments').open").await, true, "the menu opens");
+            page.click(&link).await;
+        } else {
+            // By keyboard: Enter on the menu opens it, Tab moves along its entries, Enter follows one.
+            page.keys("#experiments summary", key::ENTER).await;
+            assert_eq!(page.js("return document.getElementById('experiments').open").await, true, "the menu opens");
+            page.type_keys(&key::TAB.repeat(i + 1)).await;
+            assert_eq!(page.control_name(":focus").await, page.control_name(&link).await, "Tab reaches {}", e.id);
+            page.record(&link).await;
+            page.type_keys(key::ENTER).await;
+        }
+        let opened = format!("return location.hash === '#{}' && document.body.dataset.state === 'ready' && !document.getElementById('experiment-panel').hidden", e.link());
+        page.until(30, &opened).await;
+        assert_eq!(page.js("return window.flexarm.state().lesson.exp").await, e.id, "the state's lesson");
         assert_eq!(
             page.js("return document.getElementById('notice').hidden").await,
             true,
@@ -162,8 +166,12 @@ async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
         assert!(page.text("#experiment-panel").await.contains(e.question), "{}", e.id);
     }
     // The last one's worksheet, printed as Print worksheet prints it.
+    // Print worksheet makes the worksheet and opens the browser's print.
     let e = EXPERIMENTS.last().unwrap();
-    page.js("return window.flexarm.worksheet()").await;
+    page.spy_print().await;
+    page.click("#print-worksheet").await;
+    page.until(20, "return window.__printed === 1 && document.getElementById('worksheet').dataset.ready === 'true'")
+        .await;
     let pdf = page.client.print(PrintConfiguration::default()).await.expect("the W3C print command");
     let doc = lopdf::Document::load_mem(&pdf).unwrap();
     let pages = doc.get_pages().len();
@@ -192,6 +200,24 @@ async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
         "the QR code"
     );
     assert_eq!(page.errors().await, Vec::<String>::new());
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_menus_teacher_entry_opens_the_teaching_notes() {
+    // dist/, which holds the rendered notes.
+    let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", 1280, 1000).await;
+    page.goto(&page.url.clone()).await;
+    page.until(20, "return document.querySelector('#experiments-list a.teacher') !== null").await;
+    page.click("#experiments summary").await;
+    let before = page.client.windows().await.unwrap();
+    page.click("#experiments-list a.teacher").await;
+    let tab = page.new_window(&before).await;
+    page.client.switch_to_window(tab).await.unwrap();
+    page.until(20, "return location.pathname.endsWith('docs/teaching.html') && document.readyState === 'complete'")
+        .await;
+    let title = page.js("return document.querySelector('h1').textContent").await;
+    assert!(title.as_str().unwrap().contains("Teaching"), "{title}");
     page.close().await;
 }
 
@@ -274,7 +300,7 @@ async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
                  chrome: ['header', 'footer'].map(s => shown(document.querySelector('body > ' + s))),
                  wide: [...document.querySelectorAll('body *')].filter(shown).filter(e => e.getBoundingClientRect().right > innerWidth + 0.5 && !e.closest('#controls, #results')).map(e => e.id || e.tagName),
                  scroll: [scrolls(document.getElementById('controls')), scrolls(document.getElementById('results'))],
-                 links: [...document.querySelectorAll('a[href]')].every(a => a.target === '_blank') }")
+                 links: [...document.querySelectorAll('a[href]:not([href^=\"#\"])')].every(a => a.target === '_blank') }")
         .await;
     assert_eq!(fit["size"], serde_json::json!([800, 500]), "{fit}");
     assert_eq!(fit["page"], serde_json::json!([800, 500]), "the frame does not scroll: {fit}");
@@ -285,7 +311,7 @@ async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
     assert_eq!(fit["chrome"], serde_json::json!([false, false]), "no header or footer: {fit}");
     assert_eq!(fit["wide"], serde_json::json!([]), "{fit}");
     assert_eq!(fit["scroll"], serde_json::json!([true, true]), "the rest scrolls in place: {fit}");
-    assert_eq!(fit["links"], true, "links open in a new tab");
+    assert_eq!(fit["links"], true, "links to other pages open in a new tab");
     page.client.enter_parent_frame().await.unwrap();
     // The teacher's snippet holds the same kind of frame.
     page.goto(&page.url.clone()).await;
@@ -314,7 +340,7 @@ async fn the_offline_file_opens_a_pasted_link() {
     let e = &EXPERIMENTS[1];
     page.keys("#open-link", &format!("https://example.org/flexarm/index.html#{}", e.link())).await;
     page.click("#open-link-go").await;
-    wait_for(&page, &format!("return location.hash === '#{}' && document.body.dataset.state === 'ready'", e.link()))
+    page.until(30, &format!("return location.hash === '#{}' && document.body.dataset.state === 'ready'", e.link()))
         .await;
     assert!(page.text("#experiment-title").await.contains(e.title));
     assert_eq!(page.js("return document.getElementById('open-link-panel').hidden").await, true, "the lesson holds");
@@ -327,13 +353,12 @@ async fn the_offline_file_opens_a_pasted_link() {
 async fn a_lesson_link_can_start_playing_from_its_time() {
     let page = Page::open(1280, 900).await;
     page.goto(&format!("{}#t=400&play=1", page.url)).await;
-    wait_for(&page, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
-    wait_for(&page, "return window.flexarm.state().t !== 400").await;
+    page.until(20, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
+    page.until(20, "return window.flexarm.state().t !== 400").await;
     page.click("#play").await;
     assert!(page.href().await.contains("play=1"), "the link keeps play=1: {}", page.href().await);
-    let customise = page
-        .js("document.getElementById('customise-open').click(); return document.getElementById('cust-play').checked")
-        .await;
+    page.click("#customise-open").await;
+    let customise = page.js("return document.getElementById('cust-play').checked").await;
     assert_eq!(customise, true, "Customise starts from the page's lesson");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;

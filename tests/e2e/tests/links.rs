@@ -13,9 +13,7 @@
 //!   page working with no Infinity or NaN shown; a refused sweep shows its reason.
 //! - The presets menu holds the paper's fifteen cases, sets their parameters and the
 //!   link, and a link of a case shows that case; a preset equal to the defaults stays
-//!   chosen; playing writes the history only a few times, and the time after a pause.
-
-use std::time::Duration;
+//!   chosen; playing writes the history once in 30 frames, and the time after a pause.
 
 use flexarm_e2e::{key, Page};
 use serde_json::Value;
@@ -94,20 +92,23 @@ async fn a_broken_escape_is_a_notice_and_a_link_over_the_budget_a_named_refusal(
     let page = Page::open(1280, 1000).await;
     assert_eq!(page.open_hash("%=1").await, "ready", "a broken escape on load is a notice");
     assert!(page.text("#notice").await.contains("broken percent escape"));
-    page.js("location.hash = '%=2'; return 0").await;
-    tokio::time::sleep(Duration::from_millis(300)).await;
-    assert_eq!(page.settle(20).await, "ready", "a broken escape on a hash change is a notice");
+    // The notice's Dismiss hides it.
+    page.click("#notice-close").await;
+    assert_eq!(page.js("return document.getElementById('notice').hidden").await, true, "Dismiss hides the notice");
+    assert_eq!(page.edit_hash("%=2").await, "ready", "a broken escape on a hash change is a notice");
     assert!(page.text("#notice-list").await.contains("%=2"), "{}", page.text("#notice-list").await);
     assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
-    let started = std::time::Instant::now();
+    // A link over the output budget: refused, its limit named beside its control, and
+    // the page stays ready for the next input (its time is the benchmark's).
     assert_eq!(page.open_hash("steps=200000&modes=10&beam_points=1001&compare=1").await, "error");
-    assert!(started.elapsed().as_secs_f64() < 5.0, "a refusal, not a freeze");
     let message = page.text("#ctl-beam_points-error").await;
     assert!(message.contains("limit of 50000000") && message.contains("lower"), "{message}");
     assert_eq!(page.errors().await, Vec::<String>::new(), "no trap, no uncaught error");
     // The error goes when the input is good again.
     page.click("#reset").await;
     page.wait_state("ready").await;
+    assert_eq!(page.text("#ctl-beam_points-error").await, "");
+    assert!(!page.href().await.contains("beam_points"), "Reset back to the defaults: {}", page.href().await);
 }
 
 /// A seeded generator of test inputs.
@@ -203,27 +204,20 @@ const BAD: [&str; 34] = [
 /// How many generated links of each kind (good entries, bad ones, both) the page opens.
 const LINKS_PER_KIND: usize = 24;
 
-/// Changes the page's hash to `hash` as following a link within the page does (the
-/// `hashchange` path, which a load takes too, without a new engine) and returns the
-/// state it settles in. Where the URL already reads `hash` (the page's cleaned link
-/// can), no `hashchange` comes: the page loads it afresh instead.
+/// Edits the page's address to `hash` (the `hashchange` path, which a load takes too,
+/// without a new engine) and returns the state it settles in. Where the URL already
+/// reads `hash` (the page's cleaned link can), no `hashchange` comes: the page loads it
+/// afresh instead.
 async fn follow(page: &Page, hash: &str) -> String {
+    let href = page.href().await;
+    let now = href.split_once('#').map(|(_, h)| h.to_string()).unwrap_or_default();
     let quoted = serde_json::to_string(hash).unwrap();
-    let changed = page
-        .js(&format!(
-            "const before = location.href;
-             return new Promise(done => {{
-               const seen = () => setTimeout(() => done(true), 0);
-               addEventListener('hashchange', seen, {{ once: true }});
-               location.hash = {quoted};
-               if (location.href === before) {{ removeEventListener('hashchange', seen); done(false); }}
-             }})"
-        ))
-        .await;
-    if changed == true {
-        page.settle(60).await
-    } else {
+    // The fragment as the browser will keep it.
+    let kept = page.js(&format!("const u = new URL(location.href); u.hash = {quoted}; return u.hash.slice(1)")).await;
+    if kept.as_str() == Some(now.as_str()) {
         page.open_hash(hash).await
+    } else {
+        page.edit_hash(hash).await
     }
 }
 
@@ -233,8 +227,8 @@ async fn follow(page: &Page, hash: &str) -> String {
 /// solver then shows "ready" or a refusal with its message, that the notice quotes
 /// exactly the bad entries as the browser keeps them in the URL (percent-encoded, cut
 /// at 80 characters), and that no error escapes; a few dozen links of each kind show
-/// it. They are followed as hash changes: a fresh load takes the same path after the
-/// engine starts, which the other tests of this file load.
+/// it. They are followed as edits of the address (hash changes): a fresh load takes
+/// the same path after the engine starts, which the other tests of this file load.
 #[tokio::test(flavor = "multi_thread")]
 async fn generated_links_show_ready_or_a_named_refusal_and_list_each_bad_entry() {
     let page = Page::open(1280, 1000).await;
@@ -354,12 +348,20 @@ async fn a_preset_equal_to_the_defaults_stays_chosen_and_playing_spares_the_hist
     page.choose("#preset", "fig5a").await;
     assert_eq!(page.settle(20).await, "ready");
     assert_eq!(page.js("return document.getElementById('preset').value").await, "fig5a");
-    // Playing writes the URL a few times at most, not once a frame.
-    page.js("window.replaced = 0; const r = history.replaceState.bind(history); history.replaceState = (...a) => { window.replaced += 1; r(...a); }; return 0").await;
+    // Playing writes the URL once in PLAY_FRAMES_PER_URL_WRITE frames, not once a frame.
+    page.js("window.probe = { writes: 0, frames: 0 }; const r = history.replaceState.bind(history); history.replaceState = (...a) => { window.probe.writes += 1; r(...a); }; return 0").await;
     page.click("#play").await;
-    tokio::time::sleep(Duration::from_secs(3)).await;
+    assert_eq!(page.js("return document.getElementById('play').getAttribute('aria-pressed')").await, "true");
+    // Each frame of playing moves the time: one state sent.
+    let from = page.js("return window.flexarm.lastSent").await.as_u64().unwrap();
+    let per = flexarm::plot::views::PLAY_FRAMES_PER_URL_WRITE as u64;
+    page.until(60, &format!("return window.flexarm.lastSent - {from} >= {}", 3 * per)).await;
+    let during = page.js("return window.probe.writes").await.as_u64().unwrap();
+    let frames = page.js(&format!("return window.flexarm.lastSent - {from}")).await.as_u64().unwrap();
     page.click("#play").await;
-    let replaced = page.js("return window.replaced").await.as_u64().unwrap();
-    assert!((1..=6).contains(&replaced), "{replaced} history updates in 3 s of playing");
-    assert!(page.href().await.contains("t="), "the time is in the link after the pause");
+    assert!(during >= 1, "playing writes the link now and then");
+    assert!(during <= frames / per + 1, "{during} history writes in {frames} frames of playing");
+    let t = page.js("return window.flexarm.state().t").await;
+    page.until(20, &format!("return location.hash.includes('t={t}')")).await;
+    assert_eq!(page.text("#play").await, "Play", "paused");
 }

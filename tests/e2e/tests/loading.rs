@@ -2,7 +2,8 @@
 //! - It loads with no page error and no request leaving its origin (the worker's
 //!   included), under its CSP, in the asked viewport, every chart drawn, the timing and
 //!   the figures shown; it saves `target/screenshots/default-view.png`.
-//! - Each control of the main groups, by keyboard, changes the plots and the readouts.
+//! - Each control, by keyboard (those under "More settings" once it is opened), changes
+//!   the plots and the readouts.
 //! - A value out of the arm's reach shows its message beside the control, keeps the last
 //!   plots greyed, marks the control invalid, and goes when the value is good again.
 //! - Play moves the time, the torque chart's cursor and the scene; the scrubber too.
@@ -12,10 +13,12 @@
 
 use flexarm_e2e::{key, Page, DRAWN_INK};
 
-/// Every control of the page's main groups, by solver key, from the parameter table.
+/// Every control of the page, by solver key, from the parameter table: the main
+/// groups', then those under "More settings".
 fn controls() -> Vec<&'static str> {
-    use flexarm::model::spec::{Group, PARAMS};
-    PARAMS.iter().filter(|s| s.group != Group::More).map(|s| s.key).collect()
+    use flexarm::model::spec::{Group, ParamSpec, PARAMS};
+    let (more, main): (Vec<&ParamSpec>, Vec<&ParamSpec>) = PARAMS.iter().partition(|s| s.group == Group::More);
+    main.iter().chain(&more).map(|s| s.key).collect()
 }
 
 fn css_of(key: &str) -> String {
@@ -52,7 +55,11 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
 #[tokio::test(flavor = "multi_thread")]
 async fn every_control_changes_the_plots_and_the_readouts() {
     let page = Page::load(1280, 1000).await;
-    for control in controls() {
+    // "More settings" opens by its summary.
+    page.click("#more summary").await;
+    assert_eq!(page.js("return document.getElementById('more').open").await, true);
+    // Back to the defaults, and the setting under which a control matters.
+    async fn from_the_start(page: &Page, control: &str) {
         page.click("#reset").await;
         page.wait_state("ready").await;
         if control == "contact" {
@@ -60,17 +67,28 @@ async fn every_control_changes_the_plots_and_the_readouts() {
             page.keys(&css_of("path.preload_depth"), key::HOME).await;
             page.wait_state("ready").await;
         }
+        if control == "gaussian_sigma" {
+            // The Gaussian profile's width matters only to a Gaussian profile.
+            page.choose(&css_of("joint_profile"), "gaussian").await;
+            page.wait_state("ready").await;
+        }
+    }
+    for control in controls() {
+        from_the_start(&page, control).await;
         let before_prints = page.canvas_prints().await;
         let before_text = format!("{} {}", page.text("#figures").await, page.text("#controls").await);
         let css = css_of(control);
-        // Keyboard only: the last option or the slider's maximum, else the first or the minimum.
+        // Keyboard only: the last option or the slider's maximum, else the first or the
+        // minimum, else one step either way (from the start each time).
         let mut changed = false;
-        for keys in [key::END, key::HOME] {
+        for (k, keys) in [key::END, key::HOME, key::RIGHT, key::LEFT].into_iter().enumerate() {
+            if k > 0 {
+                from_the_start(&page, control).await;
+            }
             page.keys(&css, keys).await;
-            if page.state().await == "error" {
+            if page.settle(60).await != "ready" {
                 continue;
             }
-            page.wait_state("ready").await;
             let prints = page.canvas_prints().await;
             let text = format!("{} {}", page.text("#figures").await, page.text("#controls").await);
             if prints != before_prints && text != before_text {
@@ -78,7 +96,15 @@ async fn every_control_changes_the_plots_and_the_readouts() {
                 break;
             }
         }
-        assert!(changed, "{control}: neither its maximum nor its minimum changed the plots and readouts");
+        if control == "m1" {
+            // Link 1's mass enters nothing but I1, which is a parameter of its own
+            // (docs/model.md §2): its control changes its readout and no plot.
+            assert!(!changed, "m1 changed the plots");
+            assert_eq!(page.canvas_prints().await, before_prints, "m1 changes no plot");
+            assert_ne!(page.text("#ctl-m1-value").await, "0.50 kg", "its readout follows it");
+            continue;
+        }
+        assert!(changed, "{control}: neither its ends nor a step changed the plots and readouts");
     }
     assert_eq!(page.errors().await, Vec::<String>::new());
 }
@@ -113,7 +139,8 @@ async fn the_animation_moves_the_cursor_and_the_scene() {
     let before = page.canvas_prints().await;
     let start: f64 = page.js("return Number(document.getElementById('time').value)").await.as_f64().unwrap();
     page.click("#play").await;
-    tokio::time::sleep(std::time::Duration::from_millis(800)).await;
+    assert_eq!(page.text("#play").await, "Pause");
+    page.until(20, "return Number(document.getElementById('time').value) > 40").await;
     page.click("#play").await;
     let end: f64 = page.js("return Number(document.getElementById('time').value)").await.as_f64().unwrap();
     assert!(end > start, "the time did not advance: {start} -> {end}");
@@ -134,12 +161,9 @@ async fn a_panic_in_the_solver_shows_the_error_banner() {
     // The page tests' wasm: the page's own has no panic to call.
     let page = Page::load_testing(1280, 1000).await;
     assert_eq!(page.js("return document.getElementById('banner').hidden").await, true);
+    // A fault injected (no input of a person's can make the solver panic).
     page.js("window.flexarm.panic(); return 0").await;
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
-    while page.js("return document.getElementById('banner').hidden").await == true {
-        assert!(std::time::Instant::now() < deadline, "no banner after a panic");
-        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
-    }
+    page.until(20, "return !document.getElementById('banner').hidden").await;
     let banner = page.text("#banner").await;
     assert!(banner.contains("Something went wrong inside flexarm"), "{banner}");
     let errors = page.errors().await.join("\n");

@@ -11,7 +11,7 @@
 
 use flexarm::model::sweep::{sweep, sweep_csv, SweepRequest, SweepRow};
 use flexarm::model::{Choice, Formulation, Params, Replay};
-use flexarm_e2e::{Page, DRAWN_INK};
+use flexarm_e2e::{key, Page, DRAWN_INK};
 use serde_json::Value;
 
 /// The number a readout sentence gives after `before` and before `unit`.
@@ -64,11 +64,10 @@ async fn the_switch_is_in_the_paper_and_flexible_views_and_in_the_link() {
 async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_it() {
     let page = Page::load(1280, 1000).await;
     // The scene at the middle of the motion, without the replay.
-    page.js(
-        "const t = document.getElementById('time'); t.value = '600'; t.dispatchEvent(new Event('input')); return 0",
-    )
-    .await;
+    // Home, then three tenths of the way by Page Up (each a tenth of the slider).
+    page.keys("#time", &format!("{}{}", key::HOME, key::PAGE_UP.repeat(3))).await;
     page.wait_state("ready").await;
+    assert_eq!(page.js("return window.flexarm.state().t").await, 600, "the cursor at sample 600");
     let plain = page.canvas_prints().await;
     let mut seen: Vec<Vec<String>> = Vec::new();
     for (replay, lo, hi) in [("flexible", 0.003, 0.03), ("rigid", 3.0, 30.0)] {
@@ -90,11 +89,9 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
     }
     // The replay moves with the cursor: the scene and the tip-error chart's cursor.
     let before = page.canvas_prints().await;
-    page.js(
-        "const t = document.getElementById('time'); t.value = '1500'; t.dispatchEvent(new Event('input')); return 0",
-    )
-    .await;
+    page.keys("#time", &key::PAGE_UP.repeat(5)).await;
     page.wait_state("ready").await;
+    assert_eq!(page.js("return window.flexarm.state().t").await, 1600, "the cursor at sample 1600");
     let after = page.canvas_prints().await;
     assert!(after[3] != before[3] && after[4] != before[4], "the cursor moves the scene and the tip-error chart");
 
@@ -109,9 +106,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
     let href = page.href().await;
     assert!(href.contains("replay=flexible") && href.contains("formulation=paper"), "{href}");
     // The whole page, the tip-error chart and the readouts included.
-    page.resize(1280, 1700).await;
-    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
-    page.wait_state("ready").await;
+    page.resize_and_draw(1280, 1700).await;
     page.screenshot("replay-paper-formulation.png").await;
     // The same in the flexible view, whose charts change but whose replay does not.
     page.click("#tab-flexible").await;
@@ -161,8 +156,8 @@ async fn the_sweep_charts_the_replays_tip_error_and_its_csv_is_the_cores() {
     let req = SweepRequest { key: "ks".into(), from: 5.0, to: 20.0, n: 4, log: false };
     let native = sweep_csv(&sweep(&base, &req).unwrap());
     assert!(native.lines().next().unwrap().ends_with(",replay_tip_error"));
-    let csv = page.js("return window.flexarm.export('sweep-csv')").await;
-    assert_eq!(csv.as_str().unwrap(), native);
+    let csv = page.download_text("#export-sweep", "flexarm-sweep.csv").await;
+    assert_eq!(csv, native);
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }

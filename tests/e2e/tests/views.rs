@@ -5,11 +5,10 @@
 //!   lists a row per option and changes with its key; Sweep draws, states its values
 //!   and changes with its parameter, each in the link.
 //! - Every compare variant equals the single run of its params, figure by figure.
-//! - A click on a sweep point sets the swept parameter to that point's value.
+//! - A click (a real pointer) on a sweep point sets the swept parameter to that point's value.
 //! - A long sweep goes on (its progress moving) after a toggle that leaves its inputs
-//!   alone, gives way at once to another view, and finishes when its view comes back.
-
-use std::time::{Duration, Instant};
+//!   alone, gives way to another view (whose result comes before any finished sweep),
+//!   and finishes when its view comes back.
 
 use flexarm::model::sweep::SweepRow;
 use flexarm::model::{JointProfile, Params, SurfaceProfile};
@@ -81,6 +80,21 @@ async fn each_view_draws_and_reacts_to_its_controls() {
     page.wait_state_for("ready", 60).await;
     assert_ne!(page.canvas_prints().await, before);
     assert!(page.href().await.contains("sweep=ei2"));
+    // Its range, its points (each set by Enter) and its spacing.
+    for (css, text, entry) in [("#sweep-from", "1", "from=1"), ("#sweep-to", "4", "to=4"), ("#sweep-n", "3", "n=3")] {
+        let before = page.canvas_prints().await;
+        page.fill(css, text).await;
+        page.type_keys(key::ENTER).await;
+        page.wait_state_for("ready", 60).await;
+        assert!(page.href().await.contains(entry), "{entry}: {}", page.href().await);
+        assert_ne!(page.canvas_prints().await, before, "{css} redraws the sweep");
+    }
+    assert!(page.text("#sweep-status").await.starts_with("3 values"), "{}", page.text("#sweep-status").await);
+    let before = page.canvas_prints().await;
+    page.click("#sweep-log").await;
+    page.wait_state_for("ready", 60).await;
+    assert!(page.href().await.contains("log=1"), "{}", page.href().await);
+    assert_ne!(page.canvas_prints().await, before, "log spacing redraws the sweep");
     assert_eq!(page.errors().await, Vec::<String>::new());
 }
 
@@ -123,13 +137,10 @@ async fn clicking_a_sweep_point_sets_the_parameter() {
     let at = page
         .js("const c = document.getElementById('plot-0'); const r = c.getBoundingClientRect();
              return window.flexarm.layout().then(l => { const p = l[0].plots[0];
-               return [r.left + (p.left + p.right) / 2 / l[0].width * r.width, r.top + (p.top + p.bottom) / 2 / l[0].height * r.height]; })")
+               return [(p.left + p.right) / 2 / l[0].width * r.width, (p.top + p.bottom) / 2 / l[0].height * r.height]; })")
         .await;
     let (x, y) = (at[0].as_f64().unwrap(), at[1].as_f64().unwrap());
-    page.js(&format!(
-        "document.getElementById('plot-0').dispatchEvent(new MouseEvent('click', {{bubbles: true, clientX: {x}, clientY: {y}}})); return 0"
-    ))
-    .await;
+    page.click_at("#plot-0", x, y).await;
     page.wait_state_for("ready", 60).await;
     assert_eq!(page.js("return window.flexarm.state().params.ks").await, 50.0);
     assert!(page.href().await.contains("ks=50"));
@@ -140,22 +151,29 @@ async fn clicking_a_sweep_point_sets_the_parameter() {
 async fn a_long_sweep_gives_way_to_another_view_and_shows_its_progress_after_a_toggle() {
     let page = Page::open(1280, 900).await;
     page.client.goto(&format!("{}#steps=20000&view=sweep&n=201", page.url)).await.unwrap();
-    page.wait_state_for("busy", 20).await;
-    tokio::time::sleep(Duration::from_millis(1500)).await;
+    page.until(
+        60,
+        "return !document.getElementById('progress').hidden && document.getElementById('progress-text').textContent",
+    )
+    .await;
     // A toggle that leaves the sweep's inputs alone: the sweep goes on, its progress shows.
     page.click("#view-motor").await;
-    tokio::time::sleep(Duration::from_millis(800)).await;
-    assert_eq!(page.state().await, "busy");
-    assert_eq!(page.js("return document.getElementById('progress').hidden").await, false, "the progress shows");
     let first = page.text("#progress-text").await;
-    tokio::time::sleep(Duration::from_millis(800)).await;
-    let later = page.text("#progress-text").await;
-    assert_ne!(first, later, "the progress moves after the toggle");
-    // Another view does not wait for the sweep.
-    let start = Instant::now();
+    let quoted = serde_json::json!(first);
+    page.until(60, &format!("return document.getElementById('progress-text').textContent !== {quoted}")).await;
+    assert_eq!(page.state().await, "busy", "the sweep goes on after the toggle");
+    assert_eq!(page.js("return document.getElementById('progress').hidden").await, false, "the progress shows");
+    // Another view does not wait for the sweep: its result comes before the sweep
+    // could finish (no finished sweep came first), and it is shown.
+    let from = page.js("return window.flexarm.events.length").await;
     page.click("#tab-paper").await;
     assert_eq!(page.settle(60).await, "ready");
-    assert!(start.elapsed() < Duration::from_secs(5), "the Paper view waited {:?}", start.elapsed());
+    let events = page.js(&format!("return window.flexarm.events.slice({from})")).await;
+    let results: Vec<&serde_json::Value> =
+        events.as_array().unwrap().iter().filter(|e| e["type"] == "result").collect();
+    assert!(results.iter().all(|e| e["finished"] != true), "the Paper view waited for the sweep: {results:?}");
+    assert_eq!(page.js("return document.body.dataset.view").await, "paper");
+    assert!(page.text("#figures").await.contains("Peak normal force"), "the Paper view's figures");
     // Back in the sweep view it goes on and finishes.
     page.click("#tab-sweep").await;
     assert_eq!(page.settle(120).await, "ready");
