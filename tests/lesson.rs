@@ -90,6 +90,13 @@ fn each_link_names_parameters_the_table_knows_within_their_limits() {
             assert!(!link.contains(&format!("{key}=")), "{}: the mystery key shows in {link}", e.id);
         }
         assert!(flexarm::plot::views::VIEWS.iter().any(|v| v.id == e.view), "{}: view {}", e.id, e.view);
+        // The controls it has the class move are parameters it leaves free.
+        for key in e.controls {
+            assert!(spec::find(key).is_some(), "{}: control {key}", e.id);
+            assert!(!e.lock.contains(key) && !e.hide.contains(key), "{}: it names {key}, which it fixes", e.id);
+            assert!(e.mystery.is_none_or(|(m, _)| m != *key), "{}: it names its mystery {key}", e.id);
+        }
+        assert!(!e.asks.is_empty() && !e.readings.is_empty(), "{}: what it asks for, and the rows to write it in", e.id);
     }
 }
 

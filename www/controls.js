@@ -8,7 +8,7 @@ import { writeText } from './text.js';
 /**
  * Builds every control into its group's fieldset (`#motion-controls`, `#arm-controls`,
  * `#surface-controls`, `#more-controls`); `onInput(key, value)` gets each change as
- * the value the solver takes. Returns {show(params, masked), restrict(lesson)}.
+ * the value the solver takes. Returns {show(params, masked), lend(keys, box), restrict(lesson)}.
  */
 export function buildControls(ctx, onInput) {
   const specs = ctx.table;
@@ -82,6 +82,22 @@ export function buildControls(ctx, onInput) {
           input.setAttribute('aria-valuetext', text);
         }
       }
+    },
+    /**
+     * Lends the controls of `keys` to `box` (an experiment's panel puts the controls its
+     * prompts name beside them): each row moves there, listeners and all. Returns a
+     * function that puts them back where they were, in their groups' order.
+     */
+    lend(keys, box) {
+      const lent = keys.map((key) => {
+        const row = inputs.get(key).closest('.control');
+        const place = { row, parent: row.parentElement, next: row.nextElementSibling };
+        box.append(row);
+        return place;
+      });
+      return () => {
+        for (const { row, parent, next } of lent.reverse()) parent.insertBefore(row, next && next.parentElement === parent ? next : null);
+      };
     },
     /** A lesson's restrictions: `lock` (shown, fixed), `hidden` (a Set), `ranges` (shown units). */
     restrict({ lock, hidden, ranges }) {

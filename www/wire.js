@@ -1,4 +1,4 @@
-// The page's inputs, each wired to the controller: the tabs (click and arrow keys),
+// The page's inputs, each wired to the controller: the toolbar's Menu button, the tabs (click and arrow keys),
 // the view choices, the time slider and Play, Reset, Cancel, Copy link, the notice,
 // a click on a sweep chart, the link changed by hand, and the drags of the sliders.
 
@@ -43,6 +43,12 @@ export function wire({ store, controller, client }) {
     }
   });
   byId('notice-close').addEventListener('click', () => { byId('notice').hidden = true; });
+  // The toolbar folded into its Menu button (on a phone): the button opens and closes it.
+  const toggle = byId('toolbar-toggle');
+  toggle.addEventListener('click', () => {
+    const open = byId('toolbar').classList.toggle('open');
+    toggle.setAttribute('aria-expanded', String(open));
+  });
   byId('plots').addEventListener('click', (e) => {
     const { result } = store;
     if (store.state.view !== 'sweep' || !result || !result.sweep) return;

@@ -51,6 +51,15 @@ pub struct Experiment {
     pub ranges: &'static [(&'static str, &'static str, &'static str)],
     /// The mystery parameter and its value, hidden everywhere on the page.
     pub mystery: Option<Setting>,
+    /// The controls the Run prompt has the class move (none locked or hidden): the
+    /// page puts them with the prompts.
+    pub controls: &'static [&'static str],
+    /// The page's figures the Run prompt asks the class to read (keys of the figures'
+    /// table, `crate::plot::figures::FIGURES`): the page shows them with the prompts.
+    pub asks: &'static [&'static str],
+    /// The rows of the worksheet's table of readings, one per setting the Run prompt
+    /// names; its columns are `asks`, each in the unit the page shows it in.
+    pub readings: &'static [&'static str],
     /// The prompt before running: what do you expect?
     pub predict: &'static str,
     /// What to do on the page.

@@ -25,6 +25,12 @@ struct Row {
     explain: &'static str,
     lock: &'static [&'static str],
     hide: &'static [&'static str],
+    /// The controls the Run prompt names, put with the prompts.
+    controls: &'static [&'static str],
+    /// The figures it asks for (keys of the figures' table), shown with the prompts.
+    asks: &'static [&'static str],
+    /// The worksheet's rows of readings.
+    readings: &'static [&'static str],
 }
 
 /// The text of `www/lesson/table.js`.
@@ -44,6 +50,9 @@ pub fn page_module() -> String {
             explain: e.explain,
             lock: e.lock,
             hide: e.hide,
+            controls: e.controls,
+            asks: e.asks,
+            readings: e.readings,
         })
         .collect();
     let table = serde_json::to_string_pretty(&rows).unwrap_or_else(|_| "[]".to_string());

@@ -21,7 +21,21 @@ export const EXPERIMENTS = Object.freeze([
       "ks",
       "duration"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "ei2"
+    ],
+    "asks": [
+      "max_abs_w",
+      "peak_abs_flex_tau2"
+    ],
+    "readings": [
+      "EI = 10 N m²",
+      "EI = 5 N m²",
+      "EI = 2.45 N m²",
+      "EI = 1 N m²",
+      "EI = 0.5 N m²"
+    ]
   },
   {
     "id": "stop-vibration",
@@ -44,7 +58,19 @@ export const EXPERIMENTS = Object.freeze([
       "ei2",
       "joint_profile"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "duration"
+    ],
+    "asks": [
+      "residual_vibration"
+    ],
+    "readings": [
+      "T = 0.5 s",
+      "T = 1 s",
+      "T = 2 s",
+      "T = 5 s"
+    ]
   },
   {
     "id": "joint-profile",
@@ -69,7 +95,22 @@ export const EXPERIMENTS = Object.freeze([
     "lock": [
       "dwell"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "duration"
+    ],
+    "asks": [
+      "residual_vibration",
+      "peak_abs_tau1"
+    ],
+    "readings": [
+      "sine, T = 1 s",
+      "polynomial, T = 1 s",
+      "gaussian, T = 1 s",
+      "sine, T = 2 s",
+      "polynomial, T = 2 s",
+      "gaussian, T = 2 s"
+    ]
   },
   {
     "id": "paper-torques",
@@ -94,7 +135,17 @@ export const EXPERIMENTS = Object.freeze([
     "lock": [
       "replay"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "formulation"
+    ],
+    "asks": [
+      "replay"
+    ],
+    "readings": [
+      "formulation paper",
+      "formulation consistent"
+    ]
   },
   {
     "id": "rigid-miss",
@@ -116,7 +167,17 @@ export const EXPERIMENTS = Object.freeze([
       "replay",
       "formulation"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "ei2"
+    ],
+    "asks": [
+      "replay"
+    ],
+    "readings": [
+      "EI = 2.45 N m²",
+      "EI = 1 N m²"
+    ]
   },
   {
     "id": "contact-force",
@@ -134,7 +195,19 @@ export const EXPERIMENTS = Object.freeze([
       "surface.alpha_start",
       "surface.alpha_end"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "ks"
+    ],
+    "asks": [
+      "peak_fn"
+    ],
+    "readings": [
+      "stationary, ks = 10 N/m",
+      "sine, ks = 10 N/m",
+      "parabolic, ks = 10 N/m",
+      "sine, ks = 20 N/m"
+    ]
   },
   {
     "id": "modes",
@@ -156,7 +229,22 @@ export const EXPERIMENTS = Object.freeze([
       "ei2",
       "duration"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [
+      "modes"
+    ],
+    "asks": [
+      "peak_abs_flex_tau2",
+      "mode_change"
+    ],
+    "readings": [
+      "1 mode",
+      "2 modes",
+      "3 modes",
+      "4 modes",
+      "6 modes",
+      "8 modes"
+    ]
   },
   {
     "id": "mystery-stiffness",
@@ -176,6 +264,14 @@ export const EXPERIMENTS = Object.freeze([
       "path.preload_depth",
       "ei2"
     ],
-    "hide": []
+    "hide": [],
+    "controls": [],
+    "asks": [
+      "fn_start",
+      "peak_penetration"
+    ],
+    "readings": [
+      "the mystery link"
+    ]
   }
 ]);

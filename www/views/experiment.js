@@ -94,6 +94,7 @@ export function createExperimentPanel(onPrint) {
       if (id === shown) return;
       shown = id;
       panel.hidden = !e;
+      document.body.dataset.experiment = String(Boolean(e));
       if (e) build(e);
     },
   };
