@@ -2,9 +2,12 @@
 //! every series of the default run and of two paper cases equals, bit for bit, the
 //! reference digests (`reference_digests.json`: SHA-256 of each series' IEEE-754 bits,
 //! made by `flexarm simulate` before the hold and its checks existed, as its
-//! `made_by` says); and with a hold every sample before the stop equals the run
-//! without it.
+//! `made_by` says); with dwell = 0 every sweep row equals, bit for bit, the rows
+//! `flexarm sweep` wrote before the peak figures left out the stop's sample of a run
+//! with a hold (`reference_sweep_rows.json`, docs/model.md §6.1); and with a hold every
+//! sample before the stop equals the run without it.
 
+use crate::common::flexarm;
 use flexarm::{simulate, Params};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
@@ -69,6 +72,21 @@ fn with_no_hold_every_series_equals_its_reference_digest() {
         assert_eq!(r.diagnostics.contact_lost_intervals, lost, "{case}");
         let max_w = d["max_abs_w"].as_f64().unwrap();
         assert!((r.diagnostics.max_abs_w - max_w).abs() <= 1e-12 * max_w, "{case}");
+    }
+}
+
+#[test]
+fn with_no_hold_every_sweep_row_equals_the_rows_written_before_the_stop_was_left_out() {
+    let reference: Value = serde_json::from_str(include_str!("reference_sweep_rows.json")).unwrap();
+    for case in reference["cases"].as_array().unwrap() {
+        let mut args = vec!["sweep".to_string()];
+        args.extend(case["args"].as_array().unwrap().iter().map(|a| a.as_str().unwrap().to_string()));
+        args.extend(["--format".to_string(), "json".to_string()]);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = flexarm(&args, b"");
+        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        let rows: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(rows, case["rows"], "{args:?}");
     }
 }
 
