@@ -19,6 +19,8 @@ choice! {
         Polynomial = "polynomial",
         /// Gaussian velocity bell, shifted so that the velocity is zero at both ends.
         Gaussian = "gaussian",
+        /// Septic: P = 35 sigma^4 - 84 sigma^5 + 70 sigma^6 - 20 sigma^7, jerk zero at both ends.
+        Septic = "septic",
     }
 }
 

@@ -111,6 +111,7 @@ mod tests {
                 J::Sine => "Sine",
                 J::Polynomial => "Poly",
                 J::Gaussian => "Gauss",
+                J::Septic => "Septic",
             };
             assert!(joint.starts_with(joint_word), "{}", p.title());
         }

@@ -36,6 +36,21 @@ fn quintic(sigma: f64) -> Shape {
     }
 }
 
+/// Septic profile **\[beyond the paper\]** (docs/model.md §4): P = 35 sigma^4 - 84 sigma^5
+/// + 70 sigma^6 - 20 sigma^7, P' = 140 sigma^3 (1 - sigma)^3,
+/// P'' = 420 sigma^2 (1 - sigma)^2 (1 - 2 sigma): velocity, acceleration and jerk are
+/// zero at both ends, so a hold after it needs no impulse (§6.1).
+fn septic(sigma: f64) -> Shape {
+    let s2 = sigma * sigma;
+    let rest = 1.0 - sigma;
+    let rest2 = rest * rest;
+    Shape {
+        value: s2 * s2 * (35.0 + sigma * (-84.0 + sigma * (70.0 - 20.0 * sigma))),
+        rate: 140.0 * s2 * sigma * rest2 * rest,
+        accel: 420.0 * s2 * rest2 * (1.0 - 2.0 * sigma),
+    }
+}
+
 /// Gaussian velocity profile **\[choice\]** of width `s` (fraction of T):
 ///
 /// P' = C (exp(-(sigma - 1/2)^2 / (2 s^2)) - E),  E = exp(-1 / (8 s^2)),
@@ -66,6 +81,7 @@ pub fn joint_shape(profile: JointProfile, sigma: f64, gaussian_sigma: f64) -> Sh
         JointProfile::Sine => cycloidal(sigma),
         JointProfile::Polynomial => quintic(sigma),
         JointProfile::Gaussian => gaussian(sigma, gaussian_sigma),
+        JointProfile::Septic => septic(sigma),
     }
 }
 

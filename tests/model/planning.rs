@@ -5,7 +5,8 @@ use flexarm::model::params::{Contact, Elbow, Formulation, JointProfile, Params, 
 use flexarm::model::WarningKind;
 use flexarm::{simulate, Results};
 
-const JOINT: [JointProfile; 3] = [JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian];
+const JOINT: [JointProfile; 4] =
+    [JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian, JointProfile::Septic];
 const SURFACE: [SurfaceProfile; 5] = [
     SurfaceProfile::Stationary,
     SurfaceProfile::Sine,
@@ -73,7 +74,7 @@ fn every_combination_runs_and_keeps_the_geometric_invariants() {
             }
         }
     }
-    assert_eq!(count, 360);
+    assert_eq!(count, 480);
 }
 
 #[test]

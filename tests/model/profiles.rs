@@ -1,10 +1,12 @@
-//! Motion profiles (docs/model.md §4): end values, rest-to-rest, and the analytic
-//! derivatives against finite differences.
+//! Motion profiles (docs/model.md §4): end values, rest-to-rest, the analytic
+//! derivatives against finite differences, the closed forms, and the septic profile's
+//! zero jerk at both ends against the other three's.
 
 use flexarm::model::params::{JointProfile, SurfaceProfile};
 use flexarm::model::profiles::{joint_shape, surface_shape, Shape};
 
-const JOINT: [JointProfile; 3] = [JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian];
+const JOINT: [JointProfile; 4] =
+    [JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian, JointProfile::Septic];
 const ROTATING: [SurfaceProfile; 4] =
     [SurfaceProfile::Sine, SurfaceProfile::Polynomial, SurfaceProfile::Gaussian, SurfaceProfile::Parabolic];
 
@@ -75,5 +77,41 @@ fn profiles_have_their_closed_forms() {
     for i in 1..20 {
         let s = i as f64 / 20.0;
         assert!((joint_shape(JointProfile::Gaussian, s, w).rate - ratio * bell(s)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn the_septic_profile_has_its_closed_forms_and_rests_with_zero_jerk_at_both_ends() {
+    let p = |s: f64| joint_shape(JointProfile::Septic, s, 0.2);
+    for i in 0..=40 {
+        let s = i as f64 / 40.0;
+        let value = 35.0 * s.powi(4) - 84.0 * s.powi(5) + 70.0 * s.powi(6) - 20.0 * s.powi(7);
+        let rate = 140.0 * s.powi(3) * (1.0 - s).powi(3);
+        let accel = 420.0 * s * s * (1.0 - s).powi(2) * (1.0 - 2.0 * s);
+        // The expanded sum's terms reach 84 and cancel to 1: rounding of about 209 ulps.
+        assert!((p(s).value - value).abs() < 1e-13, "P({s}) = {} against {value}", p(s).value);
+        assert!((p(s).rate - rate).abs() < 1e-13, "P'({s}) = {} against {rate}", p(s).rate);
+        assert!((p(s).accel - accel).abs() < 1e-12, "P''({s}) = {} against {accel}", p(s).accel);
+    }
+    assert_eq!((p(0.0).value, p(1.0).value), (0.0, 1.0));
+    for end in [0.0, 1.0] {
+        assert_eq!((p(end).rate, p(end).accel), (0.0, 0.0), "P', P'' at {end}");
+    }
+    // The jerk at each end by a one-sided difference of the acceleration: zero for the
+    // septic profile (whose acceleration grows as 420 h^2 there), 4 pi^2 for the sine,
+    // 60 for the quintic.
+    let h = 1e-6;
+    let jerk_at_ends = |profile: JointProfile| {
+        let a = |s: f64| joint_shape(profile, s, 1.0 / 6.0).accel;
+        [(a(h) - a(0.0)) / h, (a(1.0) - a(1.0 - h)) / h]
+    };
+    for jerk in jerk_at_ends(JointProfile::Septic) {
+        assert!(jerk.abs() < 1e-3, "septic jerk {jerk}");
+    }
+    for (profile, want) in [(JointProfile::Sine, 4.0 * std::f64::consts::PI.powi(2)), (JointProfile::Polynomial, 60.0)]
+    {
+        for jerk in jerk_at_ends(profile) {
+            assert!((jerk - want).abs() < 1e-3 * want, "{profile:?} jerk {jerk} against {want}");
+        }
     }
 }

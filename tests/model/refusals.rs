@@ -157,7 +157,7 @@ prop_compose! {
         modes in 0usize..23,
         beam_points in prop_oneof![20 => 2usize..60, 1 => Just(0usize), 1 => Just(1usize)],
         gaussian_sigma in real(0.02, 1.0),
-        joint in choice(vec![JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian]),
+        joint in choice(vec![JointProfile::Sine, JointProfile::Polynomial, JointProfile::Gaussian, JointProfile::Septic]),
         surface_profile in choice(vec![SurfaceProfile::Stationary, SurfaceProfile::Sine, SurfaceProfile::Polynomial,
             SurfaceProfile::Gaussian, SurfaceProfile::Parabolic]),
         planning in choice(vec![Planning::Joint, Planning::Task, Planning::Track]),
