@@ -23,6 +23,7 @@ pub mod results;
 pub mod rigid;
 pub mod simulate;
 pub mod spec;
+pub mod stop;
 pub mod surface;
 pub mod sweep;
 mod sweep_row;

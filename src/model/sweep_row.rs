@@ -102,15 +102,17 @@ macro_rules! figures {
 }
 
 figures! {
-    peak_abs_tau1, "N m", "peak |tau1|", "max |tau1| over all samples", |r| Some(peak_abs(&r.tau1));
-    peak_abs_tau2, "N m", "peak |tau2|", "max |tau2|", |r| Some(peak_abs(&r.tau2));
-    peak_abs_motor1, "N m", "peak |u1|", "max |u1|", |r| Some(peak_abs(&r.motor1));
-    peak_abs_motor2, "N m", "peak |u2|", "max |u2|", |r| Some(peak_abs(&r.motor2));
-    peak_fn, "N", "peak fn", "max fn", |r| Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v)));
-    peak_abs_flex_tau1, "N m", "peak |tau1 - tau1 rigid|", "max |tau1 - tau1_rigid|",
-        |r| Some(peak_abs_diff(&r.tau1, &r.tau1_rigid));
-    peak_abs_flex_tau2, "N m", "peak |tau2 - tau2 rigid|", "max |tau2 - tau2_rigid|",
-        |r| Some(peak_abs_diff(&r.tau2, &r.tau2_rigid));
+    peak_abs_tau1, "N m", "peak |tau1|",
+        "max |tau1| over the motion, without the stop's sample when a hold follows (docs/model.md §6.1)",
+        |r| Some(peak_abs(r.motion(&r.tau1)));
+    peak_abs_tau2, "N m", "peak |tau2|", "max |tau2| over the motion", |r| Some(peak_abs(r.motion(&r.tau2)));
+    peak_abs_motor1, "N m", "peak |u1|", "max |u1| over the motion", |r| Some(peak_abs(r.motion(&r.motor1)));
+    peak_abs_motor2, "N m", "peak |u2|", "max |u2| over the motion", |r| Some(peak_abs(r.motion(&r.motor2)));
+    peak_fn, "N", "peak fn", "max fn over every sample", |r| Some(r.f_normal.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v)));
+    peak_abs_flex_tau1, "N m", "peak |tau1 - tau1 rigid|", "max |tau1 - tau1_rigid| over the motion",
+        |r| Some(peak_abs_diff(r.motion(&r.tau1), &r.tau1_rigid));
+    peak_abs_flex_tau2, "N m", "peak |tau2 - tau2 rigid|", "max |tau2 - tau2_rigid| over the motion",
+        |r| Some(peak_abs_diff(r.motion(&r.tau2), &r.tau2_rigid));
     max_abs_w_over_l2, "", "max |w| / l2", "max |w| / l2", |r| Some(r.diagnostics.max_abs_w_over_l2);
     foreshortening, "m", "foreshortening",
         "Largest chord shortening of an inextensible beam bent as w (docs/model.md §10.7)",

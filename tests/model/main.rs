@@ -32,6 +32,7 @@ mod profiles;
 mod refusals;
 mod rigid;
 mod statics;
+mod stop;
 mod surface;
 mod sweep;
 mod unchanged;

@@ -1,5 +1,6 @@
 //! Sweeps (docs/model.md §10.6): each row equals the figures of a single run at its
-//! value, computed here from that run's series; the values are spaced as specified;
+//! value, computed here from that run's series (the torque peaks without the stop's
+//! sample when a hold follows, §6.1); the values are spaced as specified;
 //! refused values keep their row; the rows do not depend on the thread count; the
 //! command line writes the library's rows.
 
@@ -14,17 +15,21 @@ fn request(key: &str, from: f64, to: f64, n: usize, log: bool) -> SweepRequest {
     SweepRequest { key: key.to_string(), from, to, n, log }
 }
 
-/// The row's figures, recomputed from a single run's series.
+/// The row's figures, recomputed from a single run's series: the torque peaks over
+/// i = 0..steps-1 when the run holds more than steps + 1 samples (a hold follows),
+/// over every sample otherwise; the peak normal force over every sample.
 fn check_row(row: &SweepRow, p: &Params) {
     let r = simulate(p).unwrap();
     let d = &r.diagnostics;
-    let diff = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let end = if r.t.len() > p.steps + 1 { p.steps } else { r.t.len() };
+    let diff = |a: &[f64], b: &[f64]| a[..end].iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let motion = |v: &[f64]| peak(&v[..end]);
     let max_fn = r.f_normal.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     assert_eq!(row.error, None);
-    assert_eq!(row.peak_abs_tau1, Some(peak(&r.tau1)));
-    assert_eq!(row.peak_abs_tau2, Some(peak(&r.tau2)));
-    assert_eq!(row.peak_abs_motor1, Some(peak(&r.motor1)));
-    assert_eq!(row.peak_abs_motor2, Some(peak(&r.motor2)));
+    assert_eq!(row.peak_abs_tau1, Some(motion(&r.tau1)));
+    assert_eq!(row.peak_abs_tau2, Some(motion(&r.tau2)));
+    assert_eq!(row.peak_abs_motor1, Some(motion(&r.motor1)));
+    assert_eq!(row.peak_abs_motor2, Some(motion(&r.motor2)));
     assert_eq!(row.peak_fn, Some(max_fn));
     assert_eq!(row.peak_abs_flex_tau1, Some(diff(&r.tau1, &r.tau1_rigid)));
     assert_eq!(row.peak_abs_flex_tau2, Some(diff(&r.tau2, &r.tau2_rigid)));
@@ -50,6 +55,30 @@ fn each_row_is_a_single_run_at_its_value() {
     }
     // Large ks bends the beam beyond 5 %: the kind is listed.
     assert!(rows[3].warning_kinds.as_ref().unwrap().contains(&flexarm::model::WarningKind::LargeDeflection));
+    // Without a hold the peaks are over every sample, the last included.
+    let still = Params { dwell: 0.0, ..base.clone() };
+    for row in sweep(&still, &request("duration", 0.5, 2.0, 2, false)).unwrap() {
+        check_row(&row, &Params { duration: row.value, ..still.clone() });
+    }
+}
+
+/// T = 0.5 s with a 1 s hold, 3 modes: the stop's sample of tau2 is a spike of about
+/// 0.1 N m s / dt (docs/model.md §6.1), 806 N m at 4000 steps, while the motion's own
+/// peak |tau2| is 5.04 N m. The sweep's rows leave the spike out.
+#[test]
+fn a_sweep_with_a_hold_gives_its_torque_peaks_without_the_stops_sample() {
+    let base = Params { duration: 0.5, dwell: 1.0, ..Params::default() };
+    let rows = sweep(&base, &request("steps", 1000.0, 4000.0, 2, false)).unwrap();
+    for row in &rows {
+        let p = Params { steps: row.value as usize, ..base.clone() };
+        check_row(row, &p);
+        let r = simulate(&p).unwrap();
+        let spike = r.tau2[p.steps].abs();
+        assert!(spike > 150.0, "{}: the stop's sample {spike} N m", row.value);
+        let tau2 = row.peak_abs_tau2.unwrap();
+        assert!((tau2 - 5.04).abs() < 0.01, "{}: peak |tau2| {tau2} N m, the motion's 5.04", row.value);
+        assert!(row.peak_abs_flex_tau2.unwrap() < 10.0 && row.peak_abs_motor2 == row.peak_abs_tau2);
+    }
 }
 
 #[test]
