@@ -188,3 +188,40 @@ fn invalid_input_exits_2_with_a_message_and_nothing_on_stdout() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// `flexarm sweep --set dwell=1` at T = 0.5 s: the stop's tau2 sample is a spike of
+/// hundreds of N m (docs/model.md §6.1), which the CSV of `simulate` keeps; the sweep's
+/// torque peaks are the motion's, read here off that CSV without the stop's row.
+#[test]
+fn a_sweep_with_a_hold_gives_its_torque_peaks_without_the_stops_sample() {
+    let set = ["--set", "duration=0.5", "--set", "dwell=1"];
+    let mut args = vec!["sweep", "--param", "steps", "--from", "1000", "--to", "2000", "--n", "2", "--format", "json"];
+    args.extend(set);
+    let out = flexarm(&args, None);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for row in rows.as_array().unwrap() {
+        let steps = row["value"].as_f64().unwrap() as usize;
+        let steps_set = format!("steps={steps}");
+        let mut args = vec!["simulate", "--format", "csv", "--set", &steps_set];
+        args.extend(set);
+        let csv = flexarm(&args, None);
+        let text = String::from_utf8(csv.stdout).unwrap();
+        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        let (tau2, rigid) = (column("tau2"), column("tau2_rigid"));
+        let samples: Vec<Vec<f64>> =
+            lines.map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap_or(f64::NAN)).collect()).collect();
+        assert_eq!(samples.len(), steps + 2 * steps + 1, "T = 0.5 s with a 1 s hold");
+        let peak = |rows: &[Vec<f64>], f: &dyn Fn(&[f64]) -> f64| rows.iter().fold(0.0f64, |m, s| m.max(f(s).abs()));
+        let motion = &samples[..steps];
+        assert_eq!(row["peak_abs_tau2"].as_f64().unwrap(), peak(motion, &|s| s[tau2]), "{steps} steps");
+        assert_eq!(row["peak_abs_flex_tau2"].as_f64().unwrap(), peak(motion, &|s| s[tau2] - s[rigid]), "{steps} steps");
+        let spike = samples[steps][tau2].abs();
+        assert!(
+            spike > 150.0 && row["peak_abs_tau2"].as_f64().unwrap() < 5.1,
+            "{steps}: the stop's sample {spike} N m"
+        );
+    }
+}
