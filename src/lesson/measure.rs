@@ -20,11 +20,12 @@ pub enum Measure {
     /// The time at which the normal force first reaches half of its rise from t = 0
     /// to t = T, s.
     FnHalfRise,
-    /// The largest |tau1|, N m.
+    /// The largest |tau1| over the motion (without the stop's sample when a hold
+    /// follows, docs/model.md §6.1), N m.
     PeakTau1,
-    /// The largest |tau2|, N m.
+    /// The largest |tau2| over the motion, N m.
     PeakTau2,
-    /// The largest |tau2 - tau2 rigid|, the flexible part of tau2, N m.
+    /// The largest |tau2 - tau2 rigid| over the motion, the flexible part of tau2, N m.
     PeakFlexTau2,
     /// How far the replayed tip strays from the plan (docs/model.md §11), mm.
     ReplayTipError,
@@ -73,10 +74,10 @@ impl Measure {
                     r.f_normal[..=motion_end].iter().position(|&f| if rising { f >= target } else { f <= target })?;
                 r.t.get(at).copied()
             }
-            Measure::PeakTau1 => Some(peak_abs(&r.tau1)),
-            Measure::PeakTau2 => Some(peak_abs(&r.tau2)),
+            Measure::PeakTau1 => Some(peak_abs(r.motion(&r.tau1))),
+            Measure::PeakTau2 => Some(peak_abs(r.motion(&r.tau2))),
             Measure::PeakFlexTau2 => {
-                Some(r.tau2.iter().zip(&r.tau2_rigid).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())))
+                Some(r.motion(&r.tau2).iter().zip(&r.tau2_rigid).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())))
             }
             Measure::ReplayTipError => d.replay.as_ref().map(|x| 1e3 * x.replay_tip_error),
             Measure::ReplayStoppedAt => d.replay.as_ref().and_then(|x| x.replay_stopped_at),

@@ -49,7 +49,7 @@ export const EXPERIMENTS = Object.freeze([
   {
     "id": "joint-profile",
     "title": "Which joint profile excites the beam least?",
-    "question": "The arm can follow a sine (cycloidal), a polynomial (quintic) or a Gaussian velocity profile between the same two points in the same time. Which one leaves the beam vibrating least?",
+    "question": "The arm can follow a sine (cycloidal), a polynomial (quintic), a Gaussian velocity or a septic profile between the same two points in the same time. Which one leaves the beam vibrating least?",
     "view": "compare",
     "link": "view=compare&duration=1&dwell=1&compare=joint_profile&exp=joint-profile&lock=dwell&range.duration=0.5,5",
     "settings": [
@@ -63,9 +63,9 @@ export const EXPERIMENTS = Object.freeze([
       ]
     ],
     "mystery": null,
-    "predict": "Sketch the three velocity profiles. Which has the gentlest start and stop, and which do you expect to leave the least vibration after the stop?",
-    "run": "The compare view runs the three joint profiles of a 1 s motion with a 1 s hold. Read the \"residual vibration\" column and the peak torques, and look at the deflection in the hold. Then set \"Duration T\" to 2 s and read them again.",
-    "explain": "What feature of a profile decides how much vibration it leaves: its peak acceleration, or how abruptly its acceleration starts and stops?",
+    "predict": "Sketch the four velocity profiles. Which has the gentlest start and stop, and which do you expect to leave the least vibration after the stop?",
+    "run": "The compare view runs the four joint profiles of a 1 s motion with a 1 s hold. Read the \"residual vibration\" column and the peak torques, and look at the torques at the stop and the deflection in the hold. Then set \"Duration T\" to 2 s and read them again.",
+    "explain": "What feature of a profile decides how much vibration it leaves: its peak acceleration, or how abruptly its acceleration starts and stops? What does the septic profile do at its ends that the others do not?",
     "lock": [
       "dwell"
     ],
