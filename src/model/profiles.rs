@@ -36,10 +36,13 @@ fn quintic(sigma: f64) -> Shape {
     }
 }
 
-/// Septic profile **\[beyond the paper\]** (docs/model.md §4): P = 35 sigma^4 - 84 sigma^5
-/// + 70 sigma^6 - 20 sigma^7, P' = 140 sigma^3 (1 - sigma)^3,
-/// P'' = 420 sigma^2 (1 - sigma)^2 (1 - 2 sigma): velocity, acceleration and jerk are
-/// zero at both ends, so a hold after it needs no impulse (§6.1).
+/// Septic profile **\[beyond the paper\]** (docs/model.md §4):
+///
+/// P = 35 sigma^4 - 84 sigma^5 + 70 sigma^6 - 20 sigma^7,
+/// P' = 140 sigma^3 (1 - sigma)^3,  P'' = 420 sigma^2 (1 - sigma)^2 (1 - 2 sigma):
+///
+/// velocity, acceleration and jerk are zero at both ends, so a hold after it needs no
+/// impulse (§6.1).
 fn septic(sigma: f64) -> Shape {
     let s2 = sigma * sigma;
     let rest = 1.0 - sigma;

@@ -35,15 +35,15 @@ impl Results {
 
 /// What steps at the stop of a motion followed by a hold, so that the torques hold an
 /// impulse there (docs/model.md §6.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StopStep {
-    /// The joint profile's acceleration (Gaussian, P''(1) != 0): f itself steps, and
-    /// f-ddot is a doublet on the samples N and N + 1.
-    Acceleration,
     /// The joint profile's jerk (sine, polynomial): f-dot steps, and f-ddot holds an
     /// impulse at sample N.
     Jerk,
+    /// The joint profile's acceleration (Gaussian, P''(1) != 0): f itself steps, and
+    /// f-ddot is a doublet on the samples N and N + 1.
+    Acceleration,
     /// The surface's turning rate (the parabolic surface profile, Q'(1) = 2): the
     /// contact force's rate, so f-dot, steps.
     SurfaceRate,
