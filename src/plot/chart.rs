@@ -5,6 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::layout::{self, Drawn, Frame, LegendEntry};
+use super::stop::{clip_y, MotionRange, CLIPPED};
 use super::{fail, palette, PlotError};
 
 /// One line of a chart.
@@ -68,6 +69,10 @@ pub struct TimeChart {
     pub extra_legend: Vec<(String, bool)>,
     /// Whether every labelled line gets its own legend entry.
     pub legend_per_line: bool,
+    /// With a hold, the range of the torques before the stop, which the y axis spans
+    /// (docs/model.md §6.1): the lines are clipped at its edges and the stop's
+    /// impulses marked there. `None`: the axis spans every point.
+    pub range: Option<MotionRange>,
 }
 
 /// An x-y chart.
@@ -143,6 +148,11 @@ fn y_range(lines: &[Line]) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
+    with_headroom(lo, hi)
+}
+
+/// [lo, hi] with 8 % headroom either side, never empty.
+fn with_headroom(lo: f64, hi: f64) -> (f64, f64) {
     let span = (hi - lo).max(1e-9 * (1.0 + hi.abs().max(lo.abs())));
     (lo - 0.08 * span, hi + 0.08 * span)
 }
@@ -158,26 +168,50 @@ fn line_entries(lines: &[Line], line_px: u32) -> Vec<LegendEntry> {
     out
 }
 
-/// Draws the lines (split at gaps), each at least `line_px` wide, and records their pixels.
+/// Draws the lines (split at gaps, and clipped to `clip`'s y range if given), each at
+/// least `line_px` wide, and records their pixels.
 fn draw_lines<DB: DrawingBackend>(
     chart: &mut layout::Chart<DB>,
     lines: &[Line],
-    line_px: u32,
+    (line_px, clip): (u32, Option<(f64, f64)>),
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     for line in lines {
         let style = line.color.stroke_width(line.width.max(line_px));
-        for segment in line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
-            if segment.is_empty() {
-                continue;
-            }
+        let segments: Vec<Vec<(f64, f64)>> = match clip {
+            Some((lo, hi)) => clip_y(&line.points, lo, hi),
+            None => line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())).map(<[_]>::to_vec).collect(),
+        };
+        for segment in segments.iter().filter(|s| !s.is_empty()) {
             if line.dashed {
                 chart.draw_series(DashedLineSeries::new(segment.iter().copied(), 6, 4, style)).map_err(fail)?;
             } else {
                 chart.draw_series(LineSeries::new(segment.iter().copied(), style)).map_err(fail)?;
             }
         }
-        layout::record_curve(chart, &line.points, drawn);
+        layout::record_curve(chart, &segments.concat(), drawn);
+    }
+    Ok(())
+}
+
+/// Marks each impulse at the stop with a triangle at the edge it passes, tip outwards.
+fn draw_impulses<DB: DrawingBackend>(
+    chart: &mut layout::Chart<DB>,
+    range: &MotionRange,
+    (y0, y1): (f64, f64),
+    font_px: u32,
+) -> Result<(), PlotError> {
+    let half = (font_px as i32 / 3).max(3);
+    let area = chart.plotting_area().strip_coord_spec();
+    let (bx, by) = area.get_base_pixel();
+    for imp in &range.impulses {
+        for (show, y, up) in [(imp.above, y1, true), (imp.below, y0, false)] {
+            if show {
+                let (x, y) = chart.backend_coord(&(imp.t, y));
+                let polygon = Polygon::new(layout::marker_points((x - bx, y - by), up, half), imp.color.filled());
+                area.draw(&polygon).map_err(fail)?;
+            }
+        }
     }
     Ok(())
 }
@@ -190,7 +224,10 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
-    let (y0, y1) = y_range(&c.lines);
+    let (y0, y1) = match &c.range {
+        Some(range) => with_headroom(range.span.0, range.span.1),
+        None => y_range(&c.lines),
+    };
     let t1 = if c.t_end > 0.0 { c.t_end } else { 1.0 };
     let mut entries = if c.legend_per_line { line_entries(&c.lines, line_px) } else { Vec::new() };
     for (label, dashed) in &c.extra_legend {
@@ -199,6 +236,16 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     for b in &c.bands {
         if !entries.iter().any(|e| e.label == b.label) {
             entries.push(LegendEntry::band(&b.label, b.color));
+        }
+    }
+    if let Some(range) = &c.range {
+        for imp in &range.impulses {
+            if !entries.iter().any(|e| e.label == imp.label) {
+                entries.push(LegendEntry::marker(&imp.label, imp.color));
+            }
+        }
+        if range.clipped {
+            entries.push(LegendEntry::note(CLIPPED));
         }
     }
     let frame = Frame {
@@ -218,7 +265,11 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
             .draw_series(std::iter::once(Rectangle::new([(band.from, y0), (b, y1)], band.color.mix(0.55).filled())))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
+    let clip = c.range.as_ref().map(|_| (y0, y1));
+    draw_lines(&mut chart, &c.lines, (line_px, clip), drawn)?;
+    if let Some(range) = &c.range {
+        draw_impulses(&mut chart, range, (y0, y1), font_px)?;
+    }
     if let Some(t) = c.cursor {
         let style = palette::GREY.stroke_width(1u32.max(line_px));
         chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
@@ -254,7 +305,7 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
             )))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
+    draw_lines(&mut chart, &c.lines, (line_px, None), drawn)?;
     if c.dots {
         for line in &c.lines {
             let dots = line.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite());

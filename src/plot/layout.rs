@@ -50,6 +50,19 @@ pub struct Drawn {
     pub curves: Vec<Vec<(i32, i32)>>,
 }
 
+/// What a legend entry shows before its text.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Sample {
+    /// A line sample.
+    Line,
+    /// A filled swatch (a shaded band).
+    Swatch,
+    /// The triangle that marks an impulse at the chart's edge.
+    Marker,
+    /// Nothing: a note.
+    Note,
+}
+
 /// One row of a legend.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct LegendEntry {
@@ -57,18 +70,32 @@ pub(crate) struct LegendEntry {
     pub color: RGBColor,
     pub dashed: bool,
     pub width: u32,
-    /// A filled swatch (a shaded band) instead of a line sample.
-    pub swatch: bool,
+    pub sample: Sample,
 }
 
 impl LegendEntry {
     pub(crate) fn line(label: &str, color: RGBColor, dashed: bool, width: u32) -> Self {
-        LegendEntry { label: label.to_string(), color, dashed, width, swatch: false }
+        LegendEntry { label: label.to_string(), color, dashed, width, sample: Sample::Line }
     }
 
     pub(crate) fn band(label: &str, color: RGBColor) -> Self {
-        LegendEntry { label: label.to_string(), color, dashed: false, width: 1, swatch: true }
+        LegendEntry { label: label.to_string(), color, dashed: false, width: 1, sample: Sample::Swatch }
     }
+
+    pub(crate) fn marker(label: &str, color: RGBColor) -> Self {
+        LegendEntry { sample: Sample::Marker, ..LegendEntry::band(label, color) }
+    }
+
+    pub(crate) fn note(label: &str) -> Self {
+        LegendEntry { sample: Sample::Note, ..LegendEntry::band(label, palette::INK) }
+    }
+}
+
+/// The triangle marking an impulse whose tip is at `tip`, pointing up (or down), its
+/// base `half` px either side: the points of a polygon in pixels.
+pub(crate) fn marker_points((x, y): (i32, i32), up: bool, half: i32) -> Vec<(i32, i32)> {
+    let base = if up { y + 2 * half } else { y - 2 * half };
+    vec![(x, y), (x - half, base), (x + half, base)]
 }
 
 /// The axes of a chart.
@@ -149,7 +176,8 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
     // Entry widths, then rows of entries that fit.
     let mut widths = Vec::with_capacity(entries.len());
     for e in entries {
-        widths.push(sample + pad + text_size(area, &e.label, &style)?.0);
+        let before = if e.sample == Sample::Note { 0 } else { sample + pad };
+        widths.push(before + text_size(area, &e.label, &style)?.0);
     }
     let mut rows: Vec<Vec<usize>> = vec![Vec::new()];
     let mut used = 0;
@@ -177,19 +205,31 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
         let mut x = left;
         for &k in row {
             let e = &entries[k];
-            if e.swatch {
-                let h = row_h / 3;
-                area.draw(&Rectangle::new([(x, y - h), (x + sample, y + h)], e.color.filled())).map_err(fail)?;
-            } else {
-                let stroke = e.color.stroke_width(e.width);
-                let (a, b) = ((x, y), (x + sample, y));
-                if e.dashed {
-                    area.draw(&DashedPathElement::new(vec![a, b], 5, 3, stroke)).map_err(fail)?;
-                } else {
-                    area.draw(&PathElement::new(vec![a, b], stroke)).map_err(fail)?;
+            let text_x = match e.sample {
+                Sample::Swatch => {
+                    let h = row_h / 3;
+                    area.draw(&Rectangle::new([(x, y - h), (x + sample, y + h)], e.color.filled())).map_err(fail)?;
+                    x + sample + pad
                 }
-            }
-            area.draw(&Text::new(e.label.clone(), (x + sample + pad, y), text_style.clone())).map_err(fail)?;
+                Sample::Marker => {
+                    let half = row_h / 4;
+                    let tip = (x + sample / 2, y - half);
+                    area.draw(&Polygon::new(marker_points(tip, true, half), e.color.filled())).map_err(fail)?;
+                    x + sample + pad
+                }
+                Sample::Line => {
+                    let stroke = e.color.stroke_width(e.width);
+                    let (a, b) = ((x, y), (x + sample, y));
+                    if e.dashed {
+                        area.draw(&DashedPathElement::new(vec![a, b], 5, 3, stroke)).map_err(fail)?;
+                    } else {
+                        area.draw(&PathElement::new(vec![a, b], stroke)).map_err(fail)?;
+                    }
+                    x + sample + pad
+                }
+                Sample::Note => x,
+            };
+            area.draw(&Text::new(e.label.clone(), (text_x, y), text_style.clone())).map_err(fail)?;
             x += widths[k] + gap;
         }
     }

@@ -19,6 +19,7 @@ mod layout;
 mod panels;
 mod replay;
 mod scene;
+mod stop;
 pub mod sweep;
 pub mod views;
 
@@ -27,12 +28,14 @@ use plotters::prelude::*;
 
 use crate::model::beam::mode_shape;
 use crate::model::{Results, WarningKind};
+use stop::Torque;
 
 pub use chart::{downsample, Band, Line, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
 pub use panels::{compare_time_chart, full_width, panel_named, time_chart, ComparePanel, RunPanel};
 pub use replay::{compare_replay_chart, replay_chart, tip_error_mm};
 pub use scene::{auto_exaggeration, draw_scene};
+pub use stop::{Impulse, MotionRange};
 
 /// Colours that colour-blind viewers can tell apart (Okabe and Ito) and that stay
 /// distinct in grey-scale print.
@@ -155,21 +158,31 @@ pub(crate) fn t_end(r: &Results) -> f64 {
 }
 
 /// Joint torques against time: flexible solid, rigid dashed (or the motor torques).
+/// With a hold, the range is the motion's and the stop's impulses are marked
+/// (docs/model.md §6.1).
 pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let (title, names, series): (&str, [&str; 2], [&[f64]; 2]) = if view.motor {
         ("Motor torques", ["u1", "u2"], [&r.motor1, &r.motor2])
     } else {
         ("Joint torques", ["tau1", "tau2"], [&r.tau1, &r.tau2])
     };
-    let mut lines = vec![
-        Line::solid(names[0], palette::BLUE, downsample(&r.t, series[0], width)),
-        Line::solid(names[1], palette::VERMILLION, downsample(&r.t, series[1], width)),
+    let mut torques = vec![
+        Torque::of(r, names[0], palette::BLUE, series[0]),
+        Torque::of(r, names[1], palette::VERMILLION, series[1]),
     ];
     if !view.motor {
-        lines.push(Line::dashed("tau1 rigid", palette::BLUE, downsample(&r.t, &r.tau1_rigid, width)));
-        lines.push(Line::dashed("tau2 rigid", palette::VERMILLION, downsample(&r.t, &r.tau2_rigid, width)));
+        torques.push(Torque::rigid("tau1 rigid", palette::BLUE, &r.tau1_rigid));
+        torques.push(Torque::rigid("tau2 rigid", palette::VERMILLION, &r.tau2_rigid));
     }
-    one_run_chart(r, view, title, "torque (N m)", lines)
+    // The first two solid, the rigid ones dashed.
+    let lines = torques
+        .iter()
+        .enumerate()
+        .map(|(i, s)| Line { dashed: i >= 2, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) })
+        .collect();
+    let mut chart = one_run_chart(r, view, title, "torque (N m)", lines)?;
+    chart.range = stop::motion_range(r, &torques, true);
+    Ok(chart)
 }
 
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
@@ -204,32 +217,40 @@ fn one_run_chart(
         t_end: t_end(r),
         extra_legend: Vec::new(),
         legend_per_line: true,
+        range: None,
     })
 }
 
 /// The flexible part of the joint torques, tau_j - tau_j_rigid, on its own scale.
-/// Where one joint's part is ten times smaller than the other's (tau1's is, at the
-/// defaults: the hubs' slope inertias act on tau2 only) it is drawn magnified by a
-/// round factor that its label states, so that both can be read.
+/// Where one joint's part is ten times smaller than the other's over the motion
+/// (tau1's is, at the defaults: the hubs' slope inertias act on tau2 only) it is drawn
+/// magnified by a round factor that its label states, so that both can be read. With a
+/// hold, the range is the motion's and the stop's impulses are marked (docs/model.md §6.1).
 pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
-    let mut parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
-    let peaks = parts.each_ref().map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+    let parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
+    let peaks = parts.each_ref().map(|v| r.motion(v).iter().fold(0.0f64, |m, x| m.max(x.abs())));
     let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
     let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
-    let mut factor = 1.0;
+    let mut scales = [1.0; 2];
     if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
-        factor = scene::round_factor(peaks[large] / peaks[small]);
-        parts[small].iter_mut().for_each(|x| *x *= factor);
+        let factor = scene::round_factor(peaks[large] / peaks[small]);
+        scales[small] = factor;
         labels[small] = format!("{}, x {factor}", labels[small]);
     }
-    let [tau1, tau2] = parts;
-    let mut lines = vec![
-        Line::solid(&labels[0], palette::BLUE, downsample(&r.t, &tau1, width)),
-        Line::solid(&labels[1], palette::VERMILLION, downsample(&r.t, &tau2, width)),
-    ];
-    lines[small].scale = factor;
-    one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)
+    let colors = [palette::BLUE, palette::VERMILLION];
+    let torques: Vec<Torque> =
+        (0..2).map(|j| Torque { scale: scales[j], ..Torque::of(r, &labels[j], colors[j], &parts[j]) }).collect();
+    let lines = torques
+        .iter()
+        .map(|s| {
+            let drawn: Vec<f64> = s.values.iter().map(|x| x * s.scale).collect();
+            Line { scale: s.scale, ..Line::solid(s.name, s.color, downsample(&r.t, &drawn, width)) }
+        })
+        .collect();
+    let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)?;
+    chart.range = stop::motion_range(r, &torques, true);
+    Ok(chart)
 }
 
 /// The modal part of the deflection at mid-span, sum_k v_k(l2/2) zeta_k(t), m, per sample.
@@ -268,14 +289,19 @@ pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
 pub type Variant<'a> = (&'a str, &'a Results);
 
 /// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour = variant.
+/// With a hold, the range is the motion's and the stop's impulses are marked
+/// (docs/model.md §6.1).
 pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let mut lines = Vec::new();
+    let mut torques = Vec::new();
     let (la, lb) = if view.motor { ("u1", "u2") } else { ("tau1", "tau2") };
     for (i, (name, r)) in runs.iter().enumerate() {
         let color = palette::VARIANTS[i % palette::VARIANTS.len()];
         let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
         lines.push(Line::solid(name, color, downsample(&r.t, a, width)));
         lines.push(Line::dashed("", color, downsample(&r.t, b, width)));
+        torques.push(Torque::of(r, name, color, a));
+        torques.push(Torque::of(r, name, color, b));
     }
     let first = runs.first().map(|(_, r)| *r);
     let title = format!("{} by {what}", if view.motor { "Motor torques" } else { "Joint torques" });
@@ -288,6 +314,7 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
         t_end: first.map_or(1.0, t_end),
         extra_legend: vec![(format!("{la} solid"), false), (format!("{lb} dashed"), true)],
         legend_per_line: true,
+        range: first.and_then(|r| stop::motion_range(r, &torques, false)),
     })
 }
 
@@ -310,6 +337,7 @@ pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usi
         t_end: first.map_or(1.0, t_end),
         extra_legend: Vec::new(),
         legend_per_line: true,
+        range: None,
     })
 }
 

@@ -71,6 +71,7 @@ pub fn replay_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
         t_end: end,
         extra_legend: Vec::new(),
         legend_per_line: true,
+        range: None,
     })
 }
 
@@ -102,6 +103,7 @@ pub fn compare_replay_chart(runs: &[Variant], what: &str, view: &View, width: us
         t_end: end,
         extra_legend: Vec::new(),
         legend_per_line: true,
+        range: None,
     })
 }
 

@@ -7,5 +7,6 @@
 mod common;
 
 mod describe;
+mod hold;
 mod sound;
 mod svg;

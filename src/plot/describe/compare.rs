@@ -1,7 +1,8 @@
 //! The charts of a comparison in words: which variant has the largest and the
 //! smallest peak of each series, and each variant's peak where the words allow.
 
-use super::run::{data, data_lines, every, scene_description};
+use super::run::{before_stop, data, data_lines, every, scene_description};
+use super::stop::write_compare_stop;
 use super::words::{before, extremes, unit_of, without_unit, Text};
 use super::Description;
 use crate::plot::{
@@ -14,6 +15,8 @@ struct Group<'a> {
     /// The peak is the largest magnitude (torques, deflection), not the highest value (fn).
     magnitude: bool,
     lines: Vec<(&'a str, &'a Line)>,
+    /// The chart whose motion the peaks are taken over (docs/model.md §6.1), if it is one.
+    chart: Option<&'a TimeChart>,
 }
 
 /// A variant's peak: (variant, (x, y)); y is the magnitude for a magnitude group.
@@ -33,7 +36,11 @@ impl<'a> Group<'a> {
     fn peaks(&self) -> Vec<Peak<'a>> {
         let mut out = Vec::new();
         for (v, l) in &self.lines {
-            if let Some(e) = extremes(&data(l)) {
+            let points = match self.chart {
+                Some(chart) => before_stop(chart, data(l)),
+                None => data(l),
+            };
+            if let Some(e) = extremes(&points) {
                 out.push((*v, if self.magnitude { (e.peak.0, e.peak.1.abs()) } else { e.max }));
             }
         }
@@ -113,12 +120,14 @@ fn groups<'a>(chart: &'a TimeChart, names: &[&'a str], panel: ComparePanel) -> V
                 name: chart.extra_legend.get(g).map_or("", |e| before(&e.0, " ")),
                 magnitude: true,
                 lines: names.iter().copied().zip(every(&lines, g, 2)).collect(),
+                chart: Some(chart),
             })
             .collect(),
         _ => vec![Group {
             name: without_unit(&chart.y_label),
             magnitude: panel != ComparePanel::Force,
             lines: names.iter().copied().zip(lines).collect(),
+            chart: Some(chart),
         }],
     }
 }
@@ -160,6 +169,11 @@ pub fn comparison_description(
         for g in &groups {
             ranking(&mut p, g, unit, false);
         }
+        if chart.range.is_some() {
+            let m = p.sentence();
+            write_compare_stop(&mut p, runs);
+            p.require(m);
+        }
         let stops: Vec<(&str, f64)> =
             runs.iter().filter_map(|(n, r)| Some((*n, r.diagnostics.replay.as_ref()?.replay_stopped_at?))).collect();
         if panel == ComparePanel::Replay && !stops.is_empty() {
@@ -181,7 +195,8 @@ pub fn comparison_description(
         variants(&mut p, what, &names);
         p.s(".");
         p.require(m);
-        let group = Group { name: "w", magnitude: true, lines: names.iter().copied().zip(&chart.lines).collect() };
+        let group =
+            Group { name: "w", magnitude: true, lines: names.iter().copied().zip(&chart.lines).collect(), chart: None };
         ranking(&mut p, &group, unit, true);
         each(&mut p, std::slice::from_ref(&group), unit);
     } else {

@@ -9,6 +9,7 @@ mod compare;
 mod readout;
 mod run;
 mod sound;
+mod stop;
 mod sweeps;
 mod table;
 pub mod text;
@@ -20,6 +21,7 @@ pub use compare::comparison_description;
 pub use readout::{comparison_readout, run_readout};
 pub use run::run_description;
 pub use sound::{comparison_sound, run_sound, Sound, SoundSeries, SOUND_BUCKETS};
+pub use stop::{stop_sentence, write_compare_stop, write_stop};
 pub use sweeps::sweep_description;
 pub use table::{comparison_table, run_table, sweep_table, thinned_indices, TABLE_ROWS};
 

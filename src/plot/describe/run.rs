@@ -1,6 +1,7 @@
 //! The charts of one run in words: the time charts from their lines at full
 //! resolution, the beam shapes from their chart, the scene from the series it draws.
 
+use super::stop::stop_sentence;
 use super::words::{before, extremes, matching_mode, oscillation, sign_changes, unit_of, Extremes, Oscillation, Text};
 use super::Description;
 use crate::model::choice::Choice;
@@ -73,7 +74,8 @@ pub(super) fn every<'a>(lines: &[&'a Line], first: usize, stride: usize) -> Vec<
     out
 }
 
-/// The hold after the motion: where the beam's free vibration starts and the modes.
+/// The hold after the motion: where the beam's free vibration starts, the modes, and
+/// what the stop's impulse is.
 pub(super) struct Hold<'a> {
     /// Its start, T, s.
     pub start: f64,
@@ -81,6 +83,8 @@ pub(super) struct Hold<'a> {
     pub free_from: usize,
     /// The natural frequencies, rad/s.
     pub omega: &'a [f64],
+    /// The stop's sentence (docs/model.md §6.1), for the torque charts.
+    pub stop: Option<String>,
 }
 
 /// The hold of a run, if it has one.
@@ -89,7 +93,17 @@ pub(super) fn hold_of(r: &Results) -> Option<Hold<'_>> {
         start: r.params.duration,
         free_from: r.params.steps + 2,
         omega: &r.omega,
+        stop: stop_sentence(r),
     })
+}
+
+/// The points before the chart's stop (the motion's, docs/model.md §6.1) where its
+/// range is the motion's, else every point.
+pub(super) fn before_stop(chart: &TimeChart, points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    match &chart.range {
+        Some(range) => points.into_iter().filter(|p| p.0 < range.stop_t).collect(),
+        None => points,
+    }
 }
 
 /// "tau1: lowest -0.123 N m at 0.500 s, highest 0.456 N m at 1.20 s, last 0.0100 N m."
@@ -112,6 +126,23 @@ fn extremes_sentence(p: &mut Text, name: &str, points: &[(f64, f64)], unit: &str
             .n(e.last.1, unit)
             .s("."),
     };
+    p.require(m);
+}
+
+/// Requires the main lines' ranges over the motion of a chart with a hold, in short
+/// (the stop's sentence follows it): "Before the stop, tau1 from -12.5 to 12.2 N m and
+/// tau2 from -5.04 to 4.91 N m."
+fn motion_sentence(p: &mut Text, motion: &[(String, Vec<(f64, f64)>)], unit: &str) {
+    let m = p.sentence();
+    p.s("Before the stop, ");
+    for (i, (name, points)) in motion.iter().enumerate() {
+        p.item(i, motion.len()).s(name);
+        match extremes(points) {
+            Some(e) => p.s(" from ").g(e.min.1).s(" to ").n(e.max.1, unit),
+            None => p.s(" has no values"),
+        };
+    }
+    p.s(".");
     p.require(m);
 }
 
@@ -162,14 +193,40 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     for line in main_lines {
         main.push((line_name(panel, line), data(line)));
     }
-    for (name, points) in &main {
-        extremes_sentence(&mut p, name, points, unit);
+    // With a hold, a torque chart's figures are the motion's, before the stop (§6.1).
+    let motion: Vec<(String, Vec<(f64, f64)>)> =
+        main.iter().map(|(name, points)| (name.clone(), before_stop(chart, points.clone()))).collect();
+    let stop = chart.range.as_ref().zip(hold.and_then(|h| h.stop.as_deref()));
+    match stop {
+        Some((_, stop)) => {
+            motion_sentence(&mut p, &motion, unit);
+            let m = p.sentence();
+            p.s(stop);
+            p.require(m);
+        }
+        None => {
+            for (name, points) in &motion {
+                extremes_sentence(&mut p, name, points, unit);
+            }
+        }
     }
+    // The magnification is required where the extremes are given as drawn; after the
+    // stop's sentence it is offered.
     for line in chart.lines.iter().filter(|l| scale_of(l) != 1.0) {
         let m = p.sentence();
         write_line_name(&mut p, RunPanel::Torque, line);
         p.s(" is drawn magnified x ").g(scale_of(line)).s(".");
-        p.require(m);
+        if stop.is_some() {
+            p.offer(m);
+        } else {
+            p.require(m);
+        }
+    }
+    if let Some((range, _)) = stop.filter(|(range, _)| range.clipped) {
+        let m = p.sentence();
+        p.s(if range.impulses.is_empty() { "The hold's" } else { "The stop's impulse and the hold's" });
+        p.s(" torques beyond the motion's range are clipped at the chart's edge.");
+        p.offer(m);
     }
     bands_sentence(&mut p, chart);
     if let Some(h) = hold {
@@ -177,7 +234,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     }
     let m = p.sentence();
     let mut any = false;
-    for (name, points) in &main {
+    for (name, points) in &motion {
         let (count, first) = match sign_changes(points) {
             (0, _) | (_, None) => continue,
             (count, Some(first)) => (count, first),
@@ -197,7 +254,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     p.offer(m);
     let mut peaks: Vec<(&Line, Extremes)> = Vec::new();
     for line in rest {
-        if let Some(e) = extremes(&data(line)) {
+        if let Some(e) = extremes(&before_stop(chart, data(line))) {
             peaks.push((line, e));
         }
     }

@@ -25,7 +25,8 @@ pub struct Sound {
     /// The end of its time axis, s.
     pub t_end: f64,
     /// The lowest and the highest value the chart draws (every line but the dashed
-    /// references, as drawn): the range the pitch spans.
+    /// references, as drawn; with a hold, a torque chart's range before the stop,
+    /// docs/model.md §6.1): the range the pitch spans.
     pub range: (f64, f64),
     /// The main series, in the order the description names them.
     pub series: Vec<SoundSeries>,
@@ -40,7 +41,8 @@ pub struct SoundSeries {
     pub scale: f64,
     /// The sample times, s, increasing.
     pub t: Vec<f64>,
-    /// The values as drawn (the data times `scale`), in the chart's unit.
+    /// The values as drawn (the data times `scale`, clipped to the chart's range), in
+    /// the chart's unit.
     pub y: Vec<f64>,
 }
 
@@ -50,8 +52,12 @@ fn series(name: String, line: &Line) -> SoundSeries {
     SoundSeries { name, scale: scale_of(line), t, y }
 }
 
-/// The lowest and highest finite value of the chart's lines but its references.
+/// The lowest and highest finite value of the chart's lines but its references, or
+/// the motion's range of a chart that clips to it.
 fn range_of(chart: &TimeChart) -> (f64, f64) {
+    if let Some(range) = &chart.range {
+        return range.span;
+    }
     let ys = chart.lines.iter().filter(|l| !is_reference(l)).flat_map(|l| l.points.iter().map(|p| p.1));
     let (lo, hi) =
         ys.filter(|y| y.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
@@ -62,14 +68,15 @@ fn range_of(chart: &TimeChart) -> (f64, f64) {
     }
 }
 
-fn sound_of(chart: &TimeChart, series: Vec<SoundSeries>) -> Sound {
-    Sound {
-        title: chart.title.clone(),
-        unit: unit_of(&chart.y_label).to_string(),
-        t_end: chart.t_end,
-        range: range_of(chart),
-        series,
+fn sound_of(chart: &TimeChart, mut series: Vec<SoundSeries>) -> Sound {
+    let range = range_of(chart);
+    if chart.range.is_some() {
+        // As the picture clips them, so does the sound.
+        for s in &mut series {
+            s.y.iter_mut().for_each(|y| *y = y.clamp(range.0, range.1));
+        }
     }
+    Sound { title: chart.title.clone(), unit: unit_of(&chart.y_label).to_string(), t_end: chart.t_end, range, series }
 }
 
 /// The main series of a run's time chart (those its description and readout name:

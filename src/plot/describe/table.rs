@@ -5,6 +5,7 @@
 
 use std::borrow::Cow;
 
+use super::stop::{write_compare_stop, write_stop};
 use super::words::{parenthesised_unit, unit_of, without_unit, Text};
 use super::{DataTable, TableColumn};
 use crate::model::choice::Choice;
@@ -141,7 +142,18 @@ pub fn run_table(r: &Results, panel: RunPanel, view: &View) -> Result<DataTable,
             caption.s("The beam shape w(x) at the cursor, t = ").t(at(&r.t, i, "t")?);
             Ok(series_table(caption, r.beam_x.len(), columns))
         }
-        _ => Ok(series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?)),
+        _ => {
+            let mut table = series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?);
+            if matches!(panel, RunPanel::Torque | RunPanel::FlexTorque) {
+                // The CSV's numbers hold the stop's impulse; the caption says what it is (§6.1).
+                let mut stop = Text::default();
+                if write_stop(&mut stop, r) {
+                    table.caption.push_str(". ");
+                    table.caption.push_str(&stop.into_string());
+                }
+            }
+            Ok(table)
+        }
     }
 }
 
@@ -192,7 +204,13 @@ pub fn comparison_table(
     }
     let mut caption = series_caption(panel.name());
     caption.s(" of every variant");
-    Ok(series_table(caption, first.1.t.len(), columns))
+    let mut table = series_table(caption, first.1.t.len(), columns);
+    let mut stop = Text::default();
+    if panel == ComparePanel::Torque && write_compare_stop(&mut stop, runs) {
+        table.caption.push_str(". ");
+        table.caption.push_str(&stop.into_string());
+    }
+    Ok(table)
 }
 
 /// The numbers of a sweep's chart as it plots them: the swept value (in the axis's
