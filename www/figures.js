@@ -12,6 +12,17 @@ const sig = (x) => String(Number(x.toPrecision(3)));
 const foreshortening = (d) => ['Foreshortening',
   `${mm(d.foreshortening)} = ${pct(d.foreshortening_over_l2)} of l2: an inextensible beam bent so would have a chord this much shorter, which the small-deflection model leaves out`];
 
+/**
+ * With a hold (docs/model.md §6.1, §10.4): what the stop's impulse is, in the words of
+ * the torque charts, and the hold's largest |tau2| on a line of its own, never as a peak
+ * (the peaks above are the motion's, without the stop's sample).
+ */
+const holdRows = ({ stop, hold_abs_tau2: hold }) => [
+  ...(stop ? [["Stop's impulse", stop]] : []),
+  ...(typeof hold === 'number'
+    ? [["Hold's |tau2|", `in the hold, up to ${sig(hold)} N m: not converged, docs/model.md §10.4`]] : []),
+];
+
 /** The paper view's figures. */
 export function paperFigures(summary) {
   const { row, diagnostics: d, omega } = summary;
@@ -19,6 +30,7 @@ export function paperFigures(summary) {
     ...omega.map((w, k) => [`Natural frequency ω${k + 1}`, `${w.toFixed(1)} rad/s (${(w / 2 / Math.PI).toFixed(2)} Hz)`]),
     ['Peak |tau1|', nm(row.peak_abs_tau1)],
     ['Peak |tau2|', nm(row.peak_abs_tau2)],
+    ...holdRows(summary),
     ['Peak normal force', `${row.peak_fn.toFixed(4)} N`],
     ['Largest deflection', `max |w| = ${mm(d.max_abs_w)} = ${pct(d.max_abs_w_over_l2)} of l2`],
     foreshortening(d),
@@ -36,6 +48,7 @@ export function flexibleFigures(summary, facts) {
   return [
     ['Peak |tau1 - tau1 rigid|', nm(row.peak_abs_flex_tau1)],
     ['Peak |tau2 - tau2 rigid|', nm(row.peak_abs_flex_tau2)],
+    ...holdRows(summary),
     ['Residual vibration', d.residual_vibration === null
       ? `needs a hold of at least ${facts.minHoldSteps} time steps (set "Hold after the motion")`
       : `${mm(d.residual_vibration)} = ${pct(d.residual_vibration_over_l2)} of l2, in the hold`],

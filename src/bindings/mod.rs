@@ -28,6 +28,7 @@ use convert::value_of;
 pub use tables::{compare_columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
+use crate::model::stop::Stop;
 use crate::model::sweep::SweepRow;
 use crate::model::validate::check_budget;
 use crate::model::{Choice, FlexError, Params, Results};
@@ -204,6 +205,12 @@ struct Summary<'a> {
     omega: &'a [f64],
     row: SweepRow,
     diagnostics: &'a crate::model::Diagnostics,
+    /// With a hold, what the stop's impulse is (docs/model.md §6.1), as the torque
+    /// charts' descriptions say it; null without one.
+    stop: Option<String>,
+    /// With a hold of 2 samples or more, the largest |tau2| of its free vibration, N m
+    /// (docs/model.md §10.4: not converged, never a peak of the motion); null otherwise.
+    hold_abs_tau2: Option<f64>,
 }
 
 #[wasm_bindgen]
@@ -259,6 +266,8 @@ impl Simulation {
             omega: &self.results.omega,
             row: SweepRow::of(0.0, &self.results),
             diagnostics: &self.results.diagnostics,
+            stop: plot::describe::stop_sentence(&self.results),
+            hold_abs_tau2: Stop::of(&self.results).and_then(|s| s.hold_peak(&self.results.tau2)),
         })
     }
 

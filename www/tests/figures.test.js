@@ -86,3 +86,21 @@ test('the replay is in the hash and adds its chart to every view', () => {
   assert.equal(bad.state.params.replay, 'none');
   assert.match(bad.problems[0].message, /replay: `yes` is not one of none, flexible, rigid/);
 });
+
+test("with a hold the peaks are the motion's, the stop's impulse and the hold's torques have lines of their own", () => {
+  const held = summaryOf({ duration: 0.5, dwell: 1, steps: 1000 });
+  const rows = new Map([...paperFigures(held), ...flexibleFigures(held, ctx.facts)]);
+  // T = 0.5 s: the motion's peak |tau2| is 5.04 N m; the stop's sample is a spike of about 200 N m.
+  assert.ok(Math.abs(Number(rows.get('Peak |tau2|').split(' ')[0]) - 5.04) < 0.01, rows.get('Peak |tau2|'));
+  const stop = rows.get("Stop's impulse");
+  assert.match(stop, /^At the stop the profile's jerk steps: the model needs an impulsive torque there, about -?[0-9.]+ N m s in tau2; its height grows as the time step shrinks and is no peak of the motion\.$/);
+  assert.ok(Math.abs(numberIn(stop, 'about', 'N m s') + 0.0996) < 0.0001, stop);
+  const hold = rows.get("Hold's |tau2|");
+  assert.match(hold, /^in the hold, up to [0-9.]+ N m: not converged, docs\/model\.md §10\.4$/);
+  assert.ok(numberIn(hold, 'up to', 'N m') > 5.04, hold);
+  const still = summaryOf({ duration: 0.5 });
+  const plain = [...paperFigures(still), ...flexibleFigures(still, ctx.facts)].map(([term]) => term);
+  assert.ok(!plain.includes("Stop's impulse") && !plain.includes("Hold's |tau2|"), plain.join(', '));
+  const septic = summaryOf({ duration: 0.5, dwell: 1, steps: 1000, joint_profile: 'septic' });
+  assert.match(paperFigures(septic).find(([term]) => term === "Stop's impulse")[1], /need no impulse there/);
+});
