@@ -87,16 +87,17 @@ async fn each_view_draws_and_reacts_to_its_controls() {
 #[tokio::test(flavor = "multi_thread")]
 async fn compare_variants_equal_single_runs() {
     let page = Page::open(1280, 1000).await;
-    // Figs 4, 6 and 8 in one view: the joint profiles on the stationary surface.
+    // Figs 4, 6 and 8 in one view, with the septic profile: the joint profiles on the stationary surface.
     let hash = "view=compare&compare=joint_profile&surface.profile=stationary&ks=15";
     assert_eq!(page.open_hash(hash).await, "ready");
     let rows = page.js("return window.flexarm.result().variants").await;
     let rows = rows.as_array().unwrap();
-    assert_eq!(rows.len(), 3);
+    assert_eq!(rows.len(), 4);
     for (row, (joint, name)) in rows.iter().zip([
         (JointProfile::Sine, "sine"),
         (JointProfile::Polynomial, "polynomial"),
         (JointProfile::Gaussian, "gaussian"),
+        (JointProfile::Septic, "septic"),
     ]) {
         let mut p = Params::default();
         p.surface.profile = SurfaceProfile::Stationary;
