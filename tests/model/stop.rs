@@ -1,7 +1,7 @@
 //! The stop of a motion followed by a hold (docs/model.md §6.1): the torque sample at
 //! the stop is an impulse whose height grows as 1/dt while its area converges; the
 //! peaks of the motion without it converge in steps; the septic profile needs none.
-//! The figures are the reference implementation's (MODEL.md §4, §6.1), quoted to three
+//! The figures are the reference implementation's (docs/model.md §4, §6.1), quoted to three
 //! or four significant digits, so each bound is half a unit of the last digit quoted.
 
 use flexarm::model::stop::{Stop, StopStep};
