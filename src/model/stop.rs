@@ -100,6 +100,7 @@ impl Stop {
     }
 
     /// The stop of a run, `None` when no hold follows its motion.
+    #[inline(never)]
     pub fn of(r: &Results) -> Option<Stop> {
         Stop::of_params(&r.params).filter(|s| r.t.len() > s.index + 1)
     }

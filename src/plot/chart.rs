@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::layout::{self, Drawn, Frame, LegendEntry};
-use super::stop::{clip_y, MotionRange, CLIPPED};
+use super::stop::{MotionRange, CLIPPED};
 use super::{fail, palette, PlotError};
 
 /// One line of a chart.
@@ -168,8 +168,8 @@ fn line_entries(lines: &[Line], line_px: u32) -> Vec<LegendEntry> {
     out
 }
 
-/// Draws the lines (split at gaps, and clipped to `clip`'s y range if given), each at
-/// least `line_px` wide, and records their pixels.
+/// Draws the lines (split at gaps, and clamped to `clip`'s y range if given, so that what
+/// lies beyond runs along the edge), each at least `line_px` wide, and records their pixels.
 fn draw_lines<DB: DrawingBackend>(
     chart: &mut layout::Chart<DB>,
     lines: &[Line],
@@ -178,42 +178,75 @@ fn draw_lines<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     for line in lines {
         let style = line.color.stroke_width(line.width.max(line_px));
-        let segments: Vec<Vec<(f64, f64)>> = match clip {
-            Some((lo, hi)) => clip_y(&line.points, lo, hi),
-            None => line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())).map(<[_]>::to_vec).collect(),
+        let clamped: Vec<(f64, f64)>;
+        let points = match clip {
+            Some((lo, hi)) => {
+                clamped =
+                    line.points.iter().map(|(t, y)| (*t, if y.is_finite() { y.max(lo).min(hi) } else { *y })).collect();
+                &clamped
+            }
+            None => &line.points,
         };
-        for segment in segments.iter().filter(|s| !s.is_empty()) {
+        for segment in points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
+            if segment.is_empty() {
+                continue;
+            }
             if line.dashed {
                 chart.draw_series(DashedLineSeries::new(segment.iter().copied(), 6, 4, style)).map_err(fail)?;
             } else {
                 chart.draw_series(LineSeries::new(segment.iter().copied(), style)).map_err(fail)?;
             }
         }
-        layout::record_curve(chart, &segments.concat(), drawn);
+        layout::record_curve(chart, points, drawn);
     }
     Ok(())
 }
 
-/// Marks each impulse at the stop with a triangle at the edge it passes, tip outwards.
+/// Marks each impulse at the stop with an upright bar in its line's colour across the
+/// headroom of the edge it passes (between the motion's range and the chart's edge).
 fn draw_impulses<DB: DrawingBackend>(
     chart: &mut layout::Chart<DB>,
     range: &MotionRange,
     (y0, y1): (f64, f64),
-    font_px: u32,
+    line_px: u32,
 ) -> Result<(), PlotError> {
-    let half = (font_px as i32 / 3).max(3);
-    let area = chart.plotting_area().strip_coord_spec();
-    let (bx, by) = area.get_base_pixel();
     for imp in &range.impulses {
-        for (show, y, up) in [(imp.above, y1, true), (imp.below, y0, false)] {
+        let style = imp.color.stroke_width(4u32.max(2 * line_px));
+        for (show, edge, inner) in [(imp.above, y1, range.span.1), (imp.below, y0, range.span.0)] {
             if show {
-                let (x, y) = chart.backend_coord(&(imp.t, y));
-                let polygon = Polygon::new(layout::marker_points((x - bx, y - by), up, half), imp.color.filled());
-                area.draw(&polygon).map_err(fail)?;
+                upright(chart, imp.t, (inner, edge), style)?;
             }
         }
     }
     Ok(())
+}
+
+/// Draws an upright line at time `t` from `y0` to `y1` (the cursor, an impulse's mark).
+#[inline(never)]
+fn upright<DB: DrawingBackend>(
+    chart: &mut layout::Chart<DB>,
+    t: f64,
+    (y0, y1): (f64, f64),
+    style: ShapeStyle,
+) -> Result<(), PlotError> {
+    chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
+    Ok(())
+}
+
+/// The legend's entries of a range with a hold: each impulse's (one for equal labels)
+/// and the note that the chart clips.
+#[inline(never)]
+fn range_entries(range: &MotionRange, entries: &mut Vec<LegendEntry>) {
+    let mut last = "";
+    for imp in &range.impulses {
+        if imp.label != last {
+            entries.push(LegendEntry::marker(&imp.label, imp.color));
+            last = &imp.label;
+        }
+    }
+    if range.clipped {
+        entries.push(LegendEntry::note(CLIPPED));
+    }
 }
 
 /// Draws a time chart on the whole drawing area, its lines at least `line_px` wide.
@@ -239,14 +272,7 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
         }
     }
     if let Some(range) = &c.range {
-        for imp in &range.impulses {
-            if !entries.iter().any(|e| e.label == imp.label) {
-                entries.push(LegendEntry::marker(&imp.label, imp.color));
-            }
-        }
-        if range.clipped {
-            entries.push(LegendEntry::note(CLIPPED));
-        }
+        range_entries(range, &mut entries);
     }
     let frame = Frame {
         title: &c.title,
@@ -268,11 +294,10 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     let clip = c.range.as_ref().map(|_| (y0, y1));
     draw_lines(&mut chart, &c.lines, (line_px, clip), drawn)?;
     if let Some(range) = &c.range {
-        draw_impulses(&mut chart, range, (y0, y1), font_px)?;
+        draw_impulses(&mut chart, range, (y0, y1), line_px)?;
     }
     if let Some(t) = c.cursor {
-        let style = palette::GREY.stroke_width(1u32.max(line_px));
-        chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
+        upright(&mut chart, t, (y0, y1), palette::GREY.stroke_width(1u32.max(line_px)))?;
     }
     Ok(())
 }

@@ -57,7 +57,7 @@ pub(crate) enum Sample {
     Line,
     /// A filled swatch (a shaded band).
     Swatch,
-    /// The triangle that marks an impulse at the chart's edge.
+    /// The upright bar that marks an impulse at the chart's edge.
     Marker,
     /// Nothing: a note.
     Note,
@@ -89,13 +89,6 @@ impl LegendEntry {
     pub(crate) fn note(label: &str) -> Self {
         LegendEntry { sample: Sample::Note, ..LegendEntry::band(label, palette::INK) }
     }
-}
-
-/// The triangle marking an impulse whose tip is at `tip`, pointing up (or down), its
-/// base `half` px either side: the points of a polygon in pixels.
-pub(crate) fn marker_points((x, y): (i32, i32), up: bool, half: i32) -> Vec<(i32, i32)> {
-    let base = if up { y + 2 * half } else { y - 2 * half };
-    vec![(x, y), (x - half, base), (x + half, base)]
 }
 
 /// The axes of a chart.
@@ -206,15 +199,12 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
         for &k in row {
             let e = &entries[k];
             let text_x = match e.sample {
-                Sample::Swatch => {
+                Sample::Swatch | Sample::Marker => {
                     let h = row_h / 3;
-                    area.draw(&Rectangle::new([(x, y - h), (x + sample, y + h)], e.color.filled())).map_err(fail)?;
-                    x + sample + pad
-                }
-                Sample::Marker => {
-                    let half = row_h / 4;
-                    let tip = (x + sample / 2, y - half);
-                    area.draw(&Polygon::new(marker_points(tip, true, half), e.color.filled())).map_err(fail)?;
+                    // A band's swatch fills the sample; an impulse's mark is a bar upright in it.
+                    let w = if e.sample == Sample::Marker { (sample - px as i32 / 3) / 2 } else { 0 };
+                    area.draw(&Rectangle::new([(x + w, y - h), (x + sample - w, y + h)], e.color.filled()))
+                        .map_err(fail)?;
                     x + sample + pad
                 }
                 Sample::Line => {

@@ -166,22 +166,20 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
     } else {
         ("Joint torques", ["tau1", "tau2"], [&r.tau1, &r.tau2])
     };
-    let mut torques = vec![
+    let all = [
         Torque::of(r, names[0], palette::BLUE, series[0]),
         Torque::of(r, names[1], palette::VERMILLION, series[1]),
+        Torque::rigid("tau1 rigid", palette::BLUE, &r.tau1_rigid),
+        Torque::rigid("tau2 rigid", palette::VERMILLION, &r.tau2_rigid),
     ];
-    if !view.motor {
-        torques.push(Torque::rigid("tau1 rigid", palette::BLUE, &r.tau1_rigid));
-        torques.push(Torque::rigid("tau2 rigid", palette::VERMILLION, &r.tau2_rigid));
+    // The motor torques alone; or tau solid and the rigid ones dashed.
+    let torques = &all[..if view.motor { 2 } else { 4 }];
+    let mut lines = Vec::new();
+    for (i, s) in torques.iter().enumerate() {
+        lines.push(Line { dashed: i >= 2, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) });
     }
-    // The first two solid, the rigid ones dashed.
-    let lines = torques
-        .iter()
-        .enumerate()
-        .map(|(i, s)| Line { dashed: i >= 2, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) })
-        .collect();
     let mut chart = one_run_chart(r, view, title, "torque (N m)", lines)?;
-    chart.range = stop::motion_range(r, &torques, true);
+    chart.range = stop::motion_range(r, torques, true);
     Ok(chart)
 }
 
@@ -228,26 +226,23 @@ fn one_run_chart(
 /// hold, the range is the motion's and the stop's impulses are marked (docs/model.md §6.1).
 pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
-    let parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
+    let mut parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
     let peaks = parts.each_ref().map(|v| r.motion(v).iter().fold(0.0f64, |m, x| m.max(x.abs())));
     let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
     let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
     let mut scales = [1.0; 2];
     if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
         let factor = scene::round_factor(peaks[large] / peaks[small]);
-        scales[small] = factor;
+        parts[small].iter_mut().for_each(|x| *x *= factor);
         labels[small] = format!("{}, x {factor}", labels[small]);
+        scales[small] = factor;
     }
-    let colors = [palette::BLUE, palette::VERMILLION];
-    let torques: Vec<Torque> =
-        (0..2).map(|j| Torque { scale: scales[j], ..Torque::of(r, &labels[j], colors[j], &parts[j]) }).collect();
-    let lines = torques
-        .iter()
-        .map(|s| {
-            let drawn: Vec<f64> = s.values.iter().map(|x| x * s.scale).collect();
-            Line { scale: s.scale, ..Line::solid(s.name, s.color, downsample(&r.t, &drawn, width)) }
-        })
-        .collect();
+    let torques = [
+        Torque { scale: scales[0], ..Torque::of(r, &labels[0], palette::BLUE, &parts[0]) },
+        Torque { scale: scales[1], ..Torque::of(r, &labels[1], palette::VERMILLION, &parts[1]) },
+    ];
+    let line = |s: &Torque| Line { scale: s.scale, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) };
+    let lines = vec![line(&torques[0]), line(&torques[1])];
     let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)?;
     chart.range = stop::motion_range(r, &torques, true);
     Ok(chart)

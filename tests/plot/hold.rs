@@ -114,14 +114,18 @@ fn the_svg_spans_the_motion_keeps_every_line_in_the_plot_and_says_what_it_clips(
     assert!(ticks.len() > 6 && ticks.iter().all(|v: &f64| v.abs() <= 20.0), "{ticks:?}");
     assert!(text.contains("clipped to the motion&apos;s range") || text.contains("clipped to the motion's range"));
     assert!(text.contains("tau2 at the stop: impulse -0.101 N m s"));
-    // The impulse's mark: a triangle in tau2's colour whose tip is on the plot's bottom edge at t = T.
+    // The impulse's mark: an upright bar in tau2's colour, 4 px wide, at t = T down to the plot's bottom edge.
     let x_stop = plot.left as f64 + (plot.right - plot.left) as f64 * 0.5 / 1.5;
-    let marked = text.split("<polygon ").skip(1).filter(|p| p.contains(&format!("fill=\"{vermillion}\""))).any(|p| {
+    let bar = format!("stroke=\"{vermillion}\" stroke-width=\"4\"");
+    let marked = text.split("<polyline ").skip(1).filter(|p| p.contains(&bar)).any(|p| {
         let list = p.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
-        list.split_whitespace().map(|xy| xy.split_once(',').unwrap()).any(|(x, y)| {
-            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
-            (x - x_stop).abs() <= 2.0 && (y - plot.bottom as f64).abs() <= 2.0
-        })
+        let points: Vec<(f64, f64)> = list
+            .split_whitespace()
+            .map(|xy| xy.split_once(',').unwrap())
+            .map(|(x, y)| (x.parse().unwrap(), y.parse().unwrap()))
+            .collect();
+        points.iter().all(|(x, _)| (x - x_stop).abs() <= 2.0)
+            && points.iter().any(|(_, y)| (y - plot.bottom as f64).abs() <= 2.0)
     });
     assert!(marked, "no mark at ({x_stop}, {}) in the SVG", plot.bottom);
 }

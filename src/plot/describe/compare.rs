@@ -36,11 +36,12 @@ impl<'a> Group<'a> {
     fn peaks(&self) -> Vec<Peak<'a>> {
         let mut out = Vec::new();
         for (v, l) in &self.lines {
+            let points = data(l);
             let points = match self.chart {
-                Some(chart) => before_stop(chart, data(l)),
-                None => data(l),
+                Some(chart) => before_stop(chart, &points),
+                None => &points,
             };
-            if let Some(e) = extremes(&points) {
+            if let Some(e) = extremes(points) {
                 out.push((*v, if self.magnitude { (e.peak.0, e.peak.1.abs()) } else { e.max }));
             }
         }

@@ -97,11 +97,11 @@ pub(super) fn hold_of(r: &Results) -> Option<Hold<'_>> {
     })
 }
 
-/// The points before the chart's stop (the motion's, docs/model.md §6.1) where its
-/// range is the motion's, else every point.
-pub(super) fn before_stop(chart: &TimeChart, points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+/// The points (in time order) before the chart's stop, the motion's (docs/model.md
+/// §6.1), where its range is the motion's; else every point.
+pub(super) fn before_stop<'a>(chart: &TimeChart, points: &'a [(f64, f64)]) -> &'a [(f64, f64)] {
     match &chart.range {
-        Some(range) => points.into_iter().filter(|p| p.0 < range.stop_t).collect(),
+        Some(range) => &points[..points.partition_point(|p| p.0 < range.stop_t)],
         None => points,
     }
 }
@@ -132,7 +132,7 @@ fn extremes_sentence(p: &mut Text, name: &str, points: &[(f64, f64)], unit: &str
 /// Requires the main lines' ranges over the motion of a chart with a hold, in short
 /// (the stop's sentence follows it): "Before the stop, tau1 from -12.5 to 12.2 N m and
 /// tau2 from -5.04 to 4.91 N m."
-fn motion_sentence(p: &mut Text, motion: &[(String, Vec<(f64, f64)>)], unit: &str) {
+fn motion_sentence(p: &mut Text, motion: &[(&str, &[(f64, f64)])], unit: &str) {
     let m = p.sentence();
     p.s("Before the stop, ");
     for (i, (name, points)) in motion.iter().enumerate() {
@@ -194,8 +194,8 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
         main.push((line_name(panel, line), data(line)));
     }
     // With a hold, a torque chart's figures are the motion's, before the stop (§6.1).
-    let motion: Vec<(String, Vec<(f64, f64)>)> =
-        main.iter().map(|(name, points)| (name.clone(), before_stop(chart, points.clone()))).collect();
+    let motion: Vec<(&str, &[(f64, f64)])> =
+        main.iter().map(|(name, points)| (name.as_str(), before_stop(chart, points))).collect();
     let stop = chart.range.as_ref().zip(hold.and_then(|h| h.stop.as_deref()));
     match stop {
         Some((_, stop)) => {
@@ -221,12 +221,6 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
         } else {
             p.require(m);
         }
-    }
-    if let Some((range, _)) = stop.filter(|(range, _)| range.clipped) {
-        let m = p.sentence();
-        p.s(if range.impulses.is_empty() { "The hold's" } else { "The stop's impulse and the hold's" });
-        p.s(" torques beyond the motion's range are clipped at the chart's edge.");
-        p.offer(m);
     }
     bands_sentence(&mut p, chart);
     if let Some(h) = hold {
@@ -254,7 +248,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     p.offer(m);
     let mut peaks: Vec<(&Line, Extremes)> = Vec::new();
     for line in rest {
-        if let Some(e) = extremes(&before_stop(chart, data(line))) {
+        if let Some(e) = extremes(before_stop(chart, &data(line))) {
             peaks.push((line, e));
         }
     }

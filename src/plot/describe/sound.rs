@@ -73,7 +73,7 @@ fn sound_of(chart: &TimeChart, mut series: Vec<SoundSeries>) -> Sound {
     if chart.range.is_some() {
         // As the picture clips them, so does the sound.
         for s in &mut series {
-            s.y.iter_mut().for_each(|y| *y = y.clamp(range.0, range.1));
+            s.y.iter_mut().for_each(|y| *y = y.max(range.0).min(range.1));
         }
     }
     Sound { title: chart.title.clone(), unit: unit_of(&chart.y_label).to_string(), t_end: chart.t_end, range, series }

@@ -74,6 +74,15 @@ fn series_table(mut caption: Text, n: usize, columns: Vec<Column>) -> DataTable 
     DataTable { caption: caption.into_string(), columns: columns.into_iter().map(|(c, _)| c).collect(), rows }
 }
 
+/// Adds the stop's sentence to a torque table's caption where `said`: the CSV's numbers
+/// hold the stop's impulse, and the caption says what it is (docs/model.md §6.1).
+fn with_stop(table: &mut DataTable, said: bool, stop: Text) {
+    if said {
+        table.caption.push_str(". ");
+        table.caption.push_str(&stop.into_string());
+    }
+}
+
 /// "The series of the torque chart".
 fn series_caption(panel: &str) -> Text {
     let mut t = Text::default();
@@ -145,12 +154,8 @@ pub fn run_table(r: &Results, panel: RunPanel, view: &View) -> Result<DataTable,
         _ => {
             let mut table = series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?);
             if matches!(panel, RunPanel::Torque | RunPanel::FlexTorque) {
-                // The CSV's numbers hold the stop's impulse; the caption says what it is (§6.1).
                 let mut stop = Text::default();
-                if write_stop(&mut stop, r) {
-                    table.caption.push_str(". ");
-                    table.caption.push_str(&stop.into_string());
-                }
+                with_stop(&mut table, write_stop(&mut stop, r), stop);
             }
             Ok(table)
         }
@@ -206,10 +211,7 @@ pub fn comparison_table(
     caption.s(" of every variant");
     let mut table = series_table(caption, first.1.t.len(), columns);
     let mut stop = Text::default();
-    if panel == ComparePanel::Torque && write_compare_stop(&mut stop, runs) {
-        table.caption.push_str(". ");
-        table.caption.push_str(&stop.into_string());
-    }
+    with_stop(&mut table, panel == ComparePanel::Torque && write_compare_stop(&mut stop, runs), stop);
     Ok(table)
 }
 
