@@ -61,14 +61,14 @@ async fn each_view_draws_and_reacts_to_its_controls() {
     assert!(figures.contains("mm =") && figures.contains("in the hold"), "{figures}");
     assert!(page.href().await.contains("dwell=5"), "{}", page.href().await);
 
-    // Compare: five surface profiles, then the three joint profiles.
+    // Compare: five surface profiles, then the four joint profiles.
     assert_eq!(page.open_hash("view=compare").await, "ready");
     let rows = page.js("return document.querySelectorAll('#compare-table tbody tr').length").await;
     assert_eq!(rows, 5);
     let before = page.canvas_prints().await;
     page.choose("#compare-key", "joint_profile").await;
     page.wait_state("ready").await;
-    assert_eq!(page.js("return document.querySelectorAll('#compare-table tbody tr').length").await, 3);
+    assert_eq!(page.js("return document.querySelectorAll('#compare-table tbody tr').length").await, 4);
     assert_ne!(page.canvas_prints().await, before);
     assert!(page.href().await.contains("compare=joint_profile"));
 
