@@ -71,9 +71,10 @@ impl<'a> Torque<'a> {
 }
 
 /// The range of a chart of `torques` on the time grid of `r`, `None` without a hold.
-/// Each impulse's legend says its line and area where `each_named`, else only
-/// "impulse at the stop" (a comparison, whose table and words give the areas).
-pub(crate) fn motion_range(r: &Results, torques: &[Torque], each_named: bool) -> Option<MotionRange> {
+/// Each impulse's legend gives its area where `each_area` ("stop's impulse -0.101 N m
+/// s", in its line's colour), else only "stop's impulse" (a comparison, whose words and
+/// table give each variant's area).
+pub(crate) fn motion_range(r: &Results, torques: &[Torque], each_area: bool) -> Option<MotionRange> {
     let stop = Stop::of(r)?;
     let n = stop.index;
     let stop_t = *r.t.get(n)?;
@@ -100,11 +101,11 @@ pub(crate) fn motion_range(r: &Results, torques: &[Torque], each_named: bool) ->
         }
         let Some(area) = s.stop.and_then(|st| st.impulse(s.values)).filter(|_| above || below) else { continue };
         let area = area / s.scale;
+        // The mark has its line's colour; the label stays short enough for 360 px.
         let mut label = Text::default();
-        if each_named {
-            label.s(s.name).s(" at the stop: impulse ").n(area, "N m s");
-        } else {
-            label.s("impulse at the stop");
+        label.s("stop's impulse");
+        if each_area {
+            label.s(" ").n(area, "N m s");
         }
         impulses.push(Impulse { t: stop_t, above, below, area, color: s.color, label: label.into_string() });
     }

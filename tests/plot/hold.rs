@@ -47,7 +47,7 @@ fn the_torque_charts_span_the_motion_and_mark_the_stops_impulse_with_its_area() 
     assert_eq!(range.impulses.len(), 1, "tau2's, not tau1's (about 1e-5 of it) nor the rigid ones'");
     let imp = &range.impulses[0];
     assert_eq!((imp.area, imp.below, imp.above), (area(&r.tau2, n, dt), true, false));
-    assert_eq!(imp.label, "tau2 at the stop: impulse -0.101 N m s");
+    assert_eq!(imp.label, "stop's impulse -0.101 N m s");
     // The motor torques: u2 = tau2 and u1 = tau1 + tau2 both hold it.
     let motor = plot::torque_chart(&r, &View { motor: true, ..View::default() }, 600).unwrap();
     let areas: Vec<f64> = motor.range.unwrap().impulses.iter().map(|i| i.area).collect();
@@ -71,10 +71,7 @@ fn the_flexible_parts_range_and_magnification_are_the_motions() {
     let scaled: Vec<f64> = d1.iter().map(|x| x * factor).collect();
     let range = chart.range.unwrap();
     assert_eq!(range.span, motion_span(&[&scaled, &d2], n));
-    assert_eq!(
-        range.impulses.iter().map(|i| i.label.as_str()).collect::<Vec<_>>(),
-        ["tau2 - tau2 rigid at the stop: impulse -0.101 N m s"]
-    );
+    assert_eq!(range.impulses.iter().map(|i| i.label.as_str()).collect::<Vec<_>>(), ["stop's impulse -0.101 N m s"]);
 }
 
 #[test]
@@ -113,7 +110,7 @@ fn the_svg_spans_the_motion_keeps_every_line_in_the_plot_and_says_what_it_clips(
         .collect();
     assert!(ticks.len() > 6 && ticks.iter().all(|v: &f64| v.abs() <= 20.0), "{ticks:?}");
     assert!(text.contains("clipped to the motion&apos;s range") || text.contains("clipped to the motion's range"));
-    assert!(text.contains("tau2 at the stop: impulse -0.101 N m s"));
+    assert!(text.contains("stop&apos;s impulse -0.101 N m s") || text.contains("stop's impulse -0.101 N m s"));
     // The impulse's mark: an upright bar in tau2's colour, 4 px wide, at t = T down to the plot's bottom edge.
     let x_stop = plot.left as f64 + (plot.right - plot.left) as f64 * 0.5 / 1.5;
     let bar = format!("stroke=\"{vermillion}\" stroke-width=\"4\"");
