@@ -99,10 +99,12 @@ impl Stop {
         (hold_steps(p) > 0).then(|| Stop { index: p.steps, dt: p.duration / p.steps as f64, step: StopStep::of(p) })
     }
 
-    /// The stop of a run, `None` when no hold follows its motion.
+    /// The stop of a run, `None` when no hold of 2 samples or more follows its motion
+    /// (a shorter one cannot show the doublet of a step in acceleration, whose second
+    /// sample is the hold's first, nor the line after it).
     #[inline(never)]
     pub fn of(r: &Results) -> Option<Stop> {
-        Stop::of_params(&r.params).filter(|s| r.t.len() > s.index + 1)
+        Stop::of_params(&r.params).filter(|s| r.t.len() > s.index + 2)
     }
 
     /// The area of the impulse at the stop in `x` (N m s for a torque): dt times the
