@@ -5,6 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::layout::{self, Drawn, Frame, LegendEntry};
+use super::stop::{MotionRange, CLIPPED};
 use super::{fail, palette, PlotError};
 
 /// One line of a chart.
@@ -68,6 +69,10 @@ pub struct TimeChart {
     pub extra_legend: Vec<(String, bool)>,
     /// Whether every labelled line gets its own legend entry.
     pub legend_per_line: bool,
+    /// With a hold, the range of the torques before the stop, which the y axis spans
+    /// (docs/model.md §6.1): the lines are clipped at its edges and the stop's
+    /// impulses marked there. `None`: the axis spans every point.
+    pub range: Option<MotionRange>,
 }
 
 /// An x-y chart.
@@ -143,6 +148,11 @@ fn y_range(lines: &[Line]) -> (f64, f64) {
     if !lo.is_finite() {
         return (-1.0, 1.0);
     }
+    with_headroom(lo, hi)
+}
+
+/// [lo, hi] with 8 % headroom either side, never empty.
+fn with_headroom(lo: f64, hi: f64) -> (f64, f64) {
     let span = (hi - lo).max(1e-9 * (1.0 + hi.abs().max(lo.abs())));
     (lo - 0.08 * span, hi + 0.08 * span)
 }
@@ -158,16 +168,26 @@ fn line_entries(lines: &[Line], line_px: u32) -> Vec<LegendEntry> {
     out
 }
 
-/// Draws the lines (split at gaps), each at least `line_px` wide, and records their pixels.
+/// Draws the lines (split at gaps, and clamped to `clip`'s y range if given, so that what
+/// lies beyond runs along the edge), each at least `line_px` wide, and records their pixels.
 fn draw_lines<DB: DrawingBackend>(
     chart: &mut layout::Chart<DB>,
     lines: &[Line],
-    line_px: u32,
+    (line_px, clip): (u32, Option<(f64, f64)>),
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     for line in lines {
         let style = line.color.stroke_width(line.width.max(line_px));
-        for segment in line.points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
+        let clamped: Vec<(f64, f64)>;
+        let points = match clip {
+            Some((lo, hi)) => {
+                clamped =
+                    line.points.iter().map(|(t, y)| (*t, if y.is_finite() { y.max(lo).min(hi) } else { *y })).collect();
+                &clamped
+            }
+            None => &line.points,
+        };
+        for segment in points.split(|p| !(p.0.is_finite() && p.1.is_finite())) {
             if segment.is_empty() {
                 continue;
             }
@@ -177,9 +197,56 @@ fn draw_lines<DB: DrawingBackend>(
                 chart.draw_series(LineSeries::new(segment.iter().copied(), style)).map_err(fail)?;
             }
         }
-        layout::record_curve(chart, &line.points, drawn);
+        layout::record_curve(chart, points, drawn);
     }
     Ok(())
+}
+
+/// Marks each impulse at the stop with an upright bar in its line's colour across the
+/// headroom of the edge it passes (between the motion's range and the chart's edge).
+fn draw_impulses<DB: DrawingBackend>(
+    chart: &mut layout::Chart<DB>,
+    range: &MotionRange,
+    (y0, y1): (f64, f64),
+    line_px: u32,
+) -> Result<(), PlotError> {
+    for imp in &range.impulses {
+        let style = imp.color.stroke_width(4u32.max(2 * line_px));
+        for (show, edge, inner) in [(imp.above, y1, range.span.1), (imp.below, y0, range.span.0)] {
+            if show {
+                upright(chart, imp.t, (inner, edge), style)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Draws an upright line at time `t` from `y0` to `y1` (the cursor, an impulse's mark).
+#[inline(never)]
+fn upright<DB: DrawingBackend>(
+    chart: &mut layout::Chart<DB>,
+    t: f64,
+    (y0, y1): (f64, f64),
+    style: ShapeStyle,
+) -> Result<(), PlotError> {
+    chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
+    Ok(())
+}
+
+/// The legend's entries of a range with a hold: each impulse's (one for equal labels)
+/// and the note that the chart clips.
+#[inline(never)]
+fn range_entries(range: &MotionRange, entries: &mut Vec<LegendEntry>) {
+    let mut last = "";
+    for imp in &range.impulses {
+        if imp.label != last {
+            entries.push(LegendEntry::marker(&imp.label, imp.color));
+            last = &imp.label;
+        }
+    }
+    if range.clipped {
+        entries.push(LegendEntry::note(CLIPPED));
+    }
 }
 
 /// Draws a time chart on the whole drawing area, its lines at least `line_px` wide.
@@ -190,7 +257,10 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     area.fill(&WHITE).map_err(fail)?;
-    let (y0, y1) = y_range(&c.lines);
+    let (y0, y1) = match &c.range {
+        Some(range) => with_headroom(range.span.0, range.span.1),
+        None => y_range(&c.lines),
+    };
     let t1 = if c.t_end > 0.0 { c.t_end } else { 1.0 };
     let mut entries = if c.legend_per_line { line_entries(&c.lines, line_px) } else { Vec::new() };
     for (label, dashed) in &c.extra_legend {
@@ -200,6 +270,9 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
         if !entries.iter().any(|e| e.label == b.label) {
             entries.push(LegendEntry::band(&b.label, b.color));
         }
+    }
+    if let Some(range) = &c.range {
+        range_entries(range, &mut entries);
     }
     let frame = Frame {
         title: &c.title,
@@ -218,10 +291,13 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
             .draw_series(std::iter::once(Rectangle::new([(band.from, y0), (b, y1)], band.color.mix(0.55).filled())))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
+    let clip = c.range.as_ref().map(|_| (y0, y1));
+    draw_lines(&mut chart, &c.lines, (line_px, clip), drawn)?;
+    if let Some(range) = &c.range {
+        draw_impulses(&mut chart, range, (y0, y1), line_px)?;
+    }
     if let Some(t) = c.cursor {
-        let style = palette::GREY.stroke_width(1u32.max(line_px));
-        chart.draw_series(std::iter::once(PathElement::new(vec![(t, y0), (t, y1)], style))).map_err(fail)?;
+        upright(&mut chart, t, (y0, y1), palette::GREY.stroke_width(1u32.max(line_px)))?;
     }
     Ok(())
 }
@@ -254,7 +330,7 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
             )))
             .map_err(fail)?;
     }
-    draw_lines(&mut chart, &c.lines, line_px, drawn)?;
+    draw_lines(&mut chart, &c.lines, (line_px, None), drawn)?;
     if c.dots {
         for line in &c.lines {
             let dots = line.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite());

@@ -5,6 +5,7 @@
 
 use std::borrow::Cow;
 
+use super::stop::{write_compare_stop, write_stop};
 use super::words::{parenthesised_unit, unit_of, without_unit, Text};
 use super::{DataTable, TableColumn};
 use crate::model::choice::Choice;
@@ -71,6 +72,15 @@ fn series_table(mut caption: Text, n: usize, columns: Vec<Column>) -> DataTable 
         caption.s(", every sample");
     }
     DataTable { caption: caption.into_string(), columns: columns.into_iter().map(|(c, _)| c).collect(), rows }
+}
+
+/// Adds the stop's sentence to a torque table's caption where `said`: the CSV's numbers
+/// hold the stop's impulse, and the caption says what it is (docs/model.md §6.1).
+fn with_stop(table: &mut DataTable, said: bool, stop: Text) {
+    if said {
+        table.caption.push_str(". ");
+        table.caption.push_str(&stop.into_string());
+    }
 }
 
 /// "The series of the torque chart".
@@ -141,7 +151,14 @@ pub fn run_table(r: &Results, panel: RunPanel, view: &View) -> Result<DataTable,
             caption.s("The beam shape w(x) at the cursor, t = ").t(at(&r.t, i, "t")?);
             Ok(series_table(caption, r.beam_x.len(), columns))
         }
-        _ => Ok(series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?)),
+        _ => {
+            let mut table = series_table(series_caption(panel.name()), r.t.len(), run_columns(r, panel, view)?);
+            if matches!(panel, RunPanel::Torque | RunPanel::FlexTorque) {
+                let mut stop = Text::default();
+                with_stop(&mut table, write_stop(&mut stop, r), stop);
+            }
+            Ok(table)
+        }
     }
 }
 
@@ -192,7 +209,10 @@ pub fn comparison_table(
     }
     let mut caption = series_caption(panel.name());
     caption.s(" of every variant");
-    Ok(series_table(caption, first.1.t.len(), columns))
+    let mut table = series_table(caption, first.1.t.len(), columns);
+    let mut stop = Text::default();
+    with_stop(&mut table, panel == ComparePanel::Torque && write_compare_stop(&mut stop, runs), stop);
+    Ok(table)
 }
 
 /// The numbers of a sweep's chart as it plots them: the swept value (in the axis's

@@ -60,14 +60,14 @@ async fn each_view_draws_and_reacts_to_its_controls() {
     assert!(figures.contains("mm =") && figures.contains("in the hold"), "{figures}");
     assert!(page.href().await.contains("dwell=5"), "{}", page.href().await);
 
-    // Compare: five surface profiles, then the three joint profiles.
+    // Compare: five surface profiles, then the four joint profiles.
     assert_eq!(page.open_hash("view=compare").await, "ready");
     let rows = page.js("return document.querySelectorAll('#compare-table tbody tr').length").await;
     assert_eq!(rows, 5);
     let before = page.canvas_prints().await;
     page.choose("#compare-key", "joint_profile").await;
     page.wait_state("ready").await;
-    assert_eq!(page.js("return document.querySelectorAll('#compare-table tbody tr').length").await, 3);
+    assert_eq!(page.js("return document.querySelectorAll('#compare-table tbody tr').length").await, 4);
     assert_ne!(page.canvas_prints().await, before);
     assert!(page.href().await.contains("compare=joint_profile"));
 
@@ -101,16 +101,17 @@ async fn each_view_draws_and_reacts_to_its_controls() {
 #[tokio::test(flavor = "multi_thread")]
 async fn compare_variants_equal_single_runs() {
     let page = Page::open(1280, 1000).await;
-    // Figs 4, 6 and 8 in one view: the joint profiles on the stationary surface.
+    // Figs 4, 6 and 8 in one view, with the septic profile: the joint profiles on the stationary surface.
     let hash = "view=compare&compare=joint_profile&surface.profile=stationary&ks=15";
     assert_eq!(page.open_hash(hash).await, "ready");
     let rows = page.js("return window.flexarm.result().variants").await;
     let rows = rows.as_array().unwrap();
-    assert_eq!(rows.len(), 3);
+    assert_eq!(rows.len(), 4);
     for (row, (joint, name)) in rows.iter().zip([
         (JointProfile::Sine, "sine"),
         (JointProfile::Polynomial, "polynomial"),
         (JointProfile::Gaussian, "gaussian"),
+        (JointProfile::Septic, "septic"),
     ]) {
         let mut p = Params::default();
         p.surface.profile = SurfaceProfile::Stationary;
