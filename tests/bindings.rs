@@ -126,8 +126,10 @@ fn the_replays_chart_is_drawn_for_a_run_with_a_replay_and_refused_without_one() 
     let plain = run(&params);
     set(&params, "replay", "flexible".into());
     let sim = run(&params);
-    let summary = sim.summary().unwrap();
-    assert_eq!(Reflect::get(&summary, &"replay".into()).unwrap(), "flexible");
+    let summary = sim.summary(None).unwrap();
+    let figures = Reflect::get(&Reflect::get(&summary, &"figures".into()).unwrap(), &"paper".into()).unwrap();
+    let text = js_sys::JSON::stringify(&figures).unwrap().as_string().unwrap();
+    assert!(text.contains("the flexible torques keep the tip within"), "{text}");
     let view: JsValue = Object::new().into();
     set(&view, "timeIndex", 1000.into());
     let c = canvas(480, 360);

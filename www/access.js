@@ -10,9 +10,9 @@ import { createPlayer } from './audio.js';
 import { createAnnouncer } from './views/announce.js';
 import { createCharts } from './views/charts.js';
 import { timeControls } from './views/time.js';
+import { sig3 } from './text.js';
 
 const byId = (id) => document.getElementById(id);
-const sig3 = (v) => Number(v.toPrecision(3)).toString();
 
 /** The page's side of the charts in words, tables and sound, over `store` and the engine `client`. */
 export function createAccess({ store, client }) {

@@ -63,7 +63,7 @@ async function main(hooks) {
   page.controller = controller;
   const playback = wire({ store, controller, client });
   wireKeys(views.access);
-  const classroom = wireClassroom({ store, client, controller });
+  const classroom = wireClassroom({ store, client, controller, controls: views.controls });
   Object.assign(views.panels, classroom.panels);
   const panels = () => panelsOf(ctx, store.state).map((p) => p.id);
   const exports = createExports({ client, store, flushUrl: controller.flushUrl });

@@ -5,6 +5,7 @@
 // equal steps of value); the stereo pan follows time, left at 0 and right at the
 // axis's end; a click marks each zero crossing. The series play one after another,
 // each in the chosen time, with a short silence between.
+import { sig3 } from './text.js';
 
 /** The pitch of the bottom of the chart's range, Hz. */
 export const LOW_HZ = 200;
@@ -85,5 +86,5 @@ export function seriesWords(sound, s, plan) {
   const unit = sound.unit ? `, ${sound.unit}` : '';
   const n = plan.clicks.length;
   const crossings = n === 0 ? 'no zero crossing' : `${n} zero crossing${n === 1 ? '' : 's'}`;
-  return `${s.name}${unit}, from ${Number(low.toPrecision(3))} to ${Number(high.toPrecision(3))}, ${crossings}`;
+  return `${s.name}${unit}, from ${sig3(low)} to ${sig3(high)}, ${crossings}`;
 }

@@ -28,9 +28,9 @@ export const hashOfPasted = (text) => {
 };
 
 /** Wires the lesson's parts of the page; returns {panels, worksheet}. */
-export function wireClassroom({ store, client, controller }) {
+export function wireClassroom({ store, client, controller, controls }) {
   const worksheet = createWorksheet({ store, client, flushUrl: controller.flushUrl });
-  const experiment = createExperimentPanel(() => { worksheet.print().catch(() => {}); });
+  const experiment = createExperimentPanel(() => { worksheet.print().catch(() => {}); }, controls);
   const customise = createCustomise(store.ctx, store, copyText);
   (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiments'), byId('experiments-list'), controller.loadFromHash));
   const open = byId('customise-open');

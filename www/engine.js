@@ -30,6 +30,8 @@ export function tablesOf(flexarm) {
     views: flexarm.views(),
     facts: flexarm.pageFacts(),
     themes: flexarm.themes(),
+    figures: flexarm.figureTable(),
+    mysteries: flexarm.mysteries(),
   };
 }
 

@@ -160,7 +160,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       const kind = kindOf(state.view);
       if (kind === 'single' && sim) {
         if (sim.value) {
-          out.summary = sim.value.summary();
+          out.summary = sim.value.summary(state.lesson.mystery ? state.lesson.mystery.key : undefined);
           out.time = sim.value.timeAt(state.t);
           out.samples = sim.value.samples;
         }
@@ -182,7 +182,8 @@ export function createRuns(flexarm, ctx, post, mailbox) {
      */
     exportText(kind, mask) {
       if (kind === 'csv') return sim && sim.value ? maskCsv(sim.value.toCsv(), mask) : null;
-      if (kind === 'json') return sim && sim.value ? maskJson(sim.value.toJson(), mask) : null;
+      const hides = ctx.mysteries.find((m) => m.key === mask);
+      if (kind === 'json') return sim && sim.value ? maskJson(sim.value.toJson(), mask, hides ? hides.json : []) : null;
       if (kind === 'sweep-csv') return sweep && sweep.finished ? sweep.table.csv() : null;
       throw new Error(`no export named ${kind}`);
     },

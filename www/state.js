@@ -15,7 +15,8 @@ export const DEFAULT_SWEEP_KEY = 'ks';
  * The context every pure module reads, from the tables of the bindings (engine.js
  * `tablesOf`): `table` (parameters), `defaults`, `compareKeys`, `maxTimeIndex`,
  * `views` (each view's tab and charts), `facts` (figures the page's text quotes),
- * `presets`, `warningKinds`, `themes`.
+ * `presets`, `warningKinds`, `themes`, `figures` (the figures beside the charts: key,
+ * term, unit), `mysteries` (what each possible mystery parameter hides).
  */
 export function makeContext(tables) {
   const { table, views } = tables;

@@ -5,8 +5,9 @@
 
 import { panelsOf } from './state.js';
 
-/** The view options the bindings read for a state's charts. */
-const viewOf = (state) => ({ motor: state.motor, wrist: state.wrist, timeIndex: state.t });
+/** The view options the bindings read for a state's charts (with a lesson's mystery,
+ * whose giveaways the words leave out). */
+const viewOf = (state) => ({ motor: state.motor, wrist: state.wrist, timeIndex: state.t, mystery: state.lesson.mystery ? state.lesson.mystery.key : undefined });
 
 /** The words of the engine's runs (runs.js) over the context `ctx`. */
 export function createWords(ctx, runs) {

@@ -28,10 +28,10 @@ use convert::value_of;
 pub use tables::{compare_columns, compare_keys, default_params, param_table, presets, warning_kinds, COMPARE_KEYS};
 
 use crate::model::spec::{self, Domain};
-use crate::model::stop::Stop;
 use crate::model::sweep::SweepRow;
 use crate::model::validate::check_budget;
-use crate::model::{Choice, FlexError, Params, Results};
+use crate::model::{FlexError, Params, Results};
+use crate::plot::describe::figures::{FigureRow, FigureView};
 use crate::plot::{self, ComparePanel, Drawn, PlotError, RunPanel, View};
 
 /// Installs the panic hook: a Rust panic writes its message and place to
@@ -92,6 +92,8 @@ pub(crate) struct ViewOptions {
     panels: Option<Vec<String>>,
     /// The page's theme (`src/plot/views.rs` THEMES), if not the default.
     theme: Option<String>,
+    /// A lesson's mystery parameter, whose giveaways the words leave out.
+    mystery: Option<String>,
 }
 
 /// Reads the view options (keys in camelCase), each optional, other keys ignored; a
@@ -115,6 +117,7 @@ fn view_options(value: JsValue) -> Result<ViewOptions, JsValue> {
             "ratio" => Deserialize::deserialize(v).map(|x| o.ratio = x),
             "panels" => Deserialize::deserialize(v).map(|p| o.panels = p),
             "theme" => Deserialize::deserialize(v).map(|t| o.theme = t),
+            "mystery" => Deserialize::deserialize(v).map(|m| o.mystery = m),
             _ => Ok(()),
         };
         read.map_err(|e: serde_json::Error| refused(format!("`{key}`: {e}")))?;
@@ -142,6 +145,7 @@ fn view_of(o: &ViewOptions) -> Result<(View, bool), JsValue> {
         exaggeration: o.exaggeration.filter(|g| g.is_finite() && *g > 0.0),
         font_px: font_px(ratio * theme.map_or(1.0, |t| t.text_scale)),
         line_px: theme.map_or(0, |t| libm::round(f64::from(t.line_px) * ratio).clamp(1.0, 32.0) as u32),
+        frequencies: !o.mystery.as_deref().and_then(crate::lesson::mystery).is_some_and(|m| m.frequencies),
     };
     Ok((view, o.record))
 }
@@ -200,17 +204,17 @@ pub struct Simulation {
 #[derive(Serialize)]
 struct Summary<'a> {
     samples: usize,
-    /// Which torques the run replayed: "none", "flexible" or "rigid" (docs/model.md §11).
-    replay: &'static str,
-    omega: &'a [f64],
     row: SweepRow,
     diagnostics: &'a crate::model::Diagnostics,
-    /// With a hold, what the stop's impulse is (docs/model.md §6.1), as the torque
-    /// charts' descriptions say it; null without one.
-    stop: Option<String>,
-    /// With a hold of 2 samples or more, the largest |tau2| of its free vibration, N m
-    /// (docs/model.md §10.4: not converged, never a peak of the motion); null otherwise.
-    hold_abs_tau2: Option<f64>,
+    /// The figures beside the charts of each view, without what a mystery hides.
+    figures: Figures,
+}
+
+/// The figures of the Paper and the Flexible effect views.
+#[derive(Serialize)]
+struct Figures {
+    paper: Vec<FigureRow>,
+    flexible: Vec<FigureRow>,
 }
 
 #[wasm_bindgen]
@@ -258,16 +262,18 @@ impl Simulation {
         Float64Array::from(&self.results.omega[..])
     }
 
-    /// The figures of the page: samples, omega, the sweep-row figures and the diagnostics.
-    pub fn summary(&self) -> Result<JsValue, JsValue> {
+    /// The figures of the page: samples, omega, the sweep-row figures, the diagnostics
+    /// and each view's figures in words; without what a lesson's `mystery` parameter
+    /// (its key) hides (src/lesson/mystery.rs).
+    pub fn summary(&self, mystery: Option<String>) -> Result<JsValue, JsValue> {
+        let hides = mystery.as_deref().and_then(crate::lesson::mystery);
+        let hidden = hides.map_or(&[][..], |m| m.figures);
+        let figures = |view| plot::describe::figures::figures(&self.results, view, hidden, false);
         to_js(&Summary {
             samples: self.results.t.len(),
-            replay: self.results.params.replay.name(),
-            omega: &self.results.omega,
             row: SweepRow::of(0.0, &self.results),
             diagnostics: &self.results.diagnostics,
-            stop: plot::describe::stop_sentence(&self.results),
-            hold_abs_tau2: Stop::of(&self.results).and_then(|s| s.hold_peak(&self.results.tau2)),
+            figures: Figures { paper: figures(FigureView::Paper), flexible: figures(FigureView::Flexible) },
         })
     }
 

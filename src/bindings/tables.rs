@@ -6,6 +6,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::to_js;
+use crate::lesson::MYSTERIES;
 use crate::model::choice::Choice;
 use crate::model::diagnostics::MIN_HOLD_STEPS;
 use crate::model::presets::PRESETS;
@@ -13,6 +14,7 @@ use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::spec::{ParamSpec, PARAMS};
 use crate::model::sweep::{Figure, SWEEP_FIGURES};
 use crate::model::{Params, WarningKind};
+use crate::plot::describe::figures::FIGURES;
 use crate::plot::views::{MAX_CANVASES, PLAY_FRAMES_PER_URL_WRITE, THEMES, VIEWS};
 
 /// The figures of the compare view's table, in its column order (keys of [`SWEEP_FIGURES`]).
@@ -149,20 +151,60 @@ pub fn warning_kinds() -> Result<JsValue, JsValue> {
 /// number is scale times the row's), the replay's tip error last, in mm.
 #[wasm_bindgen(js_name = compareColumns)]
 pub fn compare_columns() -> Result<JsValue, JsValue> {
+    /// A column: its figure's key and label, the unit the page shows it in (as the
+    /// figures beside the charts do: lengths in mm, ratios in %), and the factor from
+    /// the figure's own unit to that one.
     #[derive(Serialize)]
     struct Column {
-        #[serde(flatten)]
-        figure: Figure,
+        key: &'static str,
+        label: &'static str,
+        unit: &'static str,
         scale: f64,
     }
-    let mut columns: Vec<Column> = COMPARE_FIGURES
-        .iter()
-        .filter_map(|key| SWEEP_FIGURES.iter().find(|f| f.key == *key))
-        .map(|figure| Column { figure: *figure, scale: 1.0 })
-        .collect();
-    let replay = Figure { key: "replay_tip_error", label: "replay tip error", unit: "mm" };
-    columns.push(Column { figure: replay, scale: 1e3 });
+    let shown = |f: &Figure| {
+        let (unit, scale) = match f.unit {
+            "m" => ("mm", 1e3),
+            "" => ("%", 100.0),
+            unit => (unit, 1.0),
+        };
+        Column { key: f.key, label: f.label, unit, scale }
+    };
+    let mut columns: Vec<Column> =
+        COMPARE_FIGURES.iter().filter_map(|key| SWEEP_FIGURES.iter().find(|f| f.key == *key)).map(shown).collect();
+    columns.push(shown(&Figure { key: "replay_tip_error", label: "replay tip error", unit: "m" }));
     to_js(&columns)
+}
+
+/// The figures beside the charts: [{key, term, unit}], the unit a worksheet asks for
+/// each in (src/plot/describe/figures.rs).
+#[wasm_bindgen(js_name = figureTable)]
+pub fn figure_table() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Row {
+        key: &'static str,
+        term: &'static str,
+        unit: &'static str,
+    }
+    let rows: Vec<Row> = FIGURES.iter().map(|&(key, term, unit)| Row { key, term, unit }).collect();
+    to_js(&rows)
+}
+
+/// The parameters a lesson's mystery may be, and what each hides: [{key, figures, json,
+/// frequencies}] (src/lesson/mystery.rs).
+#[wasm_bindgen]
+pub fn mysteries() -> Result<JsValue, JsValue> {
+    #[derive(Serialize)]
+    struct Row {
+        key: &'static str,
+        figures: &'static [&'static str],
+        json: &'static [&'static str],
+        frequencies: bool,
+    }
+    let rows: Vec<Row> = MYSTERIES
+        .iter()
+        .map(|m| Row { key: m.key, figures: m.figures, json: m.json, frequencies: m.frequencies })
+        .collect();
+    to_js(&rows)
 }
 
 /// The keys of the choices the compare view can overlay.

@@ -10,12 +10,14 @@
 
 mod experiments;
 mod measure;
+mod mystery;
 mod page;
 mod paper;
 mod teaching;
 
 pub use experiments::EXPERIMENTS;
 pub use measure::{quote, Measure, Quote, Round, Setting};
+pub use mystery::{mystery, Mystery, MYSTERIES, NOT_MYSTERIES};
 pub use page::page_module;
 pub use paper::{PaperFigure, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
 pub use teaching::{paper_table, teaching_markdown};

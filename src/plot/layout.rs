@@ -309,9 +309,26 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     let tick_gap = 10; // plotters puts labels twice the tick size (5 px) from the axis
     let x_area = tick_gap + label_h + 4 + label_h;
     let plot_h_guess = (area_h - top - margin - x_area - pxi).max(20);
-    let n_y = ((plot_h_guess / (3 * pxi)).clamp(2, 10)) as usize;
     let (y0, y1) = frame.y;
     let y_coord: RangedCoordf64 = (y0..y1).into();
+    // Labels within this many pixels of the bottom are left out (they would run into
+    // the x axis's labels at the corner).
+    let y_skip = pxi * 3 / 5 + tick_gap / 2;
+    // About one label per three text heights, but never fewer than three labelled ticks
+    // (a reader needs three to see the scale): more ticks until three are labelled.
+    let labelled = |n: usize| {
+        let from_bottom = |v: f64| ((v - y0) / (y1 - y0) * f64::from(plot_h_guess)) as i32;
+        y_coord.key_points(n).into_iter().filter(|v| from_bottom(*v) >= y_skip).count()
+    };
+    // ... as long as their labels keep clear of each other.
+    let spaced = |n: usize| {
+        let ticks = y_coord.key_points(n).len().max(2) as i32;
+        plot_h_guess / (ticks - 1) >= label_h + 2
+    };
+    let mut n_y = ((plot_h_guess / (3 * pxi)).clamp(2, 10)) as usize;
+    while n_y < 10 && labelled(n_y) < 3 && spaced(n_y + 1) {
+        n_y += 1;
+    }
     let y_ticks = y_coord.key_points(n_y);
     let y_decimals = tick_decimals(&y_ticks);
     let mut y_tick_w = 0;
@@ -343,7 +360,6 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     let (xs, ys) = chart.plotting_area().get_pixel_range();
     let (left, right_px, top_px, bottom_px) = (xs.start, xs.end, ys.start, ys.end);
     // Labels that would run into the other axis's labels at the corner are left out.
-    let y_skip = pxi * 3 / 5 + tick_gap / 2;
     let y_fmt = |v: &f64| {
         let y = chart_y(*v, frame.y, top_px, bottom_px);
         if bottom_px - y < y_skip {

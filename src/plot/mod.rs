@@ -85,6 +85,9 @@ pub struct View {
     pub font_px: u32,
     /// The thinnest line of a chart or the scene, px (0: every line as drawn).
     pub line_px: u32,
+    /// Whether the words may give the periods and frequencies of the beam's vibration
+    /// (not when a lesson's mystery parameter would follow from them: src/lesson/mystery.rs).
+    pub frequencies: bool,
 }
 
 /// The charts' font size at one device pixel per CSS pixel, px.
@@ -92,7 +95,15 @@ pub const DEFAULT_FONT_PX: u32 = 15;
 
 impl Default for View {
     fn default() -> Self {
-        View { motor: false, wrist: false, time_index: 0, exaggeration: None, font_px: DEFAULT_FONT_PX, line_px: 0 }
+        View {
+            motor: false,
+            wrist: false,
+            time_index: 0,
+            exaggeration: None,
+            font_px: DEFAULT_FONT_PX,
+            line_px: 0,
+            frequencies: true,
+        }
     }
 }
 

@@ -6,7 +6,8 @@
 //   fixed): their values come from the link and nothing on the page moves them;
 // - `range.KEY=A,B` a narrower slider, in the control's unit, inside the parameter's
 //   own limits (a value outside it is set to its nearest end, and listed);
-// - `mystery=CODE` a real parameter and its value, hidden everywhere on the page: the
+// - `mystery=CODE` a parameter that may be one (the context's `mysteries`, from
+//   src/lesson/mystery.rs) and its value, hidden everywhere on the page: the
 //   text `KEY=VALUE` XOR-ed with MYSTERY_MASK in base64url, so that the link does not
 //   show it at a glance (obscured, not secret);
 // - `play=1` start playing (`t=` is where); `theme=projector`; `embed=1`.
@@ -101,6 +102,9 @@ export function readLessonEntry(key, value, lesson, state, ctx) {
     case 'mystery': {
       const m = decodeMystery(value);
       const spec = m && ctx.byKey.get(m.key);
+      if (spec && !ctx.mysteries.some((x) => x.key === spec.key)) {
+        return { error: `${spec.key} cannot be a mystery: the page shows it (one of ${ctx.mysteries.map((x) => x.key).join(', ')} can)` };
+      }
       const read = spec && spec.domain.type === 'real' ? readNumber(spec, m.text) : null;
       if (!read || read.error || read.note) return { error: 'it does not hold a real parameter and a value inside its range' };
       lesson.mystery = { key: spec.key, value: read.value };

@@ -1,5 +1,6 @@
 // The exports of a lesson with a mystery parameter, pure: the JSON's params without
-// it (an array element written null) and a `mystery` key saying so; the CSV (which
+// it (an array element written null), without what gives it away, and a `mystery` key
+// saying so; the CSV (which
 // holds no params) with a first comment line saying so.
 
 /** What an export says in place of the mystery parameter's value. */
@@ -31,11 +32,19 @@ function objectEnd(text, start) {
 
 /**
  * The JSON export (a run's results, whose `params` object is its last top-level key)
- * without the mystery `key`'s value; unchanged without a key. The rest of the text is
- * kept as the solver wrote it.
+ * without the mystery `key`'s value and without the top-level keys `drop` (what it
+ * hides besides); unchanged without a key. The rest of the text is kept as the solver
+ * wrote it.
  */
-export function maskJson(text, key) {
+export function maskJson(text, key, drop = []) {
   if (!key) return text;
+  // What else gives the mystery away (src/lesson/mystery.rs: EI's natural frequencies):
+  // top-level keys of the results, each an array, written before `params`.
+  for (const name of drop) {
+    const at = text.lastIndexOf(`,"${name}":[`);
+    const end = at < 0 ? -1 : objectEnd(text, at + name.length + 4);
+    if (end >= 0) text = `${text.slice(0, at)}${text.slice(end)}`;
+  }
   const marker = '"params":{';
   const at = text.lastIndexOf(marker);
   const start = at + marker.length - 1;

@@ -29,6 +29,25 @@ test('the JSON export leaves the mystery parameter out and says so; the rest is 
   assert.throws(() => maskJson('{"t":[1]}', 'ks'), /no params/);
 });
 
+test("with EI the mystery, the JSON export leaves out the natural frequencies, which give EI in one formula", () => {
+  const sim = flexarm.simulate({ ...ctx.defaults, ei2: 3.7 });
+  const json = sim.toJson();
+  const omega = JSON.parse(json).omega;
+  sim.free();
+  const hides = ctx.mysteries.find((m) => m.key === 'ei2');
+  assert.deepEqual(hides.json, ['omega']);
+  const masked = maskJson(json, 'ei2', hides.json);
+  const back = JSON.parse(masked);
+  assert.equal('omega' in back, false);
+  assert.equal('ei2' in back.params, false);
+  // omega_1 = (pi / l2)^2 sqrt(EI / rho2): that number is nowhere in the text.
+  const { l2, rho2 } = ctx.defaults;
+  const omega1 = (Math.PI / l2) ** 2 * Math.sqrt(3.7 / rho2);
+  assert.ok(Math.abs(omega[0] - omega1) < 1e-9 * omega1, `${omega[0]} and ${omega1}`);
+  assert.ok(!masked.includes(String(omega[0]).slice(0, 8)), 'omega_1 is nowhere in the text');
+  assert.deepEqual(Object.keys(back).filter((k) => k !== 'mystery'), Object.keys(JSON.parse(json)).filter((k) => k !== 'omega'));
+});
+
 test('the CSV export, which holds no params, says the mystery parameter is left out', () => {
   assert.equal(maskCsv('a,b\n1,2\n', undefined), 'a,b\n1,2\n');
   assert.equal(maskCsv('a,b\n', 'ks'), `# ${maskNote('ks')}\na,b\n`);

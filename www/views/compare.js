@@ -1,9 +1,12 @@
 // The compare view: the choice to compare (options from the parameter table) and a
 // table of each variant's figures (the core's sweep-row figures, columns from
-// `compareColumns()`; the replay's tip error only when the base params ask for a
-// replay, which every variant then runs).
+// `compareColumns()`, each in the unit of the figures beside the charts; the replay's
+// tip error only when the base params ask for a replay, which every variant then runs).
 
-const number = (v) => (v === null || v === undefined ? '–' : Number(v.toPrecision(4)).toString());
+import { sig3 } from '../text.js';
+
+/** A cell: three significant digits, as the figures beside the charts give them. */
+const number = (v) => sig3(v);
 
 /** Builds the compare controls; `onChoose(key)` gets the chosen choice. */
 export function buildCompare(ctx, onChoose) {
@@ -61,7 +64,8 @@ export function renderVariants(ctx, table, rows) {
       tr.append(td);
     }
     const td = document.createElement('td');
-    td.textContent = row.warning_kinds && row.warning_kinds.length ? row.warning_kinds.join(', ') : 'none';
+    const label = (kind) => (ctx.warningKinds.find((k) => k.kind === kind) || { label: kind }).label;
+    td.textContent = row.warning_kinds && row.warning_kinds.length ? row.warning_kinds.map(label).join(', ') : 'none';
     tr.append(td);
     return tr;
   });

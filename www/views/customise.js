@@ -59,7 +59,8 @@ export function createCustomise(ctx, store, copy) {
   const views = ctx.views.map((v) => ({ id: v.id, box: check(`cust-view-${v.id}`, v.tab) }));
   const first = el('select', { id: 'cust-first' }, ctx.views.map((v) => new Option(v.tab, v.id)));
   const rows = controlRows(ctx);
-  const reals = ctx.table.filter((s) => s.domain.type === 'real');
+  // The parameters that may be a mystery (the others the page shows: src/lesson/mystery.rs).
+  const reals = ctx.mysteries.map((m) => ctx.byKey.get(m.key));
   const mystery = el('select', { id: 'cust-mystery' }, [new Option('none', ''), ...reals.map((s) => new Option(s.label, s.key))]);
   const mysteryValue = el('input', { type: 'number', id: 'cust-mystery-value', step: 'any' });
   const mysteryUnit = el('span');

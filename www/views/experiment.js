@@ -55,10 +55,15 @@ export function fillExperimentMenu(menu, list, reopen) {
   });
 }
 
-/** The experiment panel; `onPrint()` prints its worksheet. Returns {show(state)}. */
-export function createExperimentPanel(onPrint) {
+/**
+ * The experiment panel; `onPrint()` prints its worksheet; `controls` (the controls
+ * view) lends the controls its Run prompt names, which sit in the panel with the
+ * figures it asks for (views/readouts.js fills them). Returns {show(state)}.
+ */
+export function createExperimentPanel(onPrint, controls) {
   const panel = byId('experiment-panel');
   let shown = null; // the id shown
+  let giveBack = () => {}; // puts the lent controls back in their groups
   function build(e) {
     const title = document.createElement('h2');
     title.id = 'experiment-title';
@@ -85,7 +90,20 @@ export function createExperimentPanel(onPrint) {
     const actions = document.createElement('p');
     actions.className = 'actions';
     actions.append(print);
-    panel.replaceChildren(title, question, prompts, actions);
+    // What the Run prompt has the class move and read, together.
+    const tools = document.createElement('section');
+    tools.id = 'experiment-tools';
+    tools.setAttribute('aria-labelledby', 'experiment-tools-title');
+    const heading = document.createElement('h3');
+    heading.id = 'experiment-tools-title';
+    heading.textContent = e.controls.length ? 'Move and read' : 'Read';
+    const lent = document.createElement('div');
+    lent.className = 'lent-controls';
+    const readings = document.createElement('dl');
+    readings.id = 'experiment-readings';
+    tools.append(heading, lent, readings);
+    panel.replaceChildren(title, question, prompts, tools, actions);
+    giveBack = controls.lend(e.controls, lent);
   }
   return {
     show(state) {
@@ -93,6 +111,8 @@ export function createExperimentPanel(onPrint) {
       const id = e ? e.id : null;
       if (id === shown) return;
       shown = id;
+      giveBack();
+      giveBack = () => {};
       panel.hidden = !e;
       document.body.dataset.experiment = String(Boolean(e));
       if (e) build(e);

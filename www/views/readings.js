@@ -10,13 +10,15 @@ export function askedFigures(asks, rows) {
   return asks.flatMap((key) => rows.filter((r) => r.key === key).map((r) => [r.term, r.text]));
 }
 
-/** The [term, text] rows of `asks` from a comparison's variants, with its columns. */
+/** The [term, text] rows of `asks` from a comparison's variants, with its columns: one
+ * row a variant ("sine": "residual vibration 0.470 mm, peak |tau1| 3.31 N m"). */
 export function askedVariants(asks, variants, columns, format) {
   const wanted = asks.map((key) => columns.find((c) => c.key === key)).filter(Boolean);
-  return variants.flatMap((row) => wanted.map((c) => [
-    `${c.label}, ${row.option}`,
-    row.error ? 'refused' : format(c, row[c.key]),
-  ]));
+  if (wanted.length === 0) return [];
+  return variants.map((row) => [
+    row.option,
+    row.error ? 'refused' : wanted.map((c) => `${c.label} ${format(c, row[c.key])}`).join(', '),
+  ]);
 }
 
 /** Writes `rows` ([term, text]) into the list `dl`, touching only what changed. */

@@ -1,27 +1,53 @@
-// The readouts beside the charts: the figures of the view shown (figures.js) and the
-// validity warnings, each by its kind's label and meaning, with its time span.
+// The readouts beside the charts: the figures of the view shown (written by the
+// engine's run, without what a lesson's mystery hides: src/plot/describe/figures.rs)
+// and the validity warnings, each by its kind's label and meaning, with its time span
+// (in the compare and sweep views, where each kind shows); and the figures an open
+// experiment asks for, in its panel.
 
-import { flexibleFigures, paperFigures, replayFigures } from '../figures.js';
-import { writeText } from '../text.js';
+import { EXPERIMENTS } from '../lesson/table.js';
+import { sig3, writeText } from '../text.js';
+import { askedFigures, askedVariants, renderReadings } from './readings.js';
 
-/** The figures a result's view shows, as [term, description] rows. */
-function figuresOf(ctx, view, summary) {
-  if (!summary) return [];
-  if (view === 'paper') return [...paperFigures(summary), ...replayFigures(summary, ctx.facts)];
-  if (view === 'flexible') return [...flexibleFigures(summary, ctx.facts), ...replayFigures(summary, ctx.facts)];
-  return [];
+/** The figures a result's view shows, as [term, text] rows; in the compare and sweep
+ * views, where each variant's or value's figures are in the table or on the charts,
+ * one row saying so. */
+function figuresOf(view, result) {
+  const summary = result.summary;
+  if (view === 'compare') return [['Each variant', 'its figures are in the table above, in the units the figures give']];
+  if (view === 'sweep') return [['Each value', 'its figures are on the charts; Sweep CSV gives them all']];
+  if (!summary || !summary.figures || !summary.figures[view]) return [];
+  return summary.figures[view].map((r) => [r.term, r.text]);
 }
 
-/**
- * The rows a lesson with a mystery parameter may show: none that is a closed form of
- * the inputs (the natural frequencies), and no ratio to l2 when l2 is the mystery.
- */
-export function withoutMystery(rows, lesson) {
-  const mystery = lesson && lesson.mystery;
-  if (!mystery) return rows;
-  const kept = rows.filter(([term]) => !term.startsWith('Natural frequency'));
-  if (mystery.key !== 'l2') return kept;
-  return kept.map(([term, text]) => [term, text.replace(/ = -?[\d.]+ % of l2/g, '')]);
+/** The warnings of a comparison or a sweep, by kind: where each kind shows. */
+function warningsOf(view, result) {
+  if (view === 'compare' && result.variants) {
+    const kinds = new Map();
+    for (const row of result.variants) {
+      for (const kind of row.warning_kinds || []) kinds.set(kind, [...(kinds.get(kind) || []), row.option]);
+    }
+    return [...kinds].map(([kind, where]) => ({ kind, text: `in ${where.join(', ')}`, from: null, to: null }));
+  }
+  if (view === 'sweep' && result.sweep) {
+    const kinds = new Map();
+    for (const row of result.sweep.rows) for (const kind of row.warning_kinds || []) kinds.set(kind, (kinds.get(kind) || 0) + 1);
+    const n = result.sweep.rows.length;
+    return [...kinds].map(([kind, count]) => ({ kind, text: `at ${count} of the ${n} values`, from: null, to: null }));
+  }
+  return result.summary ? result.summary.diagnostics.warnings || [] : null;
+}
+
+/** The figures an experiment asks for, from a result: a single run's rows of those
+ * keys (from either view's list), or each variant's value of those columns. */
+function readingsOf(ctx, asks, result) {
+  if (result.variants) {
+    const format = (c, v) => (v === null || v === undefined ? '–' : `${sig3(c.scale * v)} ${c.unit}`.trim());
+    return askedVariants(asks, result.variants, ctx.compareColumns, format);
+  }
+  const figures = result.summary && result.summary.figures;
+  if (!figures) return [];
+  const rows = [...figures.paper, ...figures.flexible.filter((r) => !figures.paper.some((p) => p.key === r.key))];
+  return askedFigures(asks, rows);
 }
 
 /** The readouts of `ctx` in the elements `figures` (a dl) and `warnings` (a ul). */
@@ -96,11 +122,15 @@ export function createReadouts(ctx, { figures, warnings }) {
   }
 
   return {
-    /** Shows the figures and warnings of a result of `view` under `lesson`. */
+    /** Shows the figures and warnings of a result of `view`, and the figures the
+     * open experiment (`lesson.exp`) asks for in its panel. */
     show(view, result, lesson) {
-      const s = result.summary;
-      renderFigures(withoutMystery(figuresOf(ctx, view, s), lesson));
-      if (s) renderWarnings(s.diagnostics.warnings || []);
+      renderFigures(figuresOf(view, result));
+      const list = warningsOf(view, result);
+      if (list) renderWarnings(list);
+      const e = lesson && lesson.exp ? EXPERIMENTS.find((x) => x.id === lesson.exp) : null;
+      const readings = document.getElementById('experiment-readings');
+      if (e && readings) renderReadings(readings, readingsOf(ctx, e.asks, result));
     },
   };
 }

@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 
 use super::{cargo, ensure_apt, ensure_wasm_bindgen, ensure_wasm_target, path_str, root, run};
 
-/// The largest wasm file the page may load (it is about 441 KB, 160 KB with brotli).
-pub const WASM_LIMIT_BYTES: u64 = 450 * 1024;
+/// The largest wasm file the page may load (it is about 458 KB, 165 KB with brotli:
+/// the charts, their words and the figures beside them, which it writes too).
+pub const WASM_LIMIT_BYTES: u64 = 470 * 1024;
 
 /// The export that only the page tests' wasm has.
 const TESTING_EXPORT: &str = "panicForTesting";

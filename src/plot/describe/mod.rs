@@ -6,6 +6,7 @@
 //! a time chart's main series, thinned as drawn, are what the page plays as sound.
 
 mod compare;
+pub mod figures;
 mod readout;
 mod run;
 mod sound;

@@ -85,15 +85,18 @@ pub(super) struct Hold<'a> {
     pub omega: &'a [f64],
     /// The stop's sentence (docs/model.md §6.1), for the torque charts.
     pub stop: Option<String>,
+    /// Whether its vibration's period may be said (a mystery may hide it).
+    pub frequencies: bool,
 }
 
 /// The hold of a run, if it has one.
-pub(super) fn hold_of(r: &Results) -> Option<Hold<'_>> {
+pub(super) fn hold_of<'a>(r: &'a Results, view: &View) -> Option<Hold<'a>> {
     (r.t.len() > r.params.steps + 1).then(|| Hold {
         start: r.params.duration,
         free_from: r.params.steps + 2,
         omega: &r.omega,
         stop: stop_sentence(r),
+        frequencies: view.frequencies,
     })
 }
 
@@ -290,11 +293,16 @@ fn hold_sentence(p: &mut Text, main: &[(String, Vec<(f64, f64)>)], unit: &str, h
     } else {
         p.s("In the hold from ").t(h.start).s(", ");
         for (i, (name, o)) in swings.iter().enumerate() {
-            p.item(i, swings.len()).s(name).s(" oscillates with period ").t(o.period);
-            if let Some((k, period)) = matching_mode(o.period, h.omega) {
-                p.s(" (2π/ω").int(k).s(" = ").t(period).s(")");
+            p.item(i, swings.len()).s(name).s(" oscillates with");
+            // Its period gives the natural frequency, which a mystery may hide.
+            if h.frequencies {
+                p.s(" period ").t(o.period);
+                if let Some((k, period)) = matching_mode(o.period, h.omega) {
+                    p.s(" (2π/ω").int(k).s(" = ").t(period).s(")");
+                }
+                p.s(",");
             }
-            p.s(", amplitude ").n(o.amplitude, unit);
+            p.s(" amplitude ").n(o.amplitude, unit);
         }
         p.s(".");
     }
@@ -304,7 +312,7 @@ fn hold_sentence(p: &mut Text, main: &[(String, Vec<(f64, f64)>)], unit: &str, h
 /// A chart of one run in words (`Beam` and `Scene` included).
 pub fn run_description(r: &Results, panel: RunPanel, view: &View) -> Result<Description, PlotError> {
     if let Some(chart) = time_chart(r, panel, view, full_width(r)) {
-        let hold = hold_of(r);
+        let hold = hold_of(r, view);
         return Ok(time_description(&chart?, panel, hold.as_ref()));
     }
     match panel {

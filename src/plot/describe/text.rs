@@ -42,6 +42,32 @@ impl Text {
         self
     }
 
+    /// Appends a figure as the page shows it: `x` (in `unit`: "m", "N m", "N", "J" or
+    /// "s") with three significant digits, lengths in mm, and any value under a
+    /// hundredth of its unit in the unit a thousand times smaller ("4.38 µm", not
+    /// "0.00 mm"; "3.51 mN m").
+    #[inline(never)]
+    pub fn shown(&mut self, x: f64, unit: &str) -> &mut Self {
+        let (x, unit, smaller) = match unit {
+            "m" => (1e3 * x, "mm", "µm"),
+            "N m" => (x, "N m", "mN m"),
+            "N" => (x, "N", "mN"),
+            "J" => (x, "J", "mJ"),
+            "s" => (x, "s", "ms"),
+            other => return self.n(x, other),
+        };
+        if x != 0.0 && x.abs() < 0.01 {
+            self.n(1e3 * x, smaller)
+        } else {
+            self.n(x, unit)
+        }
+    }
+
+    /// Appends a fraction as a percentage with three significant digits ("2.35 %").
+    pub fn percent(&mut self, fraction: f64) -> &mut Self {
+        self.n(100.0 * fraction, "%")
+    }
+
     /// Appends `x` with three significant digits and no unit.
     pub fn g(&mut self, x: f64) -> &mut Self {
         self.n(x, "")

@@ -47,7 +47,7 @@ async fn a_key_during_a_heavy_run_shows_at_once_and_its_state_wins() {
         events_since(&page, before).await.into_iter().filter(|e| e["type"] == "result").collect();
     assert!(results.iter().any(|e| e["id"] == shown), "its result came after the key: {results:?}");
     let force = page.text("#figures").await;
-    assert!(!force.contains("1.6369 N"), "the figures are the key's state's, not the link's: {force}");
+    assert!(!force.contains("1.64 N"), "the figures are the key's state's, not the link's: {force}");
     assert_eq!(page.errors().await, Vec::<String>::new());
     page.close().await;
 }

@@ -98,7 +98,10 @@ async fn the_mystery_value_appears_in_no_dom_text_no_export_and_no_readout() {
             let text = text.as_str().unwrap();
             assert!(!text.contains("37.3"), "{view}: the mystery value shows in {}", &text[..text.len().min(300)]);
         }
-        assert!(!page.text("#figures").await.contains("Natural frequency"), "{view}");
+        // A mystery ks hides nothing more: its measurement is the force over the penetration.
+        if view == "paper" {
+            assert!(page.text("#figures").await.contains("Natural frequency"), "{view}");
+        }
     }
     let sweepable = page.js("return [...document.querySelectorAll('#sweep-key option')].map(o => o.value)").await;
     assert!(!sweepable.as_array().unwrap().iter().any(|v| v == "ks"), "the mystery cannot be swept");

@@ -38,7 +38,7 @@ async fn the_page_loads_with_no_console_error_and_draws_every_plot() {
     assert!(timing.starts_with("computed in ") && timing.contains(" ms, drawn in "), "{timing}");
     let figures = page.text("#figures").await;
     assert!(figures.contains("Natural frequency ω1") && figures.contains("52.9 rad/s"), "{figures}");
-    assert!(figures.contains("Peak normal force") && figures.contains("1.6369 N"), "{figures}");
+    assert!(figures.contains("Peak normal force") && figures.contains("1.64 N"), "{figures}");
     // Every control is labelled with its current value and unit.
     assert_eq!(page.text("#ctl-ks-value").await, "10.0 N/m");
     assert_eq!(page.text("#ctl-surface-alpha_start-value").await, "120 °");

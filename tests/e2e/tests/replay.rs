@@ -22,6 +22,20 @@ fn number_after(text: &str, before: &str, unit: &str) -> f64 {
     rest[..end].trim().parse().unwrap_or_else(|e| panic!("`{}`: {e} in: {text}", &rest[..end]))
 }
 
+/// The length a readout sentence gives after `before`, in mm (it writes one under a
+/// hundredth of a millimetre in µm).
+fn length_after(text: &str, before: &str) -> f64 {
+    let at = text.find(before).unwrap_or_else(|| panic!("no `{before}` in: {text}")) + before.len();
+    let mut words = text[at..].split_whitespace();
+    let value: f64 =
+        words.next().and_then(|v| v.parse().ok()).unwrap_or_else(|| panic!("no number after `{before}`: {text}"));
+    match words.next() {
+        Some("mm") => value,
+        Some("µm") => value / 1e3,
+        unit => panic!("{unit:?} after `{before}`: {text}"),
+    }
+}
+
 /// Whether the replay's switch is on screen (not in a hidden view or panel).
 async fn switch_shown(page: &Page) -> bool {
     page.js(
@@ -74,7 +88,7 @@ async fn the_figure_says_how_close_the_torques_keep_the_tip_and_the_charts_show_
         page.choose("#ctl-replay", replay).await;
         page.wait_state("ready").await;
         let figures = page.text("#figures").await;
-        let mm = number_after(&figures, &format!("the {replay} torques keep the tip within"), "mm");
+        let mm = length_after(&figures, &format!("the {replay} torques keep the tip within"));
         assert!((lo..=hi).contains(&mm), "{replay}: {mm} mm, want {lo} to {hi}: {figures}");
         assert!(figures.contains("Replay force error") && figures.contains("% of its peak"), "{figures}");
         let prints = page.canvas_prints().await;

@@ -57,7 +57,7 @@ async fn each_view_draws_and_reacts_to_its_controls() {
     page.wait_state("ready").await;
     assert_ne!(page.canvas_prints().await, before, "the hold changes the flexible charts");
     let figures = page.text("#figures").await;
-    assert!(figures.contains("mm =") && figures.contains("in the hold"), "{figures}");
+    assert!(figures.contains(" of l2, in the hold"), "{figures}");
     assert!(page.href().await.contains("dwell=5"), "{}", page.href().await);
 
     // Compare: five surface profiles, then the four joint profiles.
