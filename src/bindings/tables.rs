@@ -13,7 +13,7 @@ use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::spec::{ParamSpec, PARAMS};
 use crate::model::sweep::{Figure, SWEEP_FIGURES};
 use crate::model::{Params, WarningKind};
-use crate::plot::views::{MAX_CANVASES, PLAY_FRAMES_PER_URL_WRITE, THEMES, VIEWS};
+use crate::plot::views::{control_id, MAX_CANVASES, PLAY_FRAMES_PER_URL_WRITE, THEMES, VIEWS};
 
 /// The figures of the compare view's table, in its column order (keys of [`SWEEP_FIGURES`]).
 pub const COMPARE_FIGURES: [&str; 8] = [
@@ -62,7 +62,7 @@ pub fn param_table() -> Result<JsValue, JsValue> {
         spec: &'static ParamSpec,
         id: String,
     }
-    let rows: Vec<Row> = PARAMS.iter().map(|spec| Row { spec, id: spec.control_id() }).collect();
+    let rows: Vec<Row> = PARAMS.iter().map(|spec| Row { spec, id: control_id(spec.key) }).collect();
     to_js(&rows)
 }
 

@@ -103,12 +103,6 @@ impl std::fmt::Debug for ParamSpec {
 }
 
 impl ParamSpec {
-    /// The id of the parameter's control on the page: `ctl-` and the key with dots and
-    /// brackets as hyphens (`surface.pivot[0]` gives `ctl-surface-pivot-0`).
-    pub fn control_id(&self) -> String {
-        format!("ctl-{}", self.key.replace(['.', '['], "-").replace(']', ""))
-    }
-
     /// True for real and whole-number parameters.
     pub fn is_numeric(&self) -> bool {
         !matches!(self.domain, Domain::Choice { .. })

@@ -1,7 +1,8 @@
 //! The page's views and the charts each shows, one canvas each, in order: the one
 //! table the page and the page tests read. Each chart's id is a panel the bindings
 //! draw for that view ([`super::RunPanel`], [`super::ComparePanel`],
-//! [`super::sweep::SweepPanel`]; a test below checks it).
+//! [`super::sweep::SweepPanel`]; a test below checks it). Also the page's themes and
+//! the ids of its controls.
 
 use serde::Serialize;
 
@@ -125,6 +126,13 @@ pub const THEMES: [Theme; 1] = [Theme {
     text_scale: 1.3,
 }];
 
+/// The id of a parameter's control on the page: `ctl-` and its key with dots and
+/// brackets as hyphens (`surface.pivot[0]` gives `ctl-surface-pivot-0`). The bindings
+/// give it to the page in the parameter table; the page tests find the controls by it.
+pub fn control_id(key: &str) -> String {
+    format!("ctl-{}", key.replace(['.', '['], "-").replace(']', ""))
+}
+
 /// The theme of an id, if there is one.
 pub fn theme(id: &str) -> Option<&'static Theme> {
     THEMES.iter().find(|t| t.id == id)
@@ -134,7 +142,7 @@ pub fn theme(id: &str) -> Option<&'static Theme> {
 mod tests {
     use super::super::sweep::SweepPanel;
     use super::super::{ComparePanel, RunPanel};
-    use super::VIEWS;
+    use super::{control_id, VIEWS};
     use crate::model::choice::Choice;
 
     #[test]
@@ -149,6 +157,16 @@ mod tests {
                 assert!(known, "{}: {} is not a chart of that view", view.id, panel.id);
             }
             assert!(view.panels.len() < super::MAX_CANVASES);
+        }
+    }
+
+    #[test]
+    fn every_control_id_is_its_own_and_a_plain_html_id() {
+        let ids: Vec<String> = crate::model::spec::PARAMS.iter().map(|s| control_id(s.key)).collect();
+        assert_eq!(control_id("surface.pivot[0]"), "ctl-surface-pivot-0");
+        for (i, id) in ids.iter().enumerate() {
+            assert!(!ids[..i].contains(id), "{id} twice");
+            assert!(id.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_'), "{id}");
         }
     }
 }

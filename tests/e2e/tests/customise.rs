@@ -6,7 +6,7 @@
 //! buttons say what they did; "Open it in a new tab" opens the class's page.
 
 use flexarm::model::spec::{Domain, PARAMS};
-use flexarm::plot::views::VIEWS;
+use flexarm::plot::views::{control_id, VIEWS};
 use flexarm_e2e::Page;
 
 /// The link the panel previews.
@@ -58,7 +58,7 @@ async fn every_control_of_customise_for_class_changes_the_link_it_previews() {
 
     // Each parameter: locked, hidden, shown again; a narrower slider.
     for spec in PARAMS.iter() {
-        let id = spec.control_id();
+        let id = control_id(spec.key);
         page.choose(&format!("#cust-mode-{id}"), "locked").await;
         assert!(lists(&page, "lock", spec.key).await, "{}: {}", spec.key, link(&page).await);
         page.choose(&format!("#cust-mode-{id}"), "hidden").await;

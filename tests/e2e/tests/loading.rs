@@ -22,7 +22,8 @@ fn controls() -> Vec<&'static str> {
 }
 
 fn css_of(key: &str) -> String {
-    format!("#{}", flexarm::model::spec::find(key).expect("a parameter").control_id())
+    let spec = flexarm::model::spec::find(key).expect("a parameter");
+    format!("#{}", flexarm::plot::views::control_id(spec.key))
 }
 
 #[tokio::test(flavor = "multi_thread")]

@@ -12,7 +12,7 @@ async fn the_page_loads_draws_and_redraws_after_a_keyboard_change() {
     let before = page.canvas_prints().await;
     assert!(page.every_canvas_drawn().await, "a chart is nearly blank: {before:?}");
     let figures = page.text("#figures").await;
-    let ks = format!("#{}", flexarm::model::spec::find("ks").expect("ks is a parameter").control_id());
+    let ks = format!("#{}", flexarm::plot::views::control_id("ks"));
     page.keys(&ks, key::END).await;
     page.wait_state("ready").await;
     let after = page.canvas_prints().await;
