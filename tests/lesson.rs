@@ -96,7 +96,11 @@ fn each_link_names_parameters_the_table_knows_within_their_limits() {
             assert!(!e.lock.contains(key) && !e.hide.contains(key), "{}: it names {key}, which it fixes", e.id);
             assert!(e.mystery.is_none_or(|(m, _)| m != *key), "{}: it names its mystery {key}", e.id);
         }
-        assert!(!e.asks.is_empty() && !e.readings.is_empty(), "{}: what it asks for, and the rows to write it in", e.id);
+        assert!(
+            !e.asks.is_empty() && !e.readings.is_empty(),
+            "{}: what it asks for, and the rows to write it in",
+            e.id
+        );
     }
 }
 
