@@ -74,11 +74,11 @@ fn each_link_names_parameters_the_table_knows_within_their_limits() {
         }
         for (key, from, to) in e.ranges {
             let s = spec::find(key).unwrap_or_else(|| panic!("{}: {key}", e.id));
-            let scale = s.control.map_or(1.0, |c| c.scale);
+            let scale = s.control().map_or(1.0, |c| c.scale);
             let (a, b) = (from.parse::<f64>().unwrap() * scale, to.parse::<f64>().unwrap() * scale);
             let (min, max) = match s.domain {
-                Domain::Real { min, max } => (min, max),
-                Domain::Count { min, max } => (min as f64, max as f64),
+                Domain::Real { min, max, .. } => (min, max),
+                Domain::Count { min, max, .. } => (min as f64, max as f64),
                 Domain::Choice { .. } => panic!("{}: a range on the choice {key}", e.id),
             };
             assert!(min <= a && a < b && b <= max, "{}: range of {key}", e.id);

@@ -297,8 +297,11 @@ impl Simulation {
     }
 }
 
-/// The key's spec if it is a choice the compare view overlays.
-fn compare_spec(key: &str) -> Result<(&'static spec::ParamSpec, &'static [&'static str]), JsValue> {
+/// The setter of a choice: sets the option of a name, refuses (false) an unknown name.
+type SetChoice = fn(&mut Params, &str) -> bool;
+
+/// The key's spec, options and setter if it is a choice the compare view overlays.
+fn compare_spec(key: &str) -> Result<(&'static spec::ParamSpec, &'static [&'static str], SetChoice), JsValue> {
     let refused = || {
         js_error(&FlexError::Request {
             param: "compare".to_string(),
@@ -310,7 +313,7 @@ fn compare_spec(key: &str) -> Result<(&'static spec::ParamSpec, &'static [&'stat
     }
     let spec = spec::find(key).ok_or_else(refused)?;
     match spec.domain {
-        Domain::Choice { options } => Ok((spec, options)),
+        Domain::Choice { options, set, .. } => Ok((spec, options, set)),
         _ => Err(refused()),
     }
 }
@@ -320,8 +323,7 @@ fn compare_spec(key: &str) -> Result<(&'static spec::ParamSpec, &'static [&'stat
 #[wasm_bindgen(js_name = compareVariants)]
 pub fn compare_variants(params: JsValue, key: &str) -> Result<js_sys::Array, JsValue> {
     let base = params_from_js(params)?;
-    let (spec, options) = compare_spec(key)?;
-    let spec::Access::Choice(_, set) = spec.access else { return Err(Error::new("not a choice").into()) };
+    let (_, options, set) = compare_spec(key)?;
     let variants: Vec<Params> = options
         .iter()
         .map(|o| {
@@ -369,7 +371,7 @@ impl Comparison {
     /// An empty comparison of the choice `key`, whose current option is `current`.
     #[wasm_bindgen(constructor)]
     pub fn new(key: &str, current: &str) -> Result<Comparison, JsValue> {
-        let (spec, _) = compare_spec(key)?;
+        let (spec, ..) = compare_spec(key)?;
         Ok(Comparison { label: spec.label.to_ascii_lowercase(), current: current.to_string(), runs: Vec::new() })
     }
 

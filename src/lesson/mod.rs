@@ -20,7 +20,7 @@ pub use page::page_module;
 pub use paper::{PaperFigure, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
 pub use teaching::{paper_table, teaching_markdown};
 
-use crate::model::spec::{self, Access, Domain};
+use crate::model::spec::{self, Domain};
 use crate::model::{FlexError, Params};
 
 /// The bytes the mystery entry's text is XOR-ed with before base64url, so that the
@@ -79,15 +79,15 @@ pub fn apply(p: &mut Params, settings: &[Setting]) -> Result<(), FlexError> {
         let spec = spec::find(key)
             .ok_or_else(|| FlexError::Request { param: key.to_string(), message: "not a parameter".to_string() })?;
         let refused = |message: String| FlexError::Request { param: key.to_string(), message };
-        match (spec.domain, spec.access) {
-            (Domain::Choice { .. }, Access::Choice(_, set)) => {
+        match spec.domain {
+            Domain::Choice { set, .. } => {
                 if !set(p, text) {
                     return Err(refused(format!("`{text}` is not an option")));
                 }
             }
             _ => {
                 let shown: f64 = text.parse().map_err(|_| refused(format!("`{text}` is not a number")))?;
-                let scale = spec.control.map_or(1.0, |c| c.scale);
+                let scale = spec.control().map_or(1.0, |c| c.scale);
                 spec.set_number(p, shown * scale);
             }
         }

@@ -4,7 +4,7 @@
 
 use super::measure::{quote, Measure as M, Quote, Round::*};
 use crate::model::presets::{cases_of, Preset};
-use crate::model::spec::{Access, PARAMS};
+use crate::model::spec::{Domain, PARAMS};
 use crate::model::Params;
 
 /// One figure of the paper: its number, what its cases show, and the figures quoted.
@@ -116,8 +116,8 @@ pub fn preset_link(preset: &Preset) -> String {
     let (p, defaults) = (preset.params(), Params::default());
     PARAMS
         .iter()
-        .filter_map(|spec| match spec.access {
-            Access::Choice(get, _) if get(&p) != get(&defaults) => Some(format!("{}={}", spec.key, get(&p))),
+        .filter_map(|spec| match spec.domain {
+            Domain::Choice { get, .. } if get(&p) != get(&defaults) => Some(format!("{}={}", spec.key, get(&p))),
             _ => None,
         })
         .collect::<Vec<_>>()

@@ -54,7 +54,7 @@ fn experiment_section(n: usize, e: &Experiment) -> String {
         fixed.push(format!("Hidden: {}.", labels(e.hide)));
     }
     for (key, from, to) in e.ranges {
-        let unit = spec::find(key).and_then(|s| s.control).map_or("", |c| c.unit);
+        let unit = spec::find(key).and_then(|s| s.control()).map_or("", |c| c.unit);
         let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
         fixed.push(format!("Range: {} from {from} to {to}{unit}.", label(key)));
     }

@@ -3,13 +3,13 @@
 //! Validation, sweeps, the command line's `--set`, the page's controls and its URL
 //! hash all read this table; nothing else lists the parameters.
 
-use serde::Serialize;
+use serde::ser::{Serialize, SerializeStruct, Serializer};
 
 use crate::model::choice::Choice;
 use crate::model::params::{Contact, Elbow, Formulation, JointProfile, Params, Planning, Replay, SurfaceProfile};
 
 /// Which group of the page a parameter belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Group {
     /// Motion profiles, planning and the model's options.
@@ -22,34 +22,61 @@ pub enum Group {
     More,
 }
 
-/// What values a parameter takes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// What values a parameter takes, the control the page edits it with, and how it is
+/// read from and written to a [`Params`]: one variant holds all three, so that they
+/// cannot disagree. It serialises as its kind and its values alone (`type`, `min` and
+/// `max`, or `options`).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
 #[serde(tag = "type", rename_all = "lowercase")]
 pub enum Domain {
-    /// A finite real number in [min, max].
+    /// A finite real number in [min, max], on a slider.
     Real {
         /// Smallest allowed value.
         min: f64,
         /// Largest allowed value.
         max: f64,
+        /// The page's slider.
+        #[serde(skip)]
+        slider: Control,
+        /// Reads the value.
+        #[serde(skip)]
+        get: fn(&Params) -> f64,
+        /// Writes the value.
+        #[serde(skip)]
+        set: fn(&mut Params, f64),
     },
-    /// A whole number in [min, max].
+    /// A whole number in [min, max], on a slider.
     Count {
         /// Smallest allowed value.
         min: usize,
         /// Largest allowed value.
         max: usize,
+        /// The page's slider.
+        #[serde(skip)]
+        slider: Control,
+        /// Reads the value.
+        #[serde(skip)]
+        get: fn(&Params) -> usize,
+        /// Writes the value.
+        #[serde(skip)]
+        set: fn(&mut Params, usize),
     },
-    /// One of the named options.
+    /// One of the named options, on a menu.
     Choice {
         /// The option names, in display order.
         options: &'static [&'static str],
+        /// The name of the option set.
+        #[serde(skip)]
+        get: fn(&Params) -> &'static str,
+        /// Sets the option of that name; refuses (false) an unknown name.
+        #[serde(skip)]
+        set: fn(&mut Params, &str) -> bool,
     },
 }
 
 /// The slider of a numeric parameter: its range and step, in shown units
 /// (shown = value / scale, e.g. degrees for an angle in radians).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Control {
     /// Slider minimum, shown units.
     pub min: f64,
@@ -63,19 +90,9 @@ pub struct Control {
     pub unit: &'static str,
 }
 
-/// How to read and write a parameter of a [`Params`].
+/// One row of the parameter table. It serialises as its key, label, unit, group,
+/// domain, control (the slider, absent for a choice) and primary.
 #[derive(Clone, Copy)]
-pub enum Access {
-    /// A real number.
-    Real(fn(&Params) -> f64, fn(&mut Params, f64)),
-    /// A whole number.
-    Count(fn(&Params) -> usize, fn(&mut Params, usize)),
-    /// A named option: the getter gives its name; the setter refuses an unknown name.
-    Choice(fn(&Params) -> &'static str, fn(&mut Params, &str) -> bool),
-}
-
-/// One row of the parameter table.
-#[derive(Clone, Copy, Serialize)]
 pub struct ParamSpec {
     /// Dotted key, as in `flexarm defaults` (`surface.pivot[0]` for an array element).
     pub key: &'static str,
@@ -85,15 +102,8 @@ pub struct ParamSpec {
     pub unit: &'static str,
     /// The page's group.
     pub group: Group,
-    /// The allowed values.
+    /// The allowed values, the control and the accessors.
     pub domain: Domain,
-    /// The page's slider, for numeric parameters.
-    pub control: Option<Control>,
-    /// Whether the page shows a control for it by default (the others are in "More").
-    pub primary: bool,
-    /// Reads and writes the value.
-    #[serde(skip)]
-    pub access: Access,
 }
 
 impl std::fmt::Debug for ParamSpec {
@@ -102,7 +112,35 @@ impl std::fmt::Debug for ParamSpec {
     }
 }
 
+impl Serialize for ParamSpec {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut row = serializer.serialize_struct("ParamSpec", 7)?;
+        row.serialize_field("key", self.key)?;
+        row.serialize_field("label", self.label)?;
+        row.serialize_field("unit", self.unit)?;
+        row.serialize_field("group", &self.group)?;
+        row.serialize_field("domain", &self.domain)?;
+        row.serialize_field("control", &self.control())?;
+        row.serialize_field("primary", &self.primary())?;
+        row.end()
+    }
+}
+
 impl ParamSpec {
+    /// The page's slider, for a numeric parameter (`None` for a choice, on a menu).
+    pub fn control(&self) -> Option<Control> {
+        match self.domain {
+            Domain::Real { slider, .. } | Domain::Count { slider, .. } => Some(slider),
+            Domain::Choice { .. } => None,
+        }
+    }
+
+    /// Whether the page shows its control outside "More settings": every group's but
+    /// [`Group::More`]'s.
+    pub fn primary(&self) -> bool {
+        self.group != Group::More
+    }
+
     /// True for real and whole-number parameters.
     pub fn is_numeric(&self) -> bool {
         !matches!(self.domain, Domain::Choice { .. })
@@ -110,10 +148,10 @@ impl ParamSpec {
 
     /// The numeric value in `p` (`None` for a choice).
     pub fn number(&self, p: &Params) -> Option<f64> {
-        match self.access {
-            Access::Real(get, _) => Some(get(p)),
-            Access::Count(get, _) => Some(get(p) as f64),
-            Access::Choice(..) => None,
+        match self.domain {
+            Domain::Real { get, .. } => Some(get(p)),
+            Domain::Count { get, .. } => Some(get(p) as f64),
+            Domain::Choice { .. } => None,
         }
     }
 
@@ -121,18 +159,18 @@ impl ParamSpec {
     /// zero) and clamped to what a `usize` holds; returns the value used, or `None`
     /// for a choice. Ranges are not checked here (see `validate`).
     pub fn set_number(&self, p: &mut Params, value: f64) -> Option<f64> {
-        match self.access {
-            Access::Real(_, set) => {
+        match self.domain {
+            Domain::Real { set, .. } => {
                 set(p, value);
                 Some(value)
             }
-            Access::Count(_, set) => {
+            Domain::Count { set, .. } => {
                 let rounded = libm::round(value);
                 let whole = if rounded.is_nan() || rounded <= 0.0 { 0 } else { rounded.min(1e15) as usize };
                 set(p, whole);
                 Some(whole as f64)
             }
-            Access::Choice(..) => None,
+            Domain::Choice { .. } => None,
         }
     }
 }
@@ -140,64 +178,81 @@ impl ParamSpec {
 const DEG: f64 = std::f64::consts::PI / 180.0;
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
 
-const fn slider(min: f64, max: f64, step: f64, unit: &'static str) -> Option<Control> {
-    Some(Control { min, max, step, scale: 1.0, unit })
+const fn slider(min: f64, max: f64, step: f64, unit: &'static str) -> Control {
+    Control { min, max, step, scale: 1.0, unit }
 }
 
-const fn degrees(min: f64, max: f64, step: f64) -> Option<Control> {
-    Some(Control { min, max, step, scale: DEG, unit: "°" })
+const fn degrees(min: f64, max: f64, step: f64) -> Control {
+    Control { min, max, step, scale: DEG, unit: "°" }
 }
 
+/// A real parameter: `field` is its place in [`Params`] (`ks`, `surface.a`,
+/// `surface.pivot[0]`).
 macro_rules! real {
-    ($key:literal, $label:literal, $unit:literal, $group:ident, $primary:literal, [$min:expr, $max:expr], $control:expr, $($field:tt)+) => {
+    (
+        key: $key:literal, label: $label:literal, unit: $unit:literal, group: $group:ident,
+        range: [$min:expr, $max:expr], slider: $slider:expr, field: $head:ident $(.$rest:ident)* $([$index:literal])?,
+    ) => {
         ParamSpec {
             key: $key,
             label: $label,
             unit: $unit,
             group: Group::$group,
-            domain: Domain::Real { min: $min, max: $max },
-            control: $control,
-            primary: $primary,
-            access: Access::Real(|p| p.$($field)+, |p, v| p.$($field)+ = v),
+            domain: Domain::Real {
+                min: $min,
+                max: $max,
+                slider: $slider,
+                get: |p| p.$head$(.$rest)*$([$index])?,
+                set: |p, v| p.$head$(.$rest)*$([$index])? = v,
+            },
         }
     };
 }
 
+/// A whole-number parameter (dimensionless): `field` is its field of [`Params`].
 macro_rules! count {
-    ($key:literal, $label:literal, $group:ident, $primary:literal, [$min:expr, $max:expr], $control:expr, $field:ident) => {
+    (
+        key: $key:literal, label: $label:literal, group: $group:ident,
+        range: [$min:expr, $max:expr], slider: $slider:expr, field: $field:ident,
+    ) => {
         ParamSpec {
             key: $key,
             label: $label,
             unit: "",
             group: Group::$group,
-            domain: Domain::Count { min: $min, max: $max },
-            control: $control,
-            primary: $primary,
-            access: Access::Count(|p| p.$field, |p, v| p.$field = v),
+            domain: Domain::Count {
+                min: $min,
+                max: $max,
+                slider: $slider,
+                get: |p| p.$field,
+                set: |p, v| p.$field = v,
+            },
         }
     };
 }
 
+/// A choice among the options of a [`Choice`] type: `field` is its place in [`Params`].
 macro_rules! option {
-    ($key:literal, $label:literal, $group:ident, $ty:ty, $($field:tt)+) => {
+    (
+        key: $key:literal, label: $label:literal, group: $group:ident,
+        options: $ty:ty, field: $head:ident $(.$rest:ident)*,
+    ) => {
         ParamSpec {
             key: $key,
             label: $label,
             unit: "",
             group: Group::$group,
-            domain: Domain::Choice { options: <$ty as Choice>::NAMES },
-            control: None,
-            primary: true,
-            access: Access::Choice(
-                |p| p.$($field)+.name(),
-                |p, name| match <$ty as Choice>::from_name(name) {
+            domain: Domain::Choice {
+                options: <$ty as Choice>::NAMES,
+                get: |p| p.$head$(.$rest)*.name(),
+                set: |p, name| match <$ty as Choice>::from_name(name) {
                     Some(v) => {
-                        p.$($field)+ = v;
+                        p.$head$(.$rest)* = v;
                         true
                     }
                     None => false,
                 },
-            ),
+            },
         }
     };
 }
@@ -217,192 +272,146 @@ pub const MAX_DWELL: f64 = 20.0;
 
 /// Every parameter, in the order of `flexarm defaults`.
 pub static PARAMS: &[ParamSpec] = &[
-    real!("l1", "Link 1 length l1", "m", More, false, [0.01, 10.0], slider(0.1, 2.0, 0.01, "m"), l1),
-    real!("l2", "Link 2 length l2", "m", More, false, [0.01, 10.0], slider(0.1, 2.0, 0.01, "m"), l2),
-    real!(
-        "m1",
-        "Link 1 mass m1 (no effect: the torques use I1, set below)",
-        "kg",
-        More,
-        false,
-        [0.0, 1000.0],
-        slider(0.0, 5.0, 0.01, "kg"),
-        m1
-    ),
-    real!("i1", "Link 1 inertia I1", "kg m^2", More, false, [0.0, 1000.0], slider(0.0, 1.0, 0.001, "kg m²"), i1),
-    real!("hub1_factor", "Hub 1 inertia / I1", "", More, false, [0.0, 1000.0], slider(0.0, 50.0, 0.5, ""), hub1_factor),
-    real!("hub2_factor", "Hub 2 inertia / I2", "", More, false, [0.0, 1000.0], slider(0.0, 50.0, 0.5, ""), hub2_factor),
-    real!(
-        "ei2",
-        "Link 2 flexural rigidity EI",
-        "N m^2",
-        Arm,
-        true,
-        [0.001, 1.0e6],
-        slider(0.2, 20.0, 0.05, "N m²"),
-        ei2
-    ),
-    real!(
-        "rho2",
-        "Link 2 mass per length rho2",
-        "kg/m",
-        Arm,
-        true,
-        [0.001, 1000.0],
-        slider(0.05, 2.0, 0.01, "kg/m"),
-        rho2
-    ),
-    real!("m3_start", "Tip mass at start m3", "kg", Arm, true, [0.0, 100.0], slider(0.01, 1.0, 0.01, "kg"), m3_start),
-    real!(
-        "m3_growth",
-        "Tip mass growth over T",
-        "",
-        Arm,
-        true,
-        [-1.0, 100.0],
-        slider(0.0, 3.0, 0.05, "x m3"),
-        m3_growth
-    ),
-    real!(
-        "gyration_radius",
-        "Tip radius of gyration K",
-        "m",
-        Arm,
-        true,
-        [0.0, 1.0],
-        slider(0.0, 0.2, 0.005, "m"),
-        gyration_radius
-    ),
-    real!("ks", "Contact stiffness ks", "N/m", Surface, true, [0.0, 1.0e6], slider(0.0, 100.0, 0.5, "N/m"), ks),
-    real!("duration", "Duration T", "s", Motion, true, [0.01, 1000.0], slider(1.0, 20.0, 0.1, "s"), duration),
-    real!("dwell", "Hold after the motion", "s", Motion, true, [0.0, MAX_DWELL], slider(0.0, 5.0, 0.1, "s"), dwell),
-    count!(
-        "steps",
-        "Time steps of the motion",
-        More,
-        false,
-        [MIN_STEPS, MAX_STEPS],
-        slider(100.0, 20_000.0, 100.0, ""),
-        steps
-    ),
-    count!("modes", "Number of modes", Motion, true, [1, MAX_MODES], slider(1.0, 10.0, 1.0, ""), modes),
-    option!("joint_profile", "Joint motion profile", Motion, JointProfile, joint_profile),
-    real!(
-        "gaussian_sigma",
-        "Width of the Gaussian profile",
-        "",
-        More,
-        false,
-        [0.02, 1.0],
-        slider(0.05, 0.5, 0.005, "x T"),
-        gaussian_sigma
-    ),
-    option!("planning", "Planning", Motion, Planning, planning),
-    option!("elbow", "Elbow", More, Elbow, elbow),
-    real!(
-        "surface.a",
-        "Surface curvature coefficient a",
-        "1/m",
-        More,
-        false,
-        [-100.0, 100.0],
-        slider(-5.0, 5.0, 0.05, "1/m"),
-        surface.a
-    ),
-    real!(
-        "surface.b",
-        "Surface slope coefficient b",
-        "",
-        More,
-        false,
-        [-100.0, 100.0],
-        slider(-2.0, 2.0, 0.05, ""),
-        surface.b
-    ),
-    real!(
-        "surface.c",
-        "Surface offset coefficient c",
-        "m",
-        More,
-        false,
-        [-10.0, 10.0],
-        slider(-0.2, 0.2, 0.005, "m"),
-        surface.c
-    ),
-    real!(
-        "surface.pivot[0]",
-        "Surface pivot x",
-        "m",
-        More,
-        false,
-        [-100.0, 100.0],
-        slider(-1.5, 1.5, 0.01, "m"),
-        surface.pivot[0]
-    ),
-    real!(
-        "surface.pivot[1]",
-        "Surface pivot y",
-        "m",
-        More,
-        false,
-        [-100.0, 100.0],
-        slider(-1.5, 1.5, 0.01, "m"),
-        surface.pivot[1]
-    ),
-    real!(
-        "surface.alpha_start",
-        "Surface angle at start",
-        "rad",
-        Surface,
-        true,
-        [-TWO_PI, TWO_PI],
-        degrees(0.0, 360.0, 1.0),
-        surface.alpha_start
-    ),
-    real!(
-        "surface.alpha_end",
-        "Surface angle at end",
-        "rad",
-        Surface,
-        true,
-        [-TWO_PI, TWO_PI],
-        degrees(0.0, 360.0, 1.0),
-        surface.alpha_end
-    ),
-    option!("surface.profile", "Surface rotation profile", Motion, SurfaceProfile, surface.profile),
-    real!(
-        "path.u_start",
-        "Path start u",
-        "m",
-        Surface,
-        true,
-        [-10.0, 10.0],
-        slider(-1.5, 1.2, 0.01, "m"),
-        path.u_start
-    ),
-    real!("path.u_end", "Path end u", "m", Surface, true, [-10.0, 10.0], slider(-1.5, 1.2, 0.01, "m"), path.u_end),
-    real!(
-        "path.preload_depth",
-        "Preload depth d",
-        "m",
-        Surface,
-        true,
-        [-1.0, 1.0],
-        slider(-0.05, 0.1, 0.001, "m"),
-        path.preload_depth
-    ),
-    option!("formulation", "Formulation", Motion, Formulation, formulation),
-    option!("contact", "Contact", Motion, Contact, contact),
-    option!("replay", "Replay the torques", Motion, Replay, replay),
-    count!(
-        "beam_points",
-        "Beam samples in the output",
-        More,
-        false,
-        [2, MAX_BEAM_POINTS],
-        slider(2.0, 201.0, 1.0, ""),
-        beam_points
-    ),
+    real! {
+        key: "l1", label: "Link 1 length l1", unit: "m", group: More,
+        range: [0.01, 10.0], slider: slider(0.1, 2.0, 0.01, "m"), field: l1,
+    },
+    real! {
+        key: "l2", label: "Link 2 length l2", unit: "m", group: More,
+        range: [0.01, 10.0], slider: slider(0.1, 2.0, 0.01, "m"), field: l2,
+    },
+    real! {
+        key: "m1", label: "Link 1 mass m1 (no effect: the torques use I1, set below)", unit: "kg", group: More,
+        range: [0.0, 1000.0], slider: slider(0.0, 5.0, 0.01, "kg"), field: m1,
+    },
+    real! {
+        key: "i1", label: "Link 1 inertia I1", unit: "kg m^2", group: More,
+        range: [0.0, 1000.0], slider: slider(0.0, 1.0, 0.001, "kg m²"), field: i1,
+    },
+    real! {
+        key: "hub1_factor", label: "Hub 1 inertia / I1", unit: "", group: More,
+        range: [0.0, 1000.0], slider: slider(0.0, 50.0, 0.5, ""), field: hub1_factor,
+    },
+    real! {
+        key: "hub2_factor", label: "Hub 2 inertia / I2", unit: "", group: More,
+        range: [0.0, 1000.0], slider: slider(0.0, 50.0, 0.5, ""), field: hub2_factor,
+    },
+    real! {
+        key: "ei2", label: "Link 2 flexural rigidity EI", unit: "N m^2", group: Arm,
+        range: [0.001, 1.0e6], slider: slider(0.2, 20.0, 0.05, "N m²"), field: ei2,
+    },
+    real! {
+        key: "rho2", label: "Link 2 mass per length rho2", unit: "kg/m", group: Arm,
+        range: [0.001, 1000.0], slider: slider(0.05, 2.0, 0.01, "kg/m"), field: rho2,
+    },
+    real! {
+        key: "m3_start", label: "Tip mass at start m3", unit: "kg", group: Arm,
+        range: [0.0, 100.0], slider: slider(0.01, 1.0, 0.01, "kg"), field: m3_start,
+    },
+    real! {
+        key: "m3_growth", label: "Tip mass growth over T", unit: "", group: Arm,
+        range: [-1.0, 100.0], slider: slider(0.0, 3.0, 0.05, "x m3"), field: m3_growth,
+    },
+    real! {
+        key: "gyration_radius", label: "Tip radius of gyration K", unit: "m", group: Arm,
+        range: [0.0, 1.0], slider: slider(0.0, 0.2, 0.005, "m"), field: gyration_radius,
+    },
+    real! {
+        key: "ks", label: "Contact stiffness ks", unit: "N/m", group: Surface,
+        range: [0.0, 1.0e6], slider: slider(0.0, 100.0, 0.5, "N/m"), field: ks,
+    },
+    real! {
+        key: "duration", label: "Duration T", unit: "s", group: Motion,
+        range: [0.01, 1000.0], slider: slider(1.0, 20.0, 0.1, "s"), field: duration,
+    },
+    real! {
+        key: "dwell", label: "Hold after the motion", unit: "s", group: Motion,
+        range: [0.0, MAX_DWELL], slider: slider(0.0, 5.0, 0.1, "s"), field: dwell,
+    },
+    count! {
+        key: "steps", label: "Time steps of the motion", group: More,
+        range: [MIN_STEPS, MAX_STEPS], slider: slider(100.0, 20_000.0, 100.0, ""), field: steps,
+    },
+    count! {
+        key: "modes", label: "Number of modes", group: Motion,
+        range: [1, MAX_MODES], slider: slider(1.0, 10.0, 1.0, ""), field: modes,
+    },
+    option! {
+        key: "joint_profile", label: "Joint motion profile", group: Motion,
+        options: JointProfile, field: joint_profile,
+    },
+    real! {
+        key: "gaussian_sigma", label: "Width of the Gaussian profile", unit: "", group: More,
+        range: [0.02, 1.0], slider: slider(0.05, 0.5, 0.005, "x T"), field: gaussian_sigma,
+    },
+    option! {
+        key: "planning", label: "Planning", group: Motion,
+        options: Planning, field: planning,
+    },
+    option! {
+        key: "elbow", label: "Elbow", group: More,
+        options: Elbow, field: elbow,
+    },
+    real! {
+        key: "surface.a", label: "Surface curvature coefficient a", unit: "1/m", group: More,
+        range: [-100.0, 100.0], slider: slider(-5.0, 5.0, 0.05, "1/m"), field: surface.a,
+    },
+    real! {
+        key: "surface.b", label: "Surface slope coefficient b", unit: "", group: More,
+        range: [-100.0, 100.0], slider: slider(-2.0, 2.0, 0.05, ""), field: surface.b,
+    },
+    real! {
+        key: "surface.c", label: "Surface offset coefficient c", unit: "m", group: More,
+        range: [-10.0, 10.0], slider: slider(-0.2, 0.2, 0.005, "m"), field: surface.c,
+    },
+    real! {
+        key: "surface.pivot[0]", label: "Surface pivot x", unit: "m", group: More,
+        range: [-100.0, 100.0], slider: slider(-1.5, 1.5, 0.01, "m"), field: surface.pivot[0],
+    },
+    real! {
+        key: "surface.pivot[1]", label: "Surface pivot y", unit: "m", group: More,
+        range: [-100.0, 100.0], slider: slider(-1.5, 1.5, 0.01, "m"), field: surface.pivot[1],
+    },
+    real! {
+        key: "surface.alpha_start", label: "Surface angle at start", unit: "rad", group: Surface,
+        range: [-TWO_PI, TWO_PI], slider: degrees(0.0, 360.0, 1.0), field: surface.alpha_start,
+    },
+    real! {
+        key: "surface.alpha_end", label: "Surface angle at end", unit: "rad", group: Surface,
+        range: [-TWO_PI, TWO_PI], slider: degrees(0.0, 360.0, 1.0), field: surface.alpha_end,
+    },
+    option! {
+        key: "surface.profile", label: "Surface rotation profile", group: Motion,
+        options: SurfaceProfile, field: surface.profile,
+    },
+    real! {
+        key: "path.u_start", label: "Path start u", unit: "m", group: Surface,
+        range: [-10.0, 10.0], slider: slider(-1.5, 1.2, 0.01, "m"), field: path.u_start,
+    },
+    real! {
+        key: "path.u_end", label: "Path end u", unit: "m", group: Surface,
+        range: [-10.0, 10.0], slider: slider(-1.5, 1.2, 0.01, "m"), field: path.u_end,
+    },
+    real! {
+        key: "path.preload_depth", label: "Preload depth d", unit: "m", group: Surface,
+        range: [-1.0, 1.0], slider: slider(-0.05, 0.1, 0.001, "m"), field: path.preload_depth,
+    },
+    option! {
+        key: "formulation", label: "Formulation", group: Motion,
+        options: Formulation, field: formulation,
+    },
+    option! {
+        key: "contact", label: "Contact", group: Motion,
+        options: Contact, field: contact,
+    },
+    option! {
+        key: "replay", label: "Replay the torques", group: Motion,
+        options: Replay, field: replay,
+    },
+    count! {
+        key: "beam_points", label: "Beam samples in the output", group: More,
+        range: [2, MAX_BEAM_POINTS], slider: slider(2.0, 201.0, 1.0, ""), field: beam_points,
+    },
 ];
 
 /// The row of a dotted key, if it is a parameter.
@@ -418,11 +427,10 @@ mod tests {
     fn every_control_lies_inside_its_allowed_range_and_holds_the_default() {
         let p = Params::default();
         for s in PARAMS {
-            let (Some(c), Domain::Real { min, max }) = (s.control, s.domain) else {
-                if let (Some(c), Domain::Count { min, max }) = (s.control, s.domain) {
-                    assert!(c.min >= min as f64 && c.max <= max as f64, "{}", s.key);
-                }
-                continue;
+            let (c, min, max) = match s.domain {
+                Domain::Real { min, max, slider, .. } => (slider, min, max),
+                Domain::Count { min, max, slider, .. } => (slider, min as f64, max as f64),
+                Domain::Choice { .. } => continue,
             };
             assert!(c.min * c.scale >= min - 1e-12 && c.max * c.scale <= max + 1e-12, "{}", s.key);
             let v = s.number(&p).unwrap() / c.scale;
@@ -443,17 +451,16 @@ mod tests {
         for (i, s) in PARAMS.iter().enumerate() {
             assert!(PARAMS[..i].iter().all(|o| o.key != s.key), "{} twice", s.key);
             let mut p = Params::default();
-            match s.access {
-                Access::Real(get, set) => {
+            match s.domain {
+                Domain::Real { get, set, .. } => {
                     set(&mut p, 0.123);
                     assert_eq!(get(&p), 0.123, "{}", s.key);
                 }
-                Access::Count(get, set) => {
+                Domain::Count { get, set, .. } => {
                     set(&mut p, 7);
                     assert_eq!(get(&p), 7, "{}", s.key);
                 }
-                Access::Choice(get, set) => {
-                    let Domain::Choice { options } = s.domain else { panic!("{}", s.key) };
+                Domain::Choice { options, get, set } => {
                     for o in options {
                         assert!(set(&mut p, o));
                         assert_eq!(get(&p), *o);

@@ -5,7 +5,7 @@
 
 use crate::model::error::FlexError;
 use crate::model::params::Params;
-use crate::model::spec::{Access, Domain, MAX_SAMPLES_INTERVALS, PARAMS};
+use crate::model::spec::{Domain, MAX_SAMPLES_INTERVALS, PARAMS};
 
 pub use crate::model::spec::{MAX_BEAM_POINTS, MAX_MODES, MAX_STEPS, MIN_STEPS};
 
@@ -26,21 +26,22 @@ pub const REPLAY_SERIES: usize = 6;
 /// Reachability of the planned path is checked by the planner, which knows the points.
 pub fn validate(p: &Params) -> Result<(), FlexError> {
     for spec in PARAMS {
-        match (spec.domain, spec.access) {
-            (Domain::Real { min, max }, Access::Real(get, _)) => {
+        match spec.domain {
+            Domain::Real { min, max, get, .. } => {
                 let value = get(p);
                 if !(value.is_finite() && value >= min && value <= max) {
                     let unit = if spec.unit.is_empty() { String::new() } else { format!(" {}", spec.unit) };
                     return Err(FlexError::out_of_range(spec.key, shown(value), &format!("{min} to {max}{unit}")));
                 }
             }
-            (Domain::Count { min, max }, Access::Count(get, _)) => {
+            Domain::Count { min, max, get, .. } => {
                 let value = get(p);
                 if !(min..=max).contains(&value) {
                     return Err(FlexError::out_of_range(spec.key, value, &format!("whole numbers {min} to {max}")));
                 }
             }
-            _ => {}
+            // The setter takes only the type's options: a choice is always one of them.
+            Domain::Choice { .. } => {}
         }
     }
     let hold = hold_steps(p);

@@ -70,7 +70,7 @@ async fn every_control_of_customise_for_class_changes_the_link_it_previews() {
         );
         page.choose(&format!("#cust-mode-{id}"), "shown").await;
         assert!(!lists(&page, "hide", spec.key).await, "{}: {}", spec.key, link(&page).await);
-        let Some(c) = spec.control else { continue };
+        let Some(c) = spec.control() else { continue };
         let whole = matches!(spec.domain, Domain::Count { .. });
         let at = |f: f64| {
             let v = c.min + f * (c.max - c.min);
