@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use super::tiers::add_test_results;
+use super::libtest::add_test_results;
 use super::{cargo, ensure_apt, output_of, root};
 
 /// geckodriver, built from crates.io by `cargo install`, at this version.

@@ -4,9 +4,9 @@
 //! modules under node, and one page smoke test, on a wasm built without link-time
 //! optimisation.
 
-use std::io::{BufRead, BufReader};
-use std::process::{Command, Stdio};
+use std::process::Command;
 
+use super::libtest::cargo_test;
 use super::{cargo, dist, e2e, ensure_browser, ensure_components, lint, page, root, vnu, wasm};
 
 /// Tests whose path holds this are left to the full suite (`--skip`).
@@ -79,46 +79,6 @@ fn checks() -> Result<(), String> {
     cargo(&["fmt", "--all", "--check"])?;
     cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
     page::eslint()
-}
-
-/// Runs a `cargo test` command, passing its output through, and adds up its
-/// "test result" lines into `totals` (passed, failed).
-pub fn cargo_test(args: &[&str], totals: &mut (usize, usize)) -> Result<(), String> {
-    eprintln!("+ cargo {}", args.join(" "));
-    let mut child = Command::new(env!("CARGO"))
-        .args(args)
-        .current_dir(root())
-        .stdout(Stdio::piped())
-        .spawn()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    let stdout = child.stdout.take().expect("piped stdout");
-    for line in BufReader::new(stdout).lines() {
-        let line = line.map_err(|e| e.to_string())?;
-        println!("{line}");
-        add_test_results(&line, totals);
-    }
-    let status = child.wait().map_err(|e| e.to_string())?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
-    }
-}
-
-/// Adds the counts of a libtest "test result" line to `totals` (passed, failed).
-pub fn add_test_results(line: &str, totals: &mut (usize, usize)) {
-    if let Some(rest) = line.strip_prefix("test result: ") {
-        let count = |word: &str| {
-            rest.split(';')
-                .find_map(|part| {
-                    part.trim().trim_start_matches("ok. ").trim_start_matches("FAILED. ").strip_suffix(word)
-                })
-                .and_then(|n| n.trim().parse::<usize>().ok())
-                .unwrap_or(0)
-        };
-        totals.0 += count(" passed");
-        totals.1 += count(" failed");
-    }
 }
 
 /// The documentation of every crate, native and the wasm bindings, with warnings as errors.
