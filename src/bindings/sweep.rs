@@ -76,8 +76,7 @@ impl SweepTable {
     /// The rows so far with their values in the control's units (degrees for angles),
     /// and the axis the charts label them with.
     fn shown(&self) -> (Vec<SweepRow>, SweepAxis) {
-        let scale = self.spec.control().map_or(1.0, |c| c.scale);
-        let unit = self.spec.control().map_or(self.spec.unit, |c| c.unit);
+        let (scale, unit) = self.spec.control().map_or((1.0, self.spec.unit), |c| (c.scale, c.unit));
         let shown: Vec<SweepRow> = self.rows.iter().map(|r| SweepRow { value: r.value / scale, ..r.clone() }).collect();
         let l2 = self.rows.iter().map(|r| if self.spec.key == "l2" { r.value } else { self.base.l2 }).collect();
         let axis = SweepAxis {

@@ -115,9 +115,9 @@ impl std::fmt::Debug for ParamSpec {
 impl Serialize for ParamSpec {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut row = serializer.serialize_struct("ParamSpec", 7)?;
-        row.serialize_field("key", self.key)?;
-        row.serialize_field("label", self.label)?;
-        row.serialize_field("unit", self.unit)?;
+        row.serialize_field("key", &self.key)?;
+        row.serialize_field("label", &self.label)?;
+        row.serialize_field("unit", &self.unit)?;
         row.serialize_field("group", &self.group)?;
         row.serialize_field("domain", &self.domain)?;
         row.serialize_field("control", &self.control())?;
@@ -128,8 +128,8 @@ impl Serialize for ParamSpec {
 
 impl ParamSpec {
     /// The page's slider, for a numeric parameter (`None` for a choice, on a menu).
-    pub fn control(&self) -> Option<Control> {
-        match self.domain {
+    pub fn control(&self) -> Option<&Control> {
+        match &self.domain {
             Domain::Real { slider, .. } | Domain::Count { slider, .. } => Some(slider),
             Domain::Choice { .. } => None,
         }
