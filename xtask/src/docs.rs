@@ -10,7 +10,8 @@
 
 use std::path::Path;
 
-use crate::markdown::{self, escape, Ids};
+use crate::html::escape;
+use crate::markdown::{self, Ids};
 
 /// The pages' Content-Security-Policy, in their meta tag (the flexarm server and
 /// `dist/_headers` read each HTML file's policy from there): no script at all, styles,

@@ -28,6 +28,7 @@ mod about;
 mod bench_memory;
 mod docs;
 mod e2e;
+mod html;
 mod libtest;
 mod lint;
 mod markdown;

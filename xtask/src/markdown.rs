@@ -8,6 +8,7 @@ use std::collections::HashSet;
 
 use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
+use crate::html::escape;
 use crate::math::{self, Formula};
 
 /// How headings get their ids.
@@ -92,21 +93,6 @@ pub fn slug(text: &str) -> String {
             out.push(ch.to_ascii_lowercase());
         } else if ch.is_whitespace() || matches!(ch, '.' | '-' | '_') {
             gap = true;
-        }
-    }
-    out
-}
-
-/// `&`, `<`, `>` and `"` as entities.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for ch in text.chars() {
-        match ch {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            _ => out.push(ch),
         }
     }
     out

@@ -17,7 +17,7 @@ use std::io::Write;
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
 
-use crate::markdown::escape;
+use crate::html::escape;
 
 /// One formula of a document: its TeX and whether it is displayed (`$$...$$`) or inline.
 #[derive(Debug, Clone, PartialEq)]
