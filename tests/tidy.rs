@@ -341,3 +341,134 @@ fn no_source_names_an_issue_number() {
     }
     assert!(hits.is_empty(), "history in the sources:\n{}", hits.join("\n"));
 }
+
+#[test]
+fn the_core_computes_no_page_id() {
+    // A control's id on the page is made at the page's edge (`plot::views::control_id`).
+    let hits = find(&["src/model"], &["ctl-", "control_id"]);
+    assert!(hits.is_empty(), "the physics core makes the page's ids:\n{}", hits.join("\n"));
+}
+
+/// The sibling modules a module of a crate uses: every `crate::NAME` and (outside its
+/// `mod tests`, where `super` is the module itself) `super::NAME`, also inside a
+/// `use` list (`use super::{a, b::c}`), whose NAME is one of `modules`.
+fn imports(text: &str, modules: &[String]) -> Vec<String> {
+    let code = code_of(text);
+    let tests_at = code.find("mod tests {").unwrap_or(code.len());
+    let mut out = Vec::new();
+    for prefix in ["crate::", "super::"] {
+        for (at, _) in code.match_indices(prefix) {
+            if prefix == "super::" && at > tests_at {
+                continue;
+            }
+            let rest = &code[at + prefix.len()..];
+            let names: Vec<&str> = match rest.strip_prefix('{') {
+                // The top-level items of the list: `a`, `b::{c, d}` -> `a`, `b`.
+                Some(list) => {
+                    let (mut depth, mut end) = (0, list.len());
+                    for (i, ch) in list.char_indices() {
+                        match ch {
+                            '{' => depth += 1,
+                            '}' if depth == 0 => {
+                                end = i;
+                                break;
+                            }
+                            '}' => depth -= 1,
+                            _ => {}
+                        }
+                    }
+                    let mut items = Vec::new();
+                    let (mut depth, mut start) = (0, 0);
+                    for (i, ch) in list[..end].char_indices() {
+                        match ch {
+                            '{' => depth += 1,
+                            '}' => depth -= 1,
+                            ',' if depth == 0 => {
+                                items.push(&list[start..i]);
+                                start = i + 1;
+                            }
+                            _ => {}
+                        }
+                    }
+                    items.push(&list[start..end]);
+                    items
+                }
+                None => vec![rest],
+            };
+            for name in names {
+                let name: String = name.trim().chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+                if modules.contains(&name) && !out.contains(&name) {
+                    out.push(name);
+                }
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// A circle of the graph (each node with the nodes it uses), as the path that closes
+/// it (`a -> b -> a`), if there is one.
+fn circle(graph: &[(String, Vec<String>)]) -> Option<String> {
+    fn visit(
+        node: &str,
+        graph: &[(String, Vec<String>)],
+        path: &mut Vec<String>,
+        done: &mut Vec<String>,
+    ) -> Option<String> {
+        if let Some(at) = path.iter().position(|n| n == node) {
+            return Some([&path[at..], &[node.to_string()]].concat().join(" -> "));
+        }
+        if done.iter().any(|n| n == node) {
+            return None;
+        }
+        path.push(node.to_string());
+        let uses = graph.iter().find(|(n, _)| n == node).map_or(&[][..], |(_, u)| u.as_slice());
+        for next in uses {
+            if let Some(found) = visit(next, graph, path, done) {
+                return Some(found);
+            }
+        }
+        path.pop();
+        done.push(node.to_string());
+        None
+    }
+    let mut done = Vec::new();
+    graph.iter().find_map(|(node, _)| visit(node, graph, &mut Vec::new(), &mut done))
+}
+
+#[test]
+fn xtask_modules_import_one_another_in_no_circle() {
+    // The crate root (main.rs) declares the modules and dispatches the tasks to them; the
+    // helpers it keeps (running a program, the repository's root) are every module's
+    // base. The rule is about the modules among themselves.
+    let sources: Vec<(String, String)> = files(&root().join("xtask/src"), &[".rs"])
+        .into_iter()
+        .filter_map(|path| {
+            let name = path.file_stem()?.to_str()?.to_string();
+            (name != "main").then(|| (name, std::fs::read_to_string(&path).unwrap()))
+        })
+        .collect();
+    let modules: Vec<String> = sources.iter().map(|(name, _)| name.clone()).collect();
+    assert!(modules.len() > 10 && modules.contains(&"markdown".to_string()), "xtask's modules: {modules:?}");
+    let graph: Vec<(String, Vec<String>)> =
+        sources.iter().map(|(name, text)| (name.clone(), imports(text, &modules))).collect();
+    let edges: usize = graph.iter().map(|(_, uses)| uses.len()).sum();
+    assert!(edges > 5, "only {edges} imports found: the scan is blind");
+    if let Some(found) = circle(&graph) {
+        panic!("xtask's modules import one another in a circle: {found}");
+    }
+}
+
+#[test]
+fn the_import_scan_reads_lists_and_paths_and_finds_a_circle() {
+    let modules: Vec<String> = ["a", "b", "c"].iter().map(|m| m.to_string()).collect();
+    let text = "use super::{a, b::{x, y}, root};\nfn f() { crate::c::g(); } // crate::d\n#[cfg(test)]\nmod tests {\n    use super::c;\n}\n";
+    assert_eq!(imports(text, &modules), ["a", "b", "c"]);
+    assert_eq!(imports("mod tests {\n    use super::a;\n}\n", &modules), Vec::<String>::new());
+    let graph = |edges: &[(&str, &[&str])]| -> Vec<(String, Vec<String>)> {
+        edges.iter().map(|(n, u)| (n.to_string(), u.iter().map(|s| s.to_string()).collect())).collect()
+    };
+    assert_eq!(circle(&graph(&[("a", &["b"]), ("b", &["c"]), ("c", &[])])), None);
+    assert_eq!(circle(&graph(&[("a", &["b"]), ("b", &["c"]), ("c", &["b"])])).as_deref(), Some("b -> c -> b"));
+}
