@@ -138,6 +138,8 @@ export function createCustomise(ctx, store, copy) {
     section.replaceChildren(
       el('h2', { textContent: 'Customise for class' }),
       el('p', { textContent: 'The link below opens the page as it is now, with these choices for the class. Locked controls show their value but cannot be moved; hidden ones and the mystery parameter do not show at all (the mystery value is obscured in the link, not secret).' }),
+      // The teacher's notes hold the answers: a student's panel never links them.
+      el('p', {}, ['For the teacher: ', el('a', { id: 'cust-notes', href: 'docs/teaching.html', target: '_blank', rel: 'noopener', textContent: 'the teaching notes (lesson plans, worked answers, what a mystery hides)' }), '.']),
       el('fieldset', {}, [el('legend', { textContent: 'Views' }), ...views.map((v) => v.box[1]), labelled('Opens with', first), first]),
       el('fieldset', {}, [el('legend', { textContent: 'Controls' }), region(table)]),
       el('fieldset', {}, [el('legend', { textContent: 'Mystery parameter' }), labelled('Hide the value of', mystery), mystery,

@@ -1,6 +1,7 @@
 // The worksheet printed for an experiment (Print worksheet, or the browser's print,
-// for which it is kept ready once the page is idle): its title, question and prompts
-// with room for the answers, the link as text and as a QR code, and the current
+// for which it is kept ready once the page is idle): its title, lines for the name,
+// group and date, the question, a table for the readings its Run prompt asks for, the
+// prompts with room for the answers, the link as text and as a QR code, and the current
 // plots as SVG drawn by the engine. style.css prints only this: no controls.
 
 import { experimentOf, promptsOf } from './experiment.js';
@@ -13,8 +14,26 @@ const el = (tag, props = {}, children = []) => {
   return node;
 };
 
-/** Chart size on the worksheet, px (two charts a row on A4). */
-const FIGURE = { width: 520, height: 390 };
+/** Chart size on the worksheet, px: two charts a row on A4 (89 mm each), so that the
+ * charts' 15 px text prints at 9.5 pt (15 px x 89 mm / 400 px = 3.3 mm). */
+const FIGURE = { width: 400, height: 300 };
+
+/** The table of readings an experiment's Run prompt asks for: a row per setting it
+ * names, a column per figure (with the unit the figures beside the charts use), empty. */
+function readingsTable(ctx, e) {
+  const unitOf = (key) => (ctx.figures.find((f) => f.key === key) || {}).unit;
+  const termOf = (key) => (ctx.figures.find((f) => f.key === key) || { term: key }).term;
+  const head = el('tr', {}, [
+    el('th', { scope: 'col', textContent: 'Setting' }),
+    ...e.asks.map((key) => el('th', { scope: 'col', textContent: unitOf(key) ? `${termOf(key)} (${unitOf(key)})` : termOf(key) })),
+  ]);
+  const rows = e.readings.map((r) => el('tr', {}, [el('th', { scope: 'row', textContent: r }), ...e.asks.map(() => el('td'))]));
+  return el('table', { className: 'ws-readings' }, [
+    el('caption', { textContent: 'Your readings' }),
+    el('thead', {}, [head]),
+    el('tbody', {}, rows),
+  ]);
+}
 
 /**
  * The worksheet of the page: `exports.figure`-like `svgOf(index)` draws chart `index`
@@ -41,18 +60,24 @@ export function createWorksheet({ store, client, flushUrl }) {
       ...panels.map((_, index) => client.call('export', { kind: 'svg', index, state, ratio: 1, ...FIGURE })),
     ]);
     const e = experimentOf(state);
-    const parts = [el('h1', { textContent: e ? e.title : 'flexarm' })];
+    // The head: the title and lines to write who and when on, the link's QR code beside
+    // them and the link as text under them.
+    const qr = qrSvg(href, 128, 'QR code of the link');
+    const who = el('p', { className: 'ws-who' }, ['Name', 'Group', 'Date'].map((what) => el('span', {}, [`${what}: `, el('span', { className: 'blank' })])));
+    const parts = [
+      el('div', { className: 'ws-head' }, [
+        el('div', {}, [el('h1', { textContent: e ? e.title : 'flexarm' }), who]),
+        ...(qr ? [el('div', { className: 'ws-qr' }, [svgElement(qr)])] : []),
+      ]),
+      el('p', { className: 'ws-link' }, ['Open this page: ', el('span', { className: 'url', textContent: href })]),
+    ];
     if (e) {
       parts.push(el('p', { className: 'question', textContent: e.question }));
+      parts.push(readingsTable(store.ctx, e));
       parts.push(el('ol', { className: 'ws-prompts' }, promptsOf(e).map(([term, text]) => el('li', {}, [
         el('h2', { textContent: term }), el('p', { textContent: text }), el('div', { className: 'answer' }),
       ]))));
     }
-    const qr = qrSvg(href, 128, 'QR code of the link');
-    parts.push(el('div', { className: 'ws-link' }, [
-      ...(qr ? [svgElement(qr)] : []),
-      el('p', {}, ['Open this page: ', el('span', { className: 'url', textContent: href })]),
-    ]));
     parts.push(el('div', { className: 'ws-plots' }, svgs.map((svg, i) => el('figure', {}, [
       ...(svg ? [svgElement(svg)] : []), el('figcaption', { textContent: panels[i].name }),
     ]))));

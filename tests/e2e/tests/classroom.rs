@@ -218,3 +218,59 @@ async fn on_a_phone_the_toolbar_folds_and_a_move_and_its_reading_fit_on_one_scre
     }
     page.close().await;
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn at_a_projectors_size_an_experiment_leaves_the_first_chart_on_the_first_screen() {
+    let page = Page::open(1024, 768).await;
+    for theme in ["", "&theme=projector"] {
+        for e in EXPERIMENTS.iter() {
+            assert_eq!(page.open_hash(&format!("{}{theme}", e.link())).await, "ready", "{}", e.id);
+            let fit = page
+                .js("const r = (el) => el.getBoundingClientRect();
+                     const chart = [...document.querySelectorAll('#plots canvas')].find(c => c.getClientRects().length > 0);
+                     return [r(chart).top < innerHeight - 100, r(document.querySelector('#experiment-panel .question')).bottom <= innerHeight]")
+                .await;
+            assert_eq!(
+                fit,
+                json!([true, true]),
+                "{}{theme}: the first chart's top and the question on the first screen",
+                e.id
+            );
+        }
+    }
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_figures_keep_three_significant_digits_in_their_units_in_the_figures_the_panel_and_the_table() {
+    use flexarm::plot::describe::text::sig3;
+    let page = Page::open(1280, 1000).await;
+    // T = 5 s and a 1 s hold: a few micrometres of residual vibration, not "0.00 mm".
+    let stop = EXPERIMENTS.iter().find(|e| e.id == "stop-vibration").unwrap();
+    let r = flexarm::simulate(&stop.params().unwrap()).unwrap();
+    let micrometres = format!("{} µm", sig3(1e6 * r.diagnostics.residual_vibration.unwrap()));
+    assert_eq!(page.open_hash(&stop.link()).await, "ready");
+    let figures = page.text("#figures").await;
+    assert!(figures.contains(&format!("Residual vibration\n{micrometres} = ")), "{micrometres} in {figures}");
+    let readings = page.text("#experiment-readings").await;
+    assert!(readings.contains(&micrometres), "the panel's reading {micrometres}: {readings}");
+    let modes = r.diagnostics.mode_change.unwrap();
+    assert!(figures.contains(&format!("{} % change", sig3(100.0 * modes))), "{figures}");
+    // The compare table: the residual vibration in mm with three digits, as the figures.
+    let joint = EXPERIMENTS.iter().find(|e| e.id == "joint-profile").unwrap();
+    assert_eq!(page.open_hash(&joint.link()).await, "ready");
+    let head = page.text("#compare-table thead").await;
+    assert!(head.contains("residual vibration (mm)") && head.contains("max |w| / l2 (%)"), "{head}");
+    let column = page.js("return [...document.querySelectorAll('#compare-table thead th')].findIndex(th => th.textContent.startsWith('residual vibration'))").await.as_u64().unwrap() as usize;
+    let cells = page.js(&format!("return [...document.querySelectorAll('#compare-table tbody tr')].map(tr => [tr.dataset.option, tr.children[{column}].textContent])")).await;
+    for cell in cells.as_array().unwrap() {
+        let (option, shown) = (cell[0].as_str().unwrap(), cell[1].as_str().unwrap());
+        let mut p = joint.params().unwrap();
+        use flexarm::model::Choice;
+        let name = flexarm::model::JointProfile::NAMES.iter().find(|n| **n == option).expect("a joint profile");
+        flexarm::lesson::apply(&mut p, &[("joint_profile", name)]).unwrap();
+        let rv = flexarm::simulate(&p).unwrap().diagnostics.residual_vibration.unwrap();
+        assert_eq!(shown, sig3(1e3 * rv), "{option}: the table's residual vibration");
+    }
+    page.close().await;
+}

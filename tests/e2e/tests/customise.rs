@@ -134,8 +134,20 @@ async fn every_control_of_customise_for_class_changes_the_link_it_previews() {
     let untimed = |l: &str| l.split(['#', '&']).filter(|e| !e.starts_with("t=")).collect::<Vec<_>>().join("&");
     assert_eq!(untimed(&page.href().await), untimed(&want), "the new tab opens the class's link");
     // As the link says: the projector theme, and playing.
+    // (It starts playing with its first plots.)
+    page.until(20, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
     let look = page.js("return [document.documentElement.dataset.theme, document.getElementById('play').getAttribute('aria-pressed')]").await;
     assert_eq!(look, serde_json::json!(["projector", "true"]), "the class's page as its link says");
+    page.client.close_window().await.unwrap();
+    page.client.switch_to_window(before[0].clone()).await.unwrap();
+
+    // The teacher's notes, in a new tab (the served repository has no rendered notes:
+    // dist/ does, see docs.rs; the tab asks for them).
+    let before = page.client.windows().await.unwrap();
+    page.click("#cust-notes").await;
+    let tab = page.new_window(&before).await;
+    page.client.switch_to_window(tab).await.unwrap();
+    page.until(20, "return location.pathname.endsWith('/docs/teaching.html')").await;
     page.client.close_window().await.unwrap();
     page.client.switch_to_window(before[0].clone()).await.unwrap();
 

@@ -116,3 +116,13 @@ async fn every_link_of_the_page_to_the_docs_opens_its_section() {
     }
     page.close().await;
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn no_displayed_formula_of_the_model_is_cut_off_at_a_laptops_width() {
+    let page = open_model(1366, 900).await;
+    let cut = page
+        .js("return [...document.querySelectorAll('math[display=block]')].filter(m => m.scrollWidth > m.clientWidth + 1).map(m => m.querySelector('annotation').textContent.slice(0, 80))")
+        .await;
+    assert_eq!(cut, serde_json::json!([]), "formulas wider than their column, which a reader must scroll");
+    page.close().await;
+}

@@ -1,13 +1,12 @@
 //! A lesson in one link: locked controls that no drag, key or edited link moves; a
 //! mystery parameter in no DOM text, export or readout; the Experiments menu and the
-//! worksheet printed to two A4 pages; the projector theme under axe; the embedded mode
-//! in an 800 x 500 iframe; and the offline file's Open a link field.
+//! worksheet printed to two A4 pages; the projector theme under axe; and the offline
+//! file's Open a link field (the embedded mode is classroom.rs's).
 
 use fantoccini::wd::PrintConfiguration;
 use fantoccini::Locator;
 use flexarm::lesson::{mystery_code, EXPERIMENTS};
 use flexarm_e2e::{key, repo_root, Page};
-use flexarm_server::StaticServer;
 use serde_json::Value;
 
 /// Edits the address as a person would, and waits for the plots.
@@ -167,6 +166,9 @@ async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
         );
         assert!(page.text("#experiment-title").await.contains(e.title), "{}", e.id);
         assert!(page.text("#experiment-panel").await.contains(e.question), "{}", e.id);
+        // A student's panel leads nowhere near the answers.
+        let notes = page.js("return document.querySelectorAll('#experiment-panel a[href*=\"teaching\"]').length").await;
+        assert_eq!(notes, 0, "{}: the panel links the teacher's notes", e.id);
     }
     // The last one's worksheet, printed as Print worksheet prints it.
     // Print worksheet makes the worksheet and opens the browser's print.
@@ -198,7 +200,7 @@ async fn every_experiment_opens_from_the_menu_and_prints_two_a4_pages() {
     let href = page.href().await;
     assert!(pdf_text.contains(&flat(&href)), "the link as text: {href}");
     assert_eq!(
-        page.js("return document.querySelectorAll('#worksheet .ws-link svg path').length").await,
+        page.js("return document.querySelectorAll('#worksheet .ws-qr svg path').length").await,
         1,
         "the QR code"
     );
@@ -264,72 +266,6 @@ async fn the_projector_theme_has_thick_lines_large_text_and_no_axe_violation() {
     assert_eq!(violations, serde_json::json!([]), "Customise for class");
     let link = page.js("return document.getElementById('cust-link').value").await;
     assert!(link.as_str().unwrap().ends_with("#theme=projector"), "{link}");
-    page.close().await;
-}
-
-#[tokio::test(flavor = "multi_thread")]
-async fn the_embedded_page_fits_an_800_by_500_iframe_with_nothing_cut_off() {
-    let page = Page::open(1000, 700).await;
-    // A course page of its own origin holding the iframe, as Moodle or Canvas would.
-    let holder = std::env::temp_dir().join(format!("flexarm-embed-{}", std::process::id()));
-    std::fs::create_dir_all(&holder).unwrap();
-    let origin = page.url.trim_end_matches('/').to_string();
-    let src = format!("{}#exp=modes&embed=1", page.url);
-    std::fs::write(
-        holder.join("index.html"),
-        format!(
-            "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\">\
-             <meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; frame-src {origin}\">\
-             <title>A course page</title></head><body><h1>Week 3</h1>\
-             <iframe src=\"{src}\" width=\"800\" height=\"500\" title=\"flexarm\"></iframe></body></html>"
-        ),
-    )
-    .unwrap();
-    let course = StaticServer::start(&holder, 0).unwrap();
-    page.client.goto(&course.url()).await.unwrap();
-    page.client.enter_frame(0).await.unwrap();
-    page.wait_state("ready").await;
-    let fit = page
-        .js("const d = document.documentElement;
-             const inside = (r) => r.left >= 0 && r.top >= 0 && r.right <= innerWidth + 0.5 && r.bottom <= innerHeight + 0.5;
-             const shown = (el) => el.getClientRects().length > 0;
-             const charts = [...document.querySelectorAll('#plots canvas')].filter(shown).map(c => c.getBoundingClientRect());
-             const results = document.getElementById('results');
-             const reach = charts.every(r => r.left >= 0 && r.right <= innerWidth + 0.5
-                 && r.bottom - results.getBoundingClientRect().top + results.scrollTop <= results.scrollHeight + 0.5);
-             const scrolls = (el) => getComputedStyle(el).overflowY === 'auto';
-             return { size: [innerWidth, innerHeight], page: [d.scrollWidth, d.scrollHeight], charts: charts.length,
-                 inside: charts.slice(0, 2).every(inside), reach, tabs: [...document.querySelectorAll('[role=tab]')].filter(shown).every(t => inside(t.getBoundingClientRect())),
-                 chrome: ['header', 'footer'].map(s => shown(document.querySelector('body > ' + s))),
-                 wide: [...document.querySelectorAll('body *')].filter(shown).filter(e => e.getBoundingClientRect().right > innerWidth + 0.5 && !e.closest('#controls, #results')).map(e => e.id || e.tagName),
-                 scroll: [scrolls(document.getElementById('controls')), scrolls(document.getElementById('results'))],
-                 links: [...document.querySelectorAll('a[href]:not([href^=\"#\"])')].every(a => a.target === '_blank') }")
-        .await;
-    assert_eq!(fit["size"], serde_json::json!([800, 500]), "{fit}");
-    assert_eq!(fit["page"], serde_json::json!([800, 500]), "the frame does not scroll: {fit}");
-    assert_eq!(fit["charts"], 4, "{fit}");
-    assert_eq!(fit["inside"], true, "the first row of charts is whole inside the frame: {fit}");
-    assert_eq!(fit["reach"], true, "every chart is as wide as the frame allows and a scroll of its column away: {fit}");
-    assert_eq!(fit["tabs"], true, "{fit}");
-    assert_eq!(fit["chrome"], serde_json::json!([false, false]), "no header or footer: {fit}");
-    assert_eq!(fit["wide"], serde_json::json!([]), "{fit}");
-    assert_eq!(fit["scroll"], serde_json::json!([true, true]), "the rest scrolls in place: {fit}");
-    assert_eq!(fit["links"], true, "links to other pages open in a new tab");
-    page.client.enter_parent_frame().await.unwrap();
-    // The teacher's snippet holds the same kind of frame.
-    page.goto(&page.url.clone()).await;
-    page.click("#customise-open").await;
-    page.click("#cust-embed").await;
-    let snippet = page.js("return document.getElementById('cust-iframe').value").await;
-    let snippet = snippet.as_str().unwrap();
-    assert!(
-        snippet.starts_with("<iframe src=\"")
-            && snippet.contains("embed=1")
-            && snippet.contains("width=\"800\" height=\"500\""),
-        "{snippet}"
-    );
-    drop(course);
-    let _ = std::fs::remove_dir_all(&holder);
     page.close().await;
 }
 
