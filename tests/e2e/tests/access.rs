@@ -437,7 +437,7 @@ async fn every_time_charts_listen_button_plays_its_chart_and_escape_stops_it() {
             page.click(&format!("#{id}")).await;
             let pressed = format!("return document.getElementById('{id}').getAttribute('aria-pressed')");
             assert_eq!(page.js(&pressed).await, "true", "{hash}: {id}");
-            let said = page.until(20, "return window.__said.length > 0 && window.__said[0]").await;
+            let said = page.until(20, "return window.__said.find(s => s.startsWith('Listening to'))").await;
             let said = said.as_str().unwrap();
             assert!(
                 said.starts_with("Listening to ") && said.ends_with("Escape stops."),

@@ -129,13 +129,12 @@ async fn every_control_of_customise_for_class_changes_the_link_it_previews() {
     page.click("#cust-open").await;
     let tab = page.new_window(&before).await;
     page.client.switch_to_window(tab).await.unwrap();
-    assert_eq!(page.settle(60).await, "ready");
+    // It starts playing with its first plots (and so stays busy, drawing each frame).
+    page.until(60, "return document.getElementById('play') && document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
     // (Playing, it writes its time into the link as it goes.)
     let untimed = |l: &str| l.split(['#', '&']).filter(|e| !e.starts_with("t=")).collect::<Vec<_>>().join("&");
     assert_eq!(untimed(&page.href().await), untimed(&want), "the new tab opens the class's link");
     // As the link says: the projector theme, and playing.
-    // (It starts playing with its first plots.)
-    page.until(20, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
     let look = page.js("return [document.documentElement.dataset.theme, document.getElementById('play').getAttribute('aria-pressed')]").await;
     assert_eq!(look, serde_json::json!(["projector", "true"]), "the class's page as its link says");
     page.client.close_window().await.unwrap();

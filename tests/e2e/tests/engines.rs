@@ -220,7 +220,7 @@ async fn lesson_controls(engine: Engine) {
         }
         page.spy_print().await;
         page.click("#print-worksheet").await;
-        page.until(30, "return window.__printed === 1 && document.getElementById('worksheet').dataset.ready === 'true' && document.querySelector('#worksheet .ws-link svg') !== null").await;
+        page.until(30, "return window.__printed === 1 && document.getElementById('worksheet').dataset.ready === 'true' && document.querySelector('#worksheet .ws-qr svg') !== null").await;
         page.leave_lesson().await;
         page.click("#customise-open").await;
         assert_eq!(

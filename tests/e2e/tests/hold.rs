@@ -73,7 +73,9 @@ async fn the_stops_impulse_is_named_with_its_area_and_no_peak_is_its_height() {
     let rows = figures(&page).await;
     let tau2 = number_after(figure(&rows, "Peak |tau2|"), "");
     assert!((tau2 - 5.04).abs() < 0.01, "Peak |tau2| {tau2} N m, the motion's 5.04 (not 403)");
-    assert!((tau2 - peak(&r.tau2, None, n)).abs() < 1e-4);
+    // The figure has three significant digits of the motion's peak.
+    let motion = peak(&r.tau2, None, n);
+    assert_eq!(tau2, flexarm::plot::describe::text::sig3(motion).parse::<f64>().unwrap(), "{tau2} against {motion}");
     let stop = figure(&rows, "Stop's impulse");
     assert!(stop.starts_with(STOP) && stop.contains(NO_PEAK), "{stop}");
     assert!((number_after(stop, STOP) - area).abs() <= 5e-4, "{stop} against {area} N m s");
