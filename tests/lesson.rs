@@ -1,61 +1,23 @@
-//! The lessons (src/lesson/): every figure the experiments and the paper's table quote,
-//! recomputed with the solver; the links' form; docs/teaching.md and the table of
-//! docs/model.md §9 equal to a fresh rendering; the worksheet's QR code read back by an
-//! independent decoder.
+//! The lessons (src/lesson/): every figure the experiments, the plans and the paper's
+//! table quote, recomputed with the solver, and the laws they state fitted
+//! (`figures.rs`); the warnings each experiment's settings raise; the teacher's notes
+//! and plans complete, the students' guide free of answers (`notes.rs`); the links'
+//! form; docs/teaching.md and the table of docs/model.md §9 equal to a fresh rendering;
+//! the worksheet's QR code read back by an independent decoder.
+
+#[path = "lesson/figures.rs"]
+mod figures;
+#[path = "lesson/notes.rs"]
+mod notes;
 
 use std::path::Path;
 
-use flexarm::lesson::{self, Quote, EXPERIMENTS, PAPER_FIGURES};
+use flexarm::lesson::{self, EXPERIMENTS};
 use flexarm::model::spec;
-use flexarm::Params;
 
 const TEACHING: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/teaching.md");
 const PAGE_TABLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/lesson/table.js");
 const MODEL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/model.md");
-
-/// Every quote whose recomputed text differs from the quoted one, as messages.
-fn stale(what: &str, base: &Params, quotes: &[Quote]) -> Vec<String> {
-    quotes
-        .iter()
-        .enumerate()
-        .filter_map(|(i, q)| match q.recompute(base) {
-            Ok(text) if text == q.quoted => None,
-            Ok(text) => Some(format!(
-                "{what}, figure {i} ({:?} with {:?}): quoted {}, computed {text}",
-                q.measure, q.with, q.quoted
-            )),
-            Err(e) => Some(format!("{what}, figure {i}: {e}")),
-        })
-        .collect()
-}
-
-#[test]
-fn every_quoted_figure_is_what_the_solver_computes() {
-    let mut problems = Vec::new();
-    for e in &EXPERIMENTS {
-        let base = e.params().unwrap_or_else(|err| panic!("{}: {err}", e.id));
-        problems.extend(stale(e.id, &base, e.figures));
-        assert_eq!(e.see.matches("{}").count(), e.figures.len(), "{}: placeholders and figures", e.id);
-    }
-    for f in &PAPER_FIGURES {
-        problems.extend(stale(&format!("Fig. {}", f.figure), &f.base(), f.figures));
-        assert_eq!(f.see.matches("{}").count(), f.figures.len(), "Fig. {}: placeholders and figures", f.figure);
-    }
-    assert!(problems.is_empty(), "stale figures:\n{}", problems.join("\n"));
-}
-
-#[test]
-fn there_are_at_least_eight_experiments_with_unique_ids_and_every_part() {
-    assert!(EXPERIMENTS.len() >= 8);
-    for (i, e) in EXPERIMENTS.iter().enumerate() {
-        assert!(EXPERIMENTS[..i].iter().all(|o| o.id != e.id), "{} twice", e.id);
-        for (part, text) in [("title", e.title), ("question", e.question), ("predict", e.predict), ("run", e.run)] {
-            assert!(text.len() > 10, "{}: no {part}", e.id);
-        }
-        assert!(e.explain.len() > 10 && e.see.len() > 10 && !e.figures.is_empty(), "{}", e.id);
-    }
-    assert_eq!(EXPERIMENTS.iter().filter(|e| e.mystery.is_some()).count(), 1, "one mystery experiment");
-}
 
 #[test]
 fn each_link_names_parameters_the_table_knows_within_their_limits() {
@@ -96,7 +58,11 @@ fn each_link_names_parameters_the_table_knows_within_their_limits() {
             assert!(!e.lock.contains(key) && !e.hide.contains(key), "{}: it names {key}, which it fixes", e.id);
             assert!(e.mystery.is_none_or(|(m, _)| m != *key), "{}: it names its mystery {key}", e.id);
         }
-        assert!(!e.asks.is_empty() && !e.readings.is_empty(), "{}: what it asks for, and the rows to write it in", e.id);
+        assert!(
+            !e.asks.is_empty() && !e.readings.is_empty(),
+            "{}: what it asks for, and the rows to write it in",
+            e.id
+        );
     }
 }
 

@@ -5,19 +5,25 @@
 //! An [`Experiment`]'s link is the page's URL hash (the grammar of `www/hash.js`):
 //! its view, the parameter settings as a link writes them (in the unit of each
 //! control), the view entries, and the lesson's own entries (`lock`, `hide`, `range.KEY`,
-//! `mystery`, `exp`). Every figure its text quotes is a [`Quote`]: the run, what is read
-//! off it and how it is rounded, so `tests/lesson.rs` recomputes each with the solver.
+//! `mystery`, `exp`). Every figure its text quotes is a [`Quote`]: the runs, what is read
+//! off them and how it is rounded, so `tests/lesson.rs` recomputes each with the solver.
+//! The teacher's [`Notes`] (goals, worked answers, misconceptions, marking, warnings) and
+//! the lesson plans ([`plan`]) are written into docs/teaching.md, never into the page.
 
 mod experiments;
 mod measure;
 mod page;
 mod paper;
+pub mod plan;
+mod quote;
+mod room;
 mod teaching;
 
 pub use experiments::EXPERIMENTS;
-pub use measure::{quote, Measure, Quote, Round, Setting};
+pub use measure::{Measure, Round};
 pub use page::page_module;
 pub use paper::{PaperFigure, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
+pub use quote::{fill, plain, quote, quoted, ratio, ratio_range, slope, Over, Quote, Quoted, Setting};
 pub use teaching::{paper_table, teaching_markdown};
 
 use crate::model::spec::{self, Access, Domain};
@@ -66,10 +72,50 @@ pub struct Experiment {
     pub run: &'static str,
     /// The prompt after: why?
     pub explain: &'static str,
-    /// What you should see, with `{}` where each of `figures` is quoted, in order.
-    pub see: &'static str,
-    /// The figures `see` quotes, each recomputed by the tests.
-    pub figures: &'static [Quote],
+    /// The teacher's notes: goals, worked answers, what to expect and how to mark.
+    pub notes: Notes,
+}
+
+/// The teacher's notes on an experiment, in docs/teaching.md only (they hold the
+/// answers, which the page never shows).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Notes {
+    /// The level it suits.
+    pub level: &'static str,
+    /// What a student must know first.
+    pub prerequisites: &'static str,
+    /// The time it takes a pair of students, minutes.
+    pub minutes: u32,
+    /// What a student can do after it, each checkable.
+    pub goals: &'static [&'static str],
+    /// The worked answer to the Predict prompt.
+    pub predict: Quoted,
+    /// The worked answer to the Run prompt: what you should see.
+    pub run: Quoted,
+    /// The worked answer to the Explain prompt: the physics.
+    pub explain: Quoted,
+    /// The misconceptions to expect, each with what the page shows against it.
+    pub misconceptions: &'static [Quoted],
+    /// What a full answer contains.
+    pub marking: &'static [&'static str],
+    /// The warnings the page lists at each row of `readings`, in the same order.
+    pub raised: &'static [Raised],
+    /// What those warnings mean for the answer.
+    pub warnings: Quoted,
+}
+
+/// The validity warnings (docs/model.md §10.4) one setting of a Run prompt raises.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Raised {
+    /// The settings on top of the experiment's link.
+    pub with: &'static [Setting],
+    /// The kinds of the warnings the page lists there, in its order.
+    pub kinds: &'static [&'static str],
+}
+
+/// The warnings `kinds` at the settings `with`.
+pub const fn raised(with: &'static [Setting], kinds: &'static [&'static str]) -> Raised {
+    Raised { with, kinds }
 }
 
 /// Sets `settings` on `p` through the parameter table (numbers in the unit of their
@@ -164,23 +210,6 @@ impl Experiment {
         }
         parts.join("&")
     }
-
-    /// `see` with each quoted figure in its place.
-    pub fn see_text(&self) -> String {
-        fill(self.see, self.figures)
-    }
-}
-
-/// A text with each `{}` replaced by the next quote's text and unit.
-pub fn fill(text: &str, quotes: &[Quote]) -> String {
-    let mut out = String::with_capacity(text.len() + 16 * quotes.len());
-    let mut pieces = text.split("{}");
-    out.push_str(pieces.next().unwrap_or(""));
-    for (piece, q) in pieces.zip(quotes.iter().map(Some).chain(std::iter::repeat(None))) {
-        out.push_str(&q.map_or_else(|| "{}".to_string(), Quote::shown));
-        out.push_str(piece);
-    }
-    out
 }
 
 #[cfg(test)]
@@ -219,15 +248,5 @@ mod tests {
             .collect();
         let plain: String = bytes.iter().zip(MYSTERY_MASK.iter().cycle()).map(|(b, m)| (b ^ m) as char).collect();
         assert_eq!(plain, "ks=37.5");
-    }
-
-    #[test]
-    fn fill_puts_each_quote_in_its_place() {
-        let q = [
-            quote(&[], Measure::PeakFn, Round::Sig(3), "0.238"),
-            quote(&[], Measure::ModeChange, Round::Sig(2), "1.5"),
-        ];
-        assert_eq!(fill("a {} b {} c", &q), "a 0.238 N b 1.5 % c");
-        assert_eq!(fill("none", &[]), "none");
     }
 }

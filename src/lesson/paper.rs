@@ -2,7 +2,8 @@
 //! figure the link of every case and what this model shows there, each quoted figure
 //! written as the computation that gives it.
 
-use super::measure::{quote, Measure as M, Quote, Round::*};
+use super::measure::{Measure as M, Round::*};
+use super::quote::{quote, Quote};
 use crate::model::presets::{cases_of, Preset};
 use crate::model::spec::{Access, PARAMS};
 use crate::model::Params;

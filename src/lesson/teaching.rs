@@ -1,8 +1,10 @@
-//! docs/teaching.md, written from the experiments and the paper's figures (a test
-//! keeps the checked-in file equal to this rendering), and the paper's table that
+//! docs/teaching.md, written from the experiments, the plans and the paper's figures (a
+//! test keeps the checked-in file equal to this rendering), and the paper's table that
 //! docs/model.md §9 holds too.
 
 use super::paper::{preset_link, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
+use super::plan::{Plan, Question, DEMO, LAB, POST, PRE};
+use super::room::{DEVELOPERS, ENTRIES, EXPERIMENTS_INTRO, IN_CLASS, OPENING, ROOM};
 use super::{Experiment, EXPERIMENTS};
 use crate::model::spec;
 
@@ -44,6 +46,28 @@ pub fn paper_table() -> String {
     out
 }
 
+/// The link of an experiment (or, for "", of the page at its defaults) with `extra`
+/// entries after its own.
+fn link_to(id: &str, extra: &str) -> String {
+    let hash = EXPERIMENTS.iter().find(|e| e.id == id).map_or_else(String::new, Experiment::link);
+    let joined: Vec<&str> = [hash.as_str(), extra].into_iter().filter(|s| !s.is_empty()).collect();
+    if joined.is_empty() {
+        PAGE.to_string()
+    } else {
+        format!("{PAGE}#{}", joined.join("&"))
+    }
+}
+
+/// The number of an experiment in the menu's order (from 1).
+fn number_of(id: &str) -> usize {
+    EXPERIMENTS.iter().position(|e| e.id == id).map_or(0, |i| i + 1)
+}
+
+/// A warning kind for a reader: `large_deflection` as "large deflection".
+fn kind_words(kind: &str) -> String {
+    kind.replace('_', " ")
+}
+
 /// One experiment's section.
 fn experiment_section(n: usize, e: &Experiment) -> String {
     let mut fixed = Vec::new();
@@ -62,93 +86,110 @@ fn experiment_section(n: usize, e: &Experiment) -> String {
         fixed.push(format!("Mystery: {}.", label(key)));
     }
     let setup = fixed.iter().map(|f| format!(" {f}")).collect::<String>();
+    let notes = &e.notes;
+    let list = |items: &mut dyn Iterator<Item = String>| items.map(|i| format!("- {i}\n")).collect::<String>();
+    let goals: String = notes.goals.iter().enumerate().map(|(i, g)| format!("{}. {g}\n", i + 1)).collect();
+    let mut rows = String::from("| setting | warnings the page lists |\n|---|---|\n");
+    for (reading, raised) in e.readings.iter().zip(notes.raised) {
+        let kinds: Vec<String> = raised.kinds.iter().map(|k| kind_words(k)).collect();
+        let kinds = if kinds.is_empty() { "none".to_string() } else { kinds.join(", ") };
+        rows.push_str(&format!("| {reading} | {kinds} |\n"));
+    }
     format!(
-        "### {n}. {}\n\n**Question.** {}\n\n**Open it:** [{}]({PAGE}#{}).{setup}\n\n**Predict.** {}\n\n**Run.** {}\n\n\
-**Explain.** {}\n\n**What you should see** (for the teacher). {}\n\n",
+        "### {n}. {}\n\n**Question.** {}\n\n**Open it:** [{}]({PAGE}#{}).{setup}\n\n\
+**Level.** {} **Prerequisites.** {} **Time.** About {} minutes.\n\n\
+**Learning goals.** After it a student can:\n\n{goals}\n\
+**The prompts** (what the class sees):\n\n- **Predict.** {}\n- **Run.** {}\n- **Explain.** {}\n\n\
+**Worked answers** (for the teacher only):\n\n- **Predict.** {}\n- **Run: what you should see.** {}\n\
+- **Explain.** {}\n\n**Misconceptions to expect.**\n\n{}\n**Marking: a full answer contains**\n\n{}\n\
+**Warnings the setup raises.**\n\n{rows}\n{}\n\n",
         e.title,
         e.question,
         e.title.to_lowercase(),
         e.link(),
+        notes.level,
+        notes.prerequisites,
+        notes.minutes,
         e.predict,
         e.run,
         e.explain,
-        e.see_text()
+        notes.predict.shown(),
+        notes.run.shown(),
+        notes.explain.shown(),
+        list(&mut notes.misconceptions.iter().map(|m| m.shown())),
+        list(&mut notes.marking.iter().map(|m| m.to_string())),
+        notes.warnings.shown(),
     )
 }
 
-const INTRO: &str = "# Teaching with flexarm
+/// A lesson plan: its summary and a table of its steps with their times.
+fn plan_section(plan: &Plan) -> String {
+    let mut out = format!("### {}\n\n{}\n\n| time | who | what |\n|---|---|---|\n", plan.title, plan.summary);
+    let mut at = 0;
+    for step in plan.steps {
+        let what = step.what.shown();
+        let open = step.open.map_or_else(String::new, |(id, extra)| {
+            let name = if id.is_empty() { "the page".to_string() } else { format!("experiment {}", number_of(id)) };
+            format!(" Open [{name}]({}).", link_to(id, extra))
+        });
+        out.push_str(&format!(
+            "| {at} to {} min | {} | {} |\n",
+            at + step.minutes,
+            step.who,
+            format!("{what}{open}").replace('|', "\\|")
+        ));
+        at += step.minutes;
+    }
+    out.push('\n');
+    out
+}
 
-A lesson in one link: the page's link holds the whole setup (the parameters, the view,
-and which controls a class may move), so a teacher hands out one link, or a worksheet
-with the link as text and as a QR code, and every student opens the same experiment.
+/// Numbered questions, each with its answer and the experiment whose goals it checks.
+fn questions(list: &[Question]) -> String {
+    list.iter()
+        .enumerate()
+        .map(|(i, q)| {
+            format!(
+                "{}. {} *Answer* (experiment {}): {}\n",
+                i + 1,
+                q.question.shown(),
+                number_of(q.checks),
+                q.answer.shown()
+            )
+        })
+        .collect()
+}
 
-This file is written from `src/lesson/` (the experiments and the paper's figures);
-`cargo test --test lesson -- --ignored write_teaching` writes it again, and
-`tests/lesson.rs` recomputes every figure it quotes with the solver.
-
-## Using it in class
-
-- **Experiments**: the menu beside \"Paper case\" opens each experiment below: its
-  question and prompts above the plots, and a **Print worksheet** button that prints
-  one or two A4 pages (title, question, prompts with space for the answers, the link as
-  text and as a QR code, the current plots). The browser's own print gives the same
-  pages.
-- **Customise for class** (beside \"Copy link\") writes a link of the page as it is,
-  with the teacher's choices: which views show and which opens first; for each control
-  shown, locked (its value shown, but not movable by mouse, keyboard or the link) or
-  hidden; narrower slider ranges (within each parameter's own limits); a mystery
-  parameter; whether the page starts playing; the projector theme; and the embedded
-  mode with its `<iframe>` snippet. It previews the link as it changes.
-- **Locks stay**: a student's Copy link carries the same locks, Reset goes back to the
-  lesson's start (not to the page's defaults), and presets, the sweep's click and a link
-  edited by hand leave locked and hidden values as they are (an edited entry for them is
-  listed in the notice). \"Open the page without the lesson\" leaves the lesson.
-- **The mystery parameter** is used by the solver but shown nowhere: not by its
-  control, in the readouts, chart captions, exports (CSV and JSON leave it out and say
-  so), the About panel or the notice; it cannot be swept. Students infer it from the
-  plots. Its value is **obscured, not secret**: the link carries it XOR-ed with a fixed
-  pattern in base64url, so reading the URL does not give it away at a glance, but anyone
-  who decodes it, or reads this page's source, finds it. Use it for exercises, not for
-  marked tests.
-- **Projector**: `theme=projector` gives high contrast, chart lines at least 3 px
-  and text at least 1.25 times larger.
-- **Embedding** in a course site (Moodle, Canvas): `embed=1` leaves out the header and
-  footer, fits an 800 x 500 frame and opens links in a new tab.
-- **The offline file** (`flexarm-offline.html`, one file that opens from disk) loses
-  the link's `#...` when it is sent by mail or messenger: paste the link, or just the
-  part after `#`, into its **Open a link** field.
-
-## The link's entries for a lesson
-
-| entry | example | what it does |
-|---|---|---|
-| `view` | `view=flexible` | the view opened first |
-| `views` | `views=paper,flexible` | the tabs shown (the others are not) |
-| `lock` | `lock=ks,ei2` | controls shown but fixed |
-| `hide` | `hide=modes,steps` | controls not shown (and fixed) |
-| `range.KEY` | `range.ks=5,20` | a narrower slider, in the control's unit, within the parameter's limits |
-| `mystery` | `mystery=DQ...` | a hidden parameter and its value, scrambled |
-| `play` | `play=1` | start playing (`t` is the time it starts from) |
-| `theme` | `theme=projector` | high contrast for a projector |
-| `embed` | `embed=1` | no header or footer, for an iframe |
-| `exp` | `exp=modes` | the experiment whose question and prompts the page shows |
-
-An entry the page cannot use (an unknown view or key, a range outside the parameter's
-limits) is listed in the notice at the top of the page; the rest of the link is used.
-
-## Experiments
-
-";
-
-/// docs/teaching.md: how to use lessons, each experiment, and the paper's figures.
+/// docs/teaching.md: how a teacher reaches it, the lesson plans and questions, the room,
+/// using lessons, each experiment, the paper's figures and how the file is made.
 pub fn teaching_markdown() -> String {
-    let mut out = String::from(INTRO);
+    let mut out = String::from(OPENING);
+    out.push_str("\n## Lesson plans\n\n");
+    out.push_str(&plan_section(&LAB));
+    out.push_str(&plan_section(&DEMO));
+    out.push_str("### Pre- and post-questions\n\n");
+    out.push_str(
+        "Before the lab: they check the prerequisites, and each answer is one the lab then puts to the test.\n\n",
+    );
+    out.push_str(&questions(&PRE));
+    out.push_str("\nAfter it: each checks a learning goal of the experiment named with its answer.\n\n");
+    out.push_str(&questions(&POST));
+    out.push('\n');
+    out.push_str(ROOM);
+    out.push('\n');
+    out.push_str(IN_CLASS);
+    out.push('\n');
+    out.push_str(ENTRIES);
+    out.push('\n');
+    out.push_str(EXPERIMENTS_INTRO);
+    out.push('\n');
     for (i, e) in EXPERIMENTS.iter().enumerate() {
         out.push_str(&experiment_section(i + 1, e));
     }
     out.push_str("## The paper's figures\n\n");
     out.push_str(&format!("{PAPER_IMAGES_NOTE}\n\n"));
     out.push_str(&paper_table());
-    out.push_str(&format!("\n{NUMBERING_NOTE}\n"));
+    out.push_str(&format!("\n{NUMBERING_NOTE}\n\n"));
+    out.push_str(DEVELOPERS);
     out
 }

@@ -90,7 +90,7 @@ export const EXPERIMENTS = Object.freeze([
     ],
     "mystery": null,
     "predict": "Sketch the four velocity profiles. Which has the gentlest start and stop, and which do you expect to leave the least vibration after the stop?",
-    "run": "The compare view runs the four joint profiles of a 1 s motion with a 1 s hold. Read the \"residual vibration\" column and the peak torques, and look at the torques at the stop and the deflection in the hold. Then set \"Duration T\" to 2 s and read them again.",
+    "run": "The compare view runs the four joint profiles of a 1 s motion with a 1 s hold. Read the \"residual vibration\" column and the peak torques |tau1| and |tau2|, and look at the torques at the stop and the deflection in the hold. Then set \"Duration T\" to 2 s and read them again.",
     "explain": "What feature of a profile decides how much vibration it leaves: its peak acceleration, or how abruptly its acceleration starts and stops? What does the septic profile do at its ends that the others do not?",
     "lock": [
       "dwell"
@@ -101,7 +101,8 @@ export const EXPERIMENTS = Object.freeze([
     ],
     "asks": [
       "residual_vibration",
-      "peak_abs_tau1"
+      "peak_abs_tau1",
+      "peak_abs_tau2"
     ],
     "readings": [
       "sine, T = 1 s",
@@ -131,7 +132,7 @@ export const EXPERIMENTS = Object.freeze([
       ]
     ],
     "mystery": null,
-    "predict": "The replay drives an independent model of the arm with the computed torques and shows how far the tip strays from the plan. What do you expect for the paper's printed equations, and for the consistent ones?",
+    "predict": "The replay drives a second model of the same arm, a forward model that this project builds on the same small-deflection assumptions (docs/model.md §11), with the computed torques and shows how far the tip strays from the plan: its verdict is relative to that model, not to a real arm. What do you expect for the paper's printed equations, and for the consistent ones?",
     "run": "Read the replay's sentence and its tip-error chart with formulation \"paper\", then switch \"Formulation\" to \"consistent\" and read them again. Press Play and watch the replayed arm in the scene.",
     "explain": "The printed contact torque gives the surface spring the wrong sign and counts the payload's inertia twice (docs/model.md §7). Why does a wrong sign of the spring push the tip away from the surface instead of pressing it on?",
     "lock": [
@@ -162,23 +163,25 @@ export const EXPERIMENTS = Object.freeze([
       ]
     ],
     "mystery": null,
-    "predict": "The rigid torques differ from the flexible ones by a few per cent. Do you expect the tip to miss the path by micrometres, millimetres or centimetres?",
-    "run": "Read the replay's sentence with the rigid torques replayed. Then set EI to 1 N m² and read it again.",
-    "explain": "Why does a small error in the torques become a large error at the tip? Think of what the beam's deflection does when the torques do not account for it.",
+    "predict": "The rigid torques leave the beam's deflection out, and their peaks differ only slightly from the flexible torques' (compare \"Peak |tau2 - tau2 rigid|\" in the Flexible effect view with \"Peak |tau2|\"). The replay drives this project's forward model of the flexible arm (docs/model.md §11) with them. Do you expect the tip to miss the path by micrometres, millimetres or centimetres?",
+    "run": "Read the replay's sentence with the rigid torques replayed. Then set \"Hub 2 inertia / I2\" (under More settings) from 10 to 1 and read it again. Press Reset, set \"Link 2 flexural rigidity EI\" to 5 N m², about twice the paper's, and read it a third time.",
+    "explain": "Why does a small error in the torques become a large error at the tip? Which part of the arm does the missing torque act on (think of what the hub of motor 2 is clamped to)?",
     "lock": [
       "replay",
       "formulation"
     ],
     "hide": [],
     "controls": [
-      "ei2"
+      "ei2",
+      "hub2_factor"
     ],
     "asks": [
       "replay"
     ],
     "readings": [
-      "EI = 2.45 N m²",
-      "EI = 1 N m²"
+      "EI = 2.45 N m², hub 2 = 10 I2",
+      "EI = 2.45 N m², hub 2 = 1 I2",
+      "EI = 5 N m², hub 2 = 10 I2"
     ]
   },
   {
@@ -190,8 +193,8 @@ export const EXPERIMENTS = Object.freeze([
     "settings": [],
     "mystery": null,
     "predict": "The arm's path is planned on the surface at rest. When the surface turns into that path, does the contact force rise, fall or stay? Which of the four rotation profiles do you expect to end with the largest force?",
-    "run": "The compare view overlays the five surface profiles with the sine joint motion (stationary is the paper's Fig. 4, the others Figs 5a to 5d). Read the peak forces, then move \"Contact stiffness ks\" to 20 N/m.",
-    "explain": "Why do all four rotating profiles end at the same force, and why does the force scale with ks? What does that say about the spring model of the contact?",
+    "run": "The compare view overlays the five surface profiles with the sine joint motion (stationary is the paper's Fig. 4, the others Figs 5a to 5d). Read the peak forces, then move \"Contact stiffness ks\" to 20 N/m and read them again. Last, set \"Planning\" to \"track\" and read them once more.",
+    "explain": "Why do all four rotating profiles end at the same force, and why does the force scale with ks? How far inside the surface must the tip be for that force (the Paper view gives \"Peak penetration\")? What does that say about the spring model of the contact?",
     "lock": [
       "joint_profile",
       "surface.alpha_start",
@@ -199,7 +202,8 @@ export const EXPERIMENTS = Object.freeze([
     ],
     "hide": [],
     "controls": [
-      "ks"
+      "ks",
+      "planning"
     ],
     "asks": [
       "peak_fn"
@@ -208,7 +212,8 @@ export const EXPERIMENTS = Object.freeze([
       "stationary, ks = 10 N/m",
       "sine, ks = 10 N/m",
       "parabolic, ks = 10 N/m",
-      "sine, ks = 20 N/m"
+      "sine, ks = 20 N/m",
+      "sine, ks = 20 N/m, planning track"
     ]
   },
   {
@@ -226,7 +231,7 @@ export const EXPERIMENTS = Object.freeze([
     "mystery": null,
     "predict": "Each mode added is stiffer and faster than the last. Do you expect the flexible part of the torques to change much from 1 to 2 modes? From 3 to 6?",
     "run": "Step \"Number of modes\" from 1 to 8. Each time read \"Peak |tau2 - tau2 rigid|\" and \"Mode change\", the change of the torques when the highest mode is dropped.",
-    "explain": "Why do the higher modes matter so little here? Which part of the deflection do the modes carry at all (look at the modal part of the mid-span deflection)?",
+    "explain": "Why do the higher modes matter so little here? Which part of the deflection do the modes carry at all (look at the modal part of the mid-span deflection)? \"Mode change\" compares the change with the whole torque: how large is it against the flexible part alone?",
     "lock": [
       "ei2",
       "duration"
@@ -253,11 +258,11 @@ export const EXPERIMENTS = Object.freeze([
     "title": "A mystery stiffness",
     "question": "The contact stiffness ks of this surface is hidden. Find it from the force plot.",
     "view": "paper",
-    "link": "exp=mystery-stiffness&lock=ei2,path.preload_depth&mystery=DR9YSlQ",
+    "link": "exp=mystery-stiffness&lock=ei2,path.preload_depth&mystery=DR9YSVQ",
     "settings": [],
     "mystery": [
       "ks",
-      "25"
+      "15"
     ],
     "predict": "The planned tip lies d = 2 cm inside the surface at rest, and the contact is a spring F = ks × (penetration). What force do you expect at t = 0 if ks were 10 N/m? How would you read ks off the force plot?",
     "run": "Read the normal force fn at t = 0 on the contact force chart (move the time cursor to the start, or read the chart's table). Compare it with \"Peak penetration\" and with the preload depth d.",
