@@ -71,8 +71,12 @@ async fn chart_problems(page: &Page, at: &str, min_size: bool) -> Vec<String> {
                 p["bottom"].as_f64().unwrap(),
             );
             let numbers = texts.iter().filter(|(_, t)| is_number(t));
-            let ys = numbers.clone().filter(|(r, _)| r[2] <= left + 2.0 && r[3] >= top - 2.0 && r[1] <= bottom + 2.0).count();
-            let xs = numbers.filter(|(r, _)| r[1] >= bottom - 2.0 && r[0] >= left - 40.0 && r[2] <= right + 40.0).count();
+            let ys = numbers
+                .clone()
+                .filter(|(r, _)| r[2] <= left + 2.0 && r[3] >= top - 2.0 && r[1] <= bottom + 2.0)
+                .count();
+            let xs =
+                numbers.filter(|(r, _)| r[1] >= bottom - 2.0 && r[0] >= left - 40.0 && r[2] <= right + 40.0).count();
             if ys < 3 || xs < 3 {
                 problems.push(format!("{at}: chart {i}: {xs} labelled x ticks and {ys} labelled y ticks"));
             }
