@@ -27,8 +27,15 @@ pub use headers::{content_type, is_compressible, meta_csp, SECURITY_HEADERS};
 
 /// The files of the page, relative to the served folder: what `dist/` holds (and the
 /// repository root holds the same page in `index.html` and `www/`). A `/` ends a folder.
-pub const PAGE_FILES: [&str; 6] =
-    ["index.html", "www/", "flexarm-offline.html", "docs/model.html", "docs/teaching.html", "docs/diagram.svg"];
+pub const PAGE_FILES: [&str; 7] = [
+    "index.html",
+    "www/",
+    "flexarm-offline.html",
+    "docs/model.html",
+    "docs/teaching.html",
+    "docs/students.html",
+    "docs/diagram.svg",
+];
 
 /// How a server is set up; `Config::new` gives the defaults.
 #[derive(Debug, Clone)]

@@ -1,7 +1,7 @@
 // The "Experiments" menu beside "Paper case" (filled when the page is idle; each entry
 // is the experiment's link, and the last the teacher's notes) and the panel of the
-// experiment a link names (`exp=`): its title, question and prompts, and Print worksheet
-// (never the teacher's notes, which hold the answers).
+// experiment a link names (`exp=`): its title, question and prompts, Print worksheet and
+// the students' guide (never the teacher's notes, which hold the answers).
 
 import { EXPERIMENTS } from '../lesson/table.js';
 
@@ -81,10 +81,17 @@ export function createExperimentPanel(onPrint) {
     print.textContent = 'Print worksheet';
     print.addEventListener('click', onPrint);
     // No link to the teacher's notes: they hold the answers (the Experiments menu's
-    // last entry and Customise for class lead a teacher there).
+    // last entry and Customise for class lead a teacher there). The students' guide
+    // holds none: another page, so a new tab, and the lesson stays as it is.
+    const guide = document.createElement('a');
+    guide.href = 'docs/students.html';
+    guide.id = 'students-guide';
+    guide.textContent = 'How to read the page (for students)';
+    guide.target = '_blank';
+    guide.rel = 'noopener';
     const actions = document.createElement('p');
     actions.className = 'actions';
-    actions.append(print);
+    actions.append(print, ' ', guide);
     panel.replaceChildren(title, question, prompts, actions);
   }
   return {

@@ -38,7 +38,7 @@ pub struct DocPage {
 }
 
 /// Every document rendered into `dist/docs/`.
-pub const PAGES: [DocPage; 2] = [
+pub const PAGES: [DocPage; 3] = [
     DocPage {
         source: "docs/model.md",
         description: "What flexarm computes: the rigid-flexible two-link arm on a rotating surface after Ata and \
@@ -48,9 +48,15 @@ and how each part is checked.",
     },
     DocPage {
         source: "docs/teaching.md",
-        description: "Teaching with flexarm: lessons in one link (locked and hidden controls, a mystery \
-parameter, the projector theme, embedding), eight experiments with their questions, prompts and what to see, and \
-the paper's figures as presets.",
+        description: "Teaching with flexarm: eight experiments with their learning goals, worked answers, \
+misconceptions, marking guidance and the warnings each raises; a 50-minute lab and a 15-minute demonstration; pre- \
+and post-questions; the projector, embedding and accessibility; lessons in one link; the paper's figures as presets.",
+        sections: &[],
+    },
+    DocPage {
+        source: "docs/students.md",
+        description: "How to read the flexarm page, for students: what the arm is, what the page computes, what \
+each chart shows, and a glossary of the words the page uses.",
         sections: &[],
     },
 ];

@@ -1,6 +1,9 @@
-//! The rendered model, `dist/docs/model.html`, as a reader's browser shows it: every
+//! The rendered docs pages as a reader's browser shows them: in `dist/docs/model.html` every
 //! formula MathML (no TeX left in the visible text), the page's stylesheets and math font
-//! loaded under its own policy (no script), and nothing wider than a phone.
+//! loaded under its own policy (no script), and nothing wider than a phone; every link of
+//! the page to the docs followed; each experiment panel's link to the students' guide,
+//! clicked, opening the guide (no answers, no script) in a new tab; the guide and the
+//! teaching notes as wide as a phone.
 
 use flexarm_e2e::{repo_root, Page};
 
@@ -113,6 +116,60 @@ async fn every_link_of_the_page_to_the_docs_opens_its_section() {
             page.js("return location.hash").await.as_str().unwrap(),
             if fragment.is_empty() { String::new() } else { format!("#{fragment}") }
         );
+    }
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn every_experiment_panel_opens_the_students_guide_in_a_new_tab() {
+    use flexarm::lesson::EXPERIMENTS;
+    let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", 1280, 1000).await;
+    let link = "const a = document.querySelector('#experiment-panel .actions a#students-guide'); \
+                return a && [a.getAttribute('href'), a.target, a.rel, a.textContent]";
+    for e in &EXPERIMENTS {
+        assert_eq!(page.open_hash(&e.link()).await, "ready", "{}", e.id);
+        let found = page.until(20, link).await;
+        assert_eq!(
+            found,
+            serde_json::json!(["docs/students.html", "_blank", "noopener", "How to read the page (for students)"]),
+            "{}",
+            e.id
+        );
+    }
+    // The last experiment's link, followed as a student does: a new tab with the guide,
+    // and the lesson left as it was in its own.
+    let lesson = page.href().await;
+    let before = page.client.windows().await.unwrap();
+    page.click("#students-guide").await;
+    let tab = page.new_window(&before).await;
+    page.client.switch_to_window(tab).await.unwrap();
+    page.until(20, "return location.pathname.endsWith('/docs/students.html') && document.readyState === 'complete'")
+        .await;
+    let title = page.js("return document.querySelector('h1').textContent").await;
+    assert_eq!(title, "How to read the flexarm page (for students)");
+    let text = page.js("return document.body.innerText").await.as_str().unwrap().to_string();
+    assert!(text.contains("Glossary") && text.contains("Residual vibration"), "{}", &text[..text.len().min(300)]);
+    for answer in ["What you should see", "Worked answers", "The mystery stiffness is"] {
+        assert!(!text.contains(answer), "the students' guide shows {answer}");
+    }
+    assert_eq!(page.js("return document.scripts.length").await, 0);
+    page.client.switch_to_window(before[0].clone()).await.unwrap();
+    assert_eq!(page.href().await, lesson, "the lesson's own tab stays where it was");
+    page.close().await;
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn the_students_guide_and_the_teaching_notes_fit_a_phone() {
+    let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", 390, 844).await;
+    for doc in ["docs/students.html", "docs/teaching.html"] {
+        let url = format!("{}{doc}", page.url);
+        page.client.goto(&url).await.unwrap_or_else(|e| panic!("{url}: {e}"));
+        page.until(20, "return document.readyState === 'complete'").await;
+        let widths = page.js("return [document.documentElement.scrollWidth, window.innerWidth]").await;
+        let (scroll, inner) = (widths[0].as_f64().unwrap(), widths[1].as_f64().unwrap());
+        assert!(scroll <= inner + 1.0, "{doc} is {scroll} px wide in a {inner} px window");
+        let back = page.js("return document.querySelector('header.back a').getAttribute('href')").await;
+        assert_eq!(back, "../index.html", "{doc}");
     }
     page.close().await;
 }
