@@ -5,7 +5,8 @@
 use super::paper::{preset_link, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE};
 use super::plan::{Plan, Question, DEMO, LAB, POST, PRE};
 use super::room::{DEVELOPERS, ENTRIES, EXPERIMENTS_INTRO, IN_CLASS, OPENING, ROOM};
-use super::{Experiment, EXPERIMENTS};
+use super::{Experiment, EXPERIMENTS, MYSTERIES, NOT_MYSTERIES};
+use crate::plot::describe::figures::FIGURES;
 use crate::model::spec;
 
 /// Where the documents (docs/*.md, rendered into dist/docs/) find the page.
@@ -160,8 +161,43 @@ fn questions(list: &[Question]) -> String {
         .collect()
 }
 
+/// What each parameter that may be a mystery hides, and why the others cannot be one
+/// (src/lesson/mystery.rs).
+fn mystery_section() -> String {
+    let mut out = String::from(
+        "### What a mystery hides
+
+A mystery parameter's value is in no text, download or sound of the page; what would give it by one formula from what the page shows is hidden too, but for the measurement the lesson is about:
+
+| Parameter | Also hidden | Why |
+|---|---|---|
+",
+    );
+    for m in MYSTERIES {
+        let hidden: Vec<String> = m
+            .figures
+            .iter()
+            .map(|f| format!("the figures \"{}\"", FIGURES.iter().find(|(k, _, _)| k == f).map_or(*f, |(_, t, _)| *t)))
+            .chain(m.json.iter().map(|k| format!("the JSON's `{k}`")))
+            .chain(m.frequencies.then(|| "the vibration's period in the charts' words".to_string()))
+            .collect();
+        let hidden = if hidden.is_empty() { "nothing more".to_string() } else { hidden.join(", ") };
+        out.push_str(&format!("| {} | {hidden} | {} |
+", label(m.key), m.why.replace('|', "\\|")));
+    }
+    out.push_str("
+These cannot be a mystery (Customise for class does not offer them, and a link naming one is refused in its notice):
+
+");
+    for (keys, why) in NOT_MYSTERIES {
+        out.push_str(&format!("- {keys}: {why}.\n"));
+    }
+    out
+}
+
 /// docs/teaching.md: how a teacher reaches it, the lesson plans and questions, the room,
-/// using lessons, each experiment, the paper's figures and how the file is made.
+/// using lessons, what a mystery hides, each experiment, the paper's figures and how the
+/// file is made.
 pub fn teaching_markdown() -> String {
     let mut out = String::from(OPENING);
     out.push_str("\n## Lesson plans\n\n");
@@ -178,6 +214,8 @@ pub fn teaching_markdown() -> String {
     out.push_str(ROOM);
     out.push('\n');
     out.push_str(IN_CLASS);
+    out.push('\n');
+    out.push_str(&mystery_section());
     out.push('\n');
     out.push_str(ENTRIES);
     out.push('\n');
