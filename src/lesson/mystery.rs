@@ -1,9 +1,9 @@
 //! What a lesson's mystery parameter may be, and what it hides. A mystery is a value
 //! the class measures: the page leaves it out of every text, export and sound, and
 //! also whatever would give it by one formula from what the page shows, but for the
-//! measurement the lesson is about. Parameters the charts show (lengths and the surface
-//! drawn to scale in the scene, the duration and hold on every time axis) or that
-//! change nothing cannot be one.
+//! measurement the lesson is about. Parameters the page shows (lengths and the surface
+//! drawn to scale in the scene, their positions in its table and the downloads, the
+//! duration and hold on every time axis) or that change nothing cannot be one.
 
 /// A parameter that may be a lesson's mystery, and what the page then leaves out.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,8 +6,8 @@ use super::paper::{preset_link, NUMBERING_NOTE, PAPER_FIGURES, PAPER_IMAGES_NOTE
 use super::plan::{Plan, Question, DEMO, LAB, POST, PRE};
 use super::room::{DEVELOPERS, ENTRIES, EXPERIMENTS_INTRO, IN_CLASS, OPENING, ROOM};
 use super::{Experiment, EXPERIMENTS, MYSTERIES, NOT_MYSTERIES};
-use crate::plot::describe::figures::FIGURES;
 use crate::model::spec;
+use crate::plot::describe::figures::FIGURES;
 
 /// Where the documents (docs/*.md, rendered into dist/docs/) find the page.
 const PAGE: &str = "../index.html";
@@ -182,13 +182,19 @@ A mystery parameter's value is in no text, download or sound of the page; what w
             .chain(m.frequencies.then(|| "the vibration's period in the charts' words".to_string()))
             .collect();
         let hidden = if hidden.is_empty() { "nothing more".to_string() } else { hidden.join(", ") };
-        out.push_str(&format!("| {} | {hidden} | {} |
-", label(m.key), m.why.replace('|', "\\|")));
+        out.push_str(&format!(
+            "| {} | {hidden} | {} |
+",
+            label(m.key),
+            m.why.replace('|', "\\|")
+        ));
     }
-    out.push_str("
+    out.push_str(
+        "
 These cannot be a mystery (Customise for class does not offer them, and a link naming one is refused in its notice):
 
-");
+",
+    );
     for (keys, why) in NOT_MYSTERIES {
         out.push_str(&format!("- {keys}: {why}.\n"));
     }
