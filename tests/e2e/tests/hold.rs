@@ -113,7 +113,9 @@ async fn the_stops_impulse_is_named_with_its_area_and_no_peak_is_its_height() {
     described(&page).await;
     let rows = figures(&page).await;
     let flex = number_after(figure(&rows, "Peak |tau2 - tau2 rigid|"), "");
-    assert!((flex - peak(&r.tau2, Some(&r.tau2_rigid), n)).abs() < 1e-4 && flex < 10.0, "{flex} (not 404)");
+    let motion = peak(&r.tau2, Some(&r.tau2_rigid), n);
+    let sig3 = |x: f64| flexarm::plot::describe::text::sig3(x).parse::<f64>().unwrap();
+    assert!(flex == sig3(motion) && flex < 10.0, "{flex} (not 404): the motion's {motion} to three digits");
     assert!(figure(&rows, "Stop's impulse").starts_with(STOP));
     assert!(figure(&rows, "Hold's |tau2|").contains("not converged"));
     assert_eq!(page.errors().await, Vec::<String>::new());

@@ -291,8 +291,9 @@ async fn the_offline_file_opens_a_pasted_link() {
 #[tokio::test(flavor = "multi_thread")]
 async fn a_lesson_link_can_start_playing_from_its_time() {
     let page = Page::open(1280, 900).await;
-    page.goto(&format!("{}#t=400&play=1", page.url)).await;
-    page.until(20, "return document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
+    // It plays from its first plots on (and so is busy drawing each frame, not "ready").
+    page.client.goto(&format!("{}#t=400&play=1", page.url)).await.unwrap();
+    page.until(60, "return document.getElementById('play') && document.getElementById('play').getAttribute('aria-pressed') === 'true'").await;
     page.until(20, "return window.flexarm.state().t !== 400").await;
     page.click("#play").await;
     assert!(page.href().await.contains("play=1"), "the link keeps play=1: {}", page.href().await);
