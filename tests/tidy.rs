@@ -106,6 +106,23 @@ fn the_plots_never_call_the_solver_or_the_planner() {
 }
 
 #[test]
+fn the_charts_words_read_each_series_fields_and_the_sweeps_take_the_figures_labels() {
+    // A series' name, unit and role are its fields: nothing reads them back out of a label.
+    let methods = ["find", "rfind", "split", "strip_", "starts_with", "ends_with", "trim", "char", "contains", "get("];
+    let mut cuts: Vec<String> = methods.iter().map(|m| format!("label.{m}")).collect();
+    let words = ["label[", "y_label", "x_label", "fn unit_of", "parenthesised", "without_unit", "fn before("];
+    cuts.extend(words.map(String::from));
+    let hits = find(&["src/plot/describe"], &cuts.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(hits.is_empty(), "src/plot/describe parses a label:\n{}", hits.join("\n"));
+    let sweep = std::fs::read_to_string(root().join("src/plot/sweep.rs")).unwrap();
+    let figures = flexarm::model::sweep::SWEEP_FIGURES;
+    // (A label that is its key, as "foreshortening", is there as the key that finds it.)
+    let typed = |l: &&str| sweep.contains(&format!("\"{l}"));
+    let retyped: Vec<&str> = figures.iter().filter(|f| f.label != f.key).map(|f| f.label).filter(typed).collect();
+    assert!(figures.len() > 5 && retyped.is_empty(), "src/plot/sweep.rs retypes {retyped:?}");
+}
+
+#[test]
 fn the_plots_take_their_options_from_the_table_and_never_index_past_an_end() {
     // Option lists live in the parameter table (`Choice`), not in the plots; a chart of
     // empty (deserialised) results is an error, never an index of len() - 1.

@@ -80,7 +80,8 @@ impl SweepTable {
         let shown: Vec<SweepRow> = self.rows.iter().map(|r| SweepRow { value: r.value / scale, ..r.clone() }).collect();
         let l2 = self.rows.iter().map(|r| if self.spec.key == "l2" { r.value } else { self.base.l2 }).collect();
         let axis = SweepAxis {
-            label: if unit.is_empty() { self.spec.label.to_string() } else { format!("{} ({unit})", self.spec.label) },
+            name: self.spec.label,
+            unit,
             log: self.log,
             current: self.spec.number(&self.base).map(|v| v / scale),
             l2,

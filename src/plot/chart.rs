@@ -4,14 +4,61 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::describe::text::Text;
 use super::layout::{self, Drawn, Frame, LegendEntry};
 use super::stop::{MotionRange, CLIPPED};
 use super::{fail, palette, PlotError};
 
-/// One line of a chart.
+/// What a series is to the chart that draws it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// A main series (tau1 and tau2, fn, w(l2/2), each variant's tau1): described in
+    /// full, read out at the cursor and played as sound.
+    Main,
+    /// The rigid torque a main series is drawn against: summarised by its peak.
+    Rigid,
+    /// A further measured series (fx, fy, the wrist force): summarised by its peak.
+    Other,
+    /// A line of constant value (the replay's stop distance): a reference, not data.
+    Reference,
+}
+
+/// An axis: what it shows and its unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Axis {
+    /// What it shows ("torque"; "" where the unit says it, as "mm").
+    pub name: &'static str,
+    /// Its unit ("" for none).
+    pub unit: &'static str,
+}
+
+impl Axis {
+    /// The axis's text: "torque (N m)", the unit alone ("mm") or the name alone.
+    pub fn label(&self) -> String {
+        let mut t = Text::default();
+        match (self.name, self.unit) {
+            ("", unit) => t.s(unit),
+            (name, "") => t.s(name),
+            (name, unit) => t.s(name).s(" (").s(unit).s(")"),
+        };
+        t.into_string()
+    }
+}
+
+/// One line of a chart: a series with its name, unit and role, and how it is drawn.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Line {
-    /// Legend text ("" for none).
+    /// The series as the words, the readout, the tables and the sound name it ("tau1",
+    /// "tau1 - tau1 rigid", "tip error").
+    pub name: String,
+    /// Its unit: its chart's y axis's.
+    pub unit: &'static str,
+    /// What it is to its chart.
+    pub role: Role,
+    /// In a comparison, the index of its variant among the runs.
+    pub variant: Option<usize>,
+    /// Legend text ("" for none): its name, or what tells it apart ("tau1 - tau1
+    /// rigid, x 10", "flexible torques", a variant's option).
     pub label: String,
     /// Colour.
     pub color: RGBColor,
@@ -26,15 +73,47 @@ pub struct Line {
 }
 
 impl Line {
-    /// A solid line of width 2.
-    pub fn solid(label: &str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
-        Line { label: label.to_string(), color, dashed: false, width: 2, points, scale: 1.0 }
+    /// A main series `name` in `unit`, with its name as its legend, solid, 2 px wide.
+    pub fn new(name: &str, unit: &'static str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
+        Line {
+            name: name.to_string(),
+            unit,
+            role: Role::Main,
+            variant: None,
+            label: name.to_string(),
+            color,
+            dashed: false,
+            width: 2,
+            points,
+            scale: 1.0,
+        }
     }
 
-    /// A dashed line of width 2.
-    pub fn dashed(label: &str, color: RGBColor, points: Vec<(f64, f64)>) -> Self {
-        Line { dashed: true, ..Line::solid(label, color, points) }
+    /// The line as a series of another role.
+    pub fn role(self, role: Role) -> Self {
+        Line { role, ..self }
     }
+
+    /// The line with the legend text `label`.
+    pub fn labelled(self, label: String) -> Self {
+        Line { label, ..self }
+    }
+
+    /// The line dashed.
+    pub fn dashed(self) -> Self {
+        Line { dashed: true, ..self }
+    }
+}
+
+/// What a shaded span marks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BandKind {
+    /// The hold after the motion.
+    Hold,
+    /// A warning's span (lost contact, an ambiguous contact point).
+    Warning,
+    /// The time after the replay stopped.
+    ReplayStopped,
 }
 
 /// A shaded time span (lost contact, the hold, a warning's span).
@@ -46,7 +125,9 @@ pub struct Band {
     pub to: f64,
     /// Fill colour.
     pub color: RGBColor,
-    /// What it marks, for the legend.
+    /// What it marks.
+    pub kind: BandKind,
+    /// What it marks, for the legend and the words ("contact lost", "stopped at 1.21 s").
     pub label: String,
 }
 
@@ -55,8 +136,8 @@ pub struct Band {
 pub struct TimeChart {
     /// Caption.
     pub title: String,
-    /// Y axis description with unit.
-    pub y_label: String,
+    /// The y axis.
+    pub y: Axis,
     /// The series.
     pub lines: Vec<Line>,
     /// Shaded spans.
@@ -80,10 +161,10 @@ pub struct TimeChart {
 pub struct XyChart {
     /// Caption.
     pub title: String,
-    /// X axis description with unit.
-    pub x_label: String,
-    /// Y axis description with unit.
-    pub y_label: String,
+    /// The x axis.
+    pub x: Axis,
+    /// The y axis.
+    pub y: Axis,
     /// The lines.
     pub lines: Vec<Line>,
     /// The x range (log10 of the values for a log axis).
@@ -274,10 +355,11 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     if let Some(range) = &c.range {
         range_entries(range, &mut entries);
     }
+    let y_label = c.y.label();
     let frame = Frame {
         title: &c.title,
         x_label: "time (s)",
-        y_label: &c.y_label,
+        y_label: &y_label,
         x: (0.0, t1),
         y: (y0, y1),
         log_x: false,
@@ -312,10 +394,11 @@ pub(crate) fn draw_xy<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     let (y0, y1) = y_range(&c.lines);
     let entries = line_entries(&c.lines, line_px);
+    let (x_label, y_label) = (c.x.label(), c.y.label());
     let frame = Frame {
         title: &c.title,
-        x_label: &c.x_label,
-        y_label: &c.y_label,
+        x_label: &x_label,
+        y_label: &y_label,
         x: c.x_range,
         y: (y0, y1),
         log_x: c.log_x,

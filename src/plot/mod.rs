@@ -30,7 +30,7 @@ use crate::model::beam::mode_shape;
 use crate::model::{Results, WarningKind};
 use stop::Torque;
 
-pub use chart::{downsample, Band, Line, TimeChart, XyChart};
+pub use chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
 pub use panels::{compare_time_chart, full_width, panel_named, time_chart, ComparePanel, RunPanel};
 pub use replay::{compare_replay_chart, replay_chart, tip_error_mm};
@@ -153,11 +153,12 @@ pub fn bands(r: &Results) -> Vec<Band> {
     let mut out = Vec::new();
     let t_end = r.t.last().copied().unwrap_or(0.0);
     if t_end > r.params.duration {
-        out.push(Band { from: r.params.duration, to: t_end, color: palette::HOLD, label: "hold".to_string() });
+        let (from, color, kind) = (r.params.duration, palette::HOLD, BandKind::Hold);
+        out.push(Band { from, to: t_end, color, kind, label: "hold".to_string() });
     }
     for w in &r.diagnostics.warnings {
         if let (Some((label, color)), Some(from), Some(to)) = (band_label(w.kind), w.from, w.to) {
-            out.push(Band { from, to, color, label: label.to_string() });
+            out.push(Band { from, to, color, kind: BandKind::Warning, label: label.to_string() });
         }
     }
     out
@@ -167,6 +168,9 @@ pub fn bands(r: &Results) -> Vec<Band> {
 pub(crate) fn t_end(r: &Results) -> f64 {
     r.t.last().copied().unwrap_or(r.params.duration)
 }
+
+/// The axis of the torque charts.
+const TORQUE: Axis = Axis { name: "torque", unit: "N m" };
 
 /// Joint torques against time: flexible solid, rigid dashed (or the motor torques).
 /// With a hold, the range is the motion's and the stop's impulses are marked
@@ -187,9 +191,10 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
     let torques = &all[..if view.motor { 2 } else { 4 }];
     let mut lines = Vec::new();
     for (i, s) in torques.iter().enumerate() {
-        lines.push(Line { dashed: i >= 2, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) });
+        let line = Line::new(s.name, TORQUE.unit, s.color, downsample(&r.t, s.values, width));
+        lines.push(if i >= 2 { line.role(Role::Rigid).dashed() } else { line });
     }
-    let mut chart = one_run_chart(r, view, title, "torque (N m)", lines)?;
+    let mut chart = one_run_chart(r, view, title, TORQUE, lines)?;
     chart.range = stop::motion_range(r, torques, true);
     Ok(chart)
 }
@@ -197,15 +202,17 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
 pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
     let mut lines = vec![
-        Line::solid("fn", palette::INK, downsample(&r.t, &r.f_normal, width)),
-        Line::solid("fx", palette::BLUE, downsample(&r.t, &r.fx, width)),
-        Line::solid("fy", palette::VERMILLION, downsample(&r.t, &r.fy, width)),
+        Line::new("fn", "N", palette::INK, downsample(&r.t, &r.f_normal, width)),
+        Line::new("fx", "N", palette::BLUE, downsample(&r.t, &r.fx, width)).role(Role::Other),
+        Line::new("fy", "N", palette::VERMILLION, downsample(&r.t, &r.fy, width)).role(Role::Other),
     ];
     if view.wrist {
         let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect();
-        lines.push(Line::dashed("|wrist|", palette::GREEN, downsample(&r.t, &wrist, width)));
+        // Its peak is said as |wrist|: the name between bars.
+        let line = Line::new("wrist", "N", palette::GREEN, downsample(&r.t, &wrist, width));
+        lines.push(line.role(Role::Other).labelled("|wrist|".to_string()).dashed());
     }
-    one_run_chart(r, view, "Contact force", "force (N)", lines)
+    one_run_chart(r, view, "Contact force", Axis { name: "force", unit: "N" }, lines)
 }
 
 /// A time chart of one run: its bands (hold, lost contact, warnings' spans), the
@@ -214,12 +221,12 @@ fn one_run_chart(
     r: &Results,
     view: &View,
     title: impl Into<String>,
-    y_label: &str,
+    y: Axis,
     lines: Vec<Line>,
 ) -> Result<TimeChart, PlotError> {
     Ok(TimeChart {
         title: title.into(),
-        y_label: y_label.to_string(),
+        y,
         lines,
         bands: bands(r),
         cursor: Some(cursor_time(r, view)?),
@@ -239,7 +246,8 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
     let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
     let mut parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
     let peaks = parts.each_ref().map(|v| r.motion(v).iter().fold(0.0f64, |m, x| m.max(x.abs())));
-    let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
+    let names = ["tau1 - tau1 rigid", "tau2 - tau2 rigid"];
+    let mut labels = names.map(str::to_string);
     let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
     let mut scales = [1.0; 2];
     if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
@@ -252,9 +260,12 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
         Torque { scale: scales[0], ..Torque::of(r, &labels[0], palette::BLUE, &parts[0]) },
         Torque { scale: scales[1], ..Torque::of(r, &labels[1], palette::VERMILLION, &parts[1]) },
     ];
-    let line = |s: &Torque| Line { scale: s.scale, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) };
-    let lines = vec![line(&torques[0]), line(&torques[1])];
-    let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)?;
+    let line = |s: &Torque, name: &str| Line {
+        scale: s.scale,
+        ..Line::new(name, TORQUE.unit, s.color, downsample(&r.t, s.values, width)).labelled(s.name.to_string())
+    };
+    let lines = vec![line(&torques[0], names[0]), line(&torques[1], names[1])];
+    let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", TORQUE, lines)?;
     chart.range = stop::motion_range(r, &torques, true);
     Ok(chart)
 }
@@ -273,8 +284,8 @@ pub fn deflection_chart(r: &Results, view: &View, width: usize) -> Result<TimeCh
         r,
         view,
         "Deflection at mid-span",
-        "w (mm)",
-        vec![Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm, width))],
+        Axis { name: "w", unit: "mm" },
+        vec![Line::new("w(l2/2)", "mm", palette::BLUE, downsample(&r.t, &mm, width))],
     )
 }
 
@@ -286,8 +297,8 @@ pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
         r,
         view,
         "Modal part at mid-span, sum v_k zeta_k",
-        "mm",
-        vec![Line::solid("modal part", palette::VERMILLION, downsample(&r.t, &mm, width))],
+        Axis { name: "", unit: "mm" },
+        vec![Line::new("modal part", "mm", palette::VERMILLION, downsample(&r.t, &mm, width))],
     )
 }
 
@@ -304,8 +315,10 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
     for (i, (name, r)) in runs.iter().enumerate() {
         let color = palette::VARIANTS[i % palette::VARIANTS.len()];
         let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
-        lines.push(Line::solid(name, color, downsample(&r.t, a, width)));
-        lines.push(Line::dashed("", color, downsample(&r.t, b, width)));
+        let first = Line::new(la, TORQUE.unit, color, downsample(&r.t, a, width)).labelled(name.to_string());
+        let second = Line::new(lb, TORQUE.unit, color, downsample(&r.t, b, width)).labelled(String::new());
+        lines.push(Line { variant: Some(i), ..first });
+        lines.push(Line { variant: Some(i), ..second.dashed() });
         torques.push(Torque::of(r, name, color, a));
         torques.push(Torque::of(r, name, color, b));
     }
@@ -313,7 +326,7 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
     let title = format!("{} by {what}", if view.motor { "Motor torques" } else { "Joint torques" });
     Ok(TimeChart {
         title,
-        y_label: "torque (N m)".to_string(),
+        y: TORQUE,
         lines,
         bands: Vec::new(),
         cursor: first.map(|r| cursor_time(r, view)).transpose()?,
@@ -330,13 +343,15 @@ pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usi
         .iter()
         .enumerate()
         .map(|(i, (name, r))| {
-            Line::solid(name, palette::VARIANTS[i % palette::VARIANTS.len()], downsample(&r.t, &r.f_normal, width))
+            let color = palette::VARIANTS[i % palette::VARIANTS.len()];
+            let line = Line::new("fn", "N", color, downsample(&r.t, &r.f_normal, width)).labelled(name.to_string());
+            Line { variant: Some(i), ..line }
         })
         .collect();
     let first = runs.first().map(|(_, r)| *r);
     Ok(TimeChart {
         title: format!("Normal contact force by {what}"),
-        y_label: "fn (N)".to_string(),
+        y: Axis { name: "fn", unit: "N" },
         lines,
         bands: Vec::new(),
         cursor: first.map(|r| cursor_time(r, view)).transpose()?,
@@ -373,10 +388,10 @@ pub fn beam_chart(r: &Results, view: &View) -> Result<XyChart, PlotError> {
     let stop = r.t.iter().rposition(|t| *t <= r.params.duration).unwrap_or(last);
     for (j, color) in colors.iter().enumerate() {
         let i = j * stop / 5;
-        lines.push(Line::solid(&format!("{:.2} s", at(&r.t, i, "t")?), *color, shape_mm(r, i)?));
+        lines.push(Line::new(&format!("{:.2} s", at(&r.t, i, "t")?), "mm", *color, shape_mm(r, i)?));
     }
     let now = sample_index(r, view)?;
-    let mut current = Line::solid(&format!("now {:.2} s", at(&r.t, now, "t")?), palette::INK, shape_mm(r, now)?);
+    let mut current = Line::new(&format!("now {:.2} s", at(&r.t, now, "t")?), "mm", palette::INK, shape_mm(r, now)?);
     current.width = 3;
     lines.push(current);
     Ok(beam_xy("Beam shape w(x)".to_string(), lines, r.params.l2))
@@ -395,8 +410,8 @@ pub fn draw_beam<DB: DrawingBackend>(
 fn beam_xy(title: String, lines: Vec<Line>, l2: f64) -> XyChart {
     XyChart {
         title,
-        x_label: "x along link 2 (m)".to_string(),
-        y_label: "w (mm)".to_string(),
+        x: Axis { name: "x along link 2", unit: "m" },
+        y: Axis { name: "w", unit: "mm" },
         lines,
         x_range: (0.0, if l2 > 0.0 { l2 } else { 1.0 }),
         log_x: false,
@@ -426,7 +441,9 @@ pub fn compare_beam_chart(runs: &[Variant], view: &View) -> Result<XyChart, Plot
         let i = sample_index(r, view)?;
         time = at(&r.t, i, "t")?;
         l2 = l2.max(r.params.l2);
-        lines.push(Line::solid(name, palette::VARIANTS[k % palette::VARIANTS.len()], shape_mm(r, i)?));
+        let color = palette::VARIANTS[k % palette::VARIANTS.len()];
+        let line = Line::new("w", "mm", color, shape_mm(r, i)?).labelled(name.to_string());
+        lines.push(Line { variant: Some(k), ..line });
     }
     Ok(beam_xy(format!("Beam shape at t = {time:.2} s"), lines, l2))
 }

@@ -3,7 +3,7 @@
 //! the paths and the replayed arm that the scene draws over the planned ones. Read
 //! from `Results.replay` and the planned `tip_x`, `tip_y`; nothing here replays.
 
-use super::chart::{downsample, Band, Line, TimeChart};
+use super::chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart};
 use super::{bands, cursor_time, palette, t_end, PlotError, Variant, View};
 use crate::model::choice::Choice;
 use crate::model::replay::STOP_DISTANCE_M;
@@ -46,9 +46,13 @@ pub(crate) fn torques_label(r: &Results) -> String {
     format!("{} torques", r.params.replay.name())
 }
 
-/// The stop's distance as a dashed line over the time axis.
+/// The axis of the tip error.
+const TIP_ERROR: Axis = Axis { name: "tip error", unit: "mm" };
+
+/// The stop's distance as a dashed reference line over the time axis.
 fn stop_line(t_end: f64) -> Line {
-    Line::dashed(&format!("stop at {STOP_MM} mm"), palette::GREY, vec![(0.0, STOP_MM), (t_end, STOP_MM)])
+    let points = vec![(0.0, STOP_MM), (t_end, STOP_MM)];
+    Line::new(&format!("stop at {STOP_MM} mm"), TIP_ERROR.unit, palette::GREY, points).role(Role::Reference).dashed()
 }
 
 /// The tip error of the replay against time, mm, with the time after a stop shaded.
@@ -56,15 +60,18 @@ pub fn replay_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
     let error = tip_error_mm(r)?;
     let t = &series(r)?.t[..error.len()];
     let end = t_end(r);
-    let mut lines = vec![Line::solid(&torques_label(r), palette::PURPLE, downsample(t, &error, width))];
+    // The tip error, its legend the torques it replays.
+    let line = Line::new(TIP_ERROR.name, TIP_ERROR.unit, palette::PURPLE, downsample(t, &error, width));
+    let mut lines = vec![line.labelled(torques_label(r))];
     let mut shaded = bands(r);
     if let Some(stop) = stopped_at(r) {
         lines.push(stop_line(end));
-        shaded.push(Band { from: stop, to: end, color: palette::STOPPED, label: format!("stopped at {stop:.2} s") });
+        let (color, kind, label) = (palette::STOPPED, BandKind::ReplayStopped, format!("stopped at {stop:.2} s"));
+        shaded.push(Band { from: stop, to: end, color, kind, label });
     }
     Ok(TimeChart {
         title: "Replay: tip error |p_replay - p_plan|".to_string(),
-        y_label: "tip error (mm)".to_string(),
+        y: TIP_ERROR,
         lines,
         bands: shaded,
         cursor: Some(cursor_time(r, view)?),
@@ -87,7 +94,9 @@ pub fn compare_replay_chart(runs: &[Variant], what: &str, view: &View, width: us
             None => name.to_string(),
         };
         stopped |= stopped_at(r).is_some();
-        lines.push(Line::solid(&label, palette::VARIANTS[i % palette::VARIANTS.len()], downsample(t, &error, width)));
+        let color = palette::VARIANTS[i % palette::VARIANTS.len()];
+        let line = Line::new(TIP_ERROR.name, TIP_ERROR.unit, color, downsample(t, &error, width)).labelled(label);
+        lines.push(Line { variant: Some(i), ..line });
     }
     let first = runs.first().map(|(_, r)| *r).ok_or_else(|| PlotError("no variant ran".to_string()))?;
     let end = t_end(first);
@@ -96,7 +105,7 @@ pub fn compare_replay_chart(runs: &[Variant], what: &str, view: &View, width: us
     }
     Ok(TimeChart {
         title: format!("Replay tip error by {what}"),
-        y_label: "tip error (mm)".to_string(),
+        y: TIP_ERROR,
         lines,
         bands: Vec::new(),
         cursor: Some(cursor_time(first, view)?),

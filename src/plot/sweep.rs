@@ -4,11 +4,12 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::chart::{self, Line, XyChart};
+use super::chart::{self, Axis, Line, XyChart};
+use super::describe::text::Text;
 use super::layout::Drawn;
 use super::{fail, palette, PlotError, View};
 use crate::model::choice::choice;
-use crate::model::sweep::SweepRow;
+use crate::model::sweep::{SweepRow, SWEEP_FIGURES};
 
 choice! {
     /// Which figures a sweep chart shows.
@@ -30,8 +31,10 @@ choice! {
 /// The swept parameter as the charts label it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepAxis {
-    /// Axis description, e.g. "Contact stiffness ks (N/m)".
-    pub label: String,
+    /// The parameter's label, e.g. "Contact stiffness ks".
+    pub name: &'static str,
+    /// The unit its values are in ("" for none), e.g. "N/m".
+    pub unit: &'static str,
     /// Logarithmic spacing: the x axis is log10 of the value.
     pub log: bool,
     /// The current value of the parameter, for the marker.
@@ -74,11 +77,24 @@ fn series(rows: &[SweepRow], axis: &SweepAxis, scale: f64, pick: impl Fn(&SweepR
     rows.iter().map(|r| (axis.x(r.value), pick(r).map_or(f64::NAN, |v| scale * v))).collect()
 }
 
-fn xy(title: &str, y_label: &str, lines: Vec<Line>, rows: &[SweepRow], axis: &SweepAxis) -> XyChart {
+/// A line of the figure `key` of [`SWEEP_FIGURES`], named as it declares it (with
+/// `per` after the name where the chart divides it, " / l2"), in `unit` as plotted.
+fn figure(key: &str, per: &str, unit: &'static str, color: RGBColor, points: Vec<(f64, f64)>) -> Line {
+    let mut name = Text::default();
+    name.s(SWEEP_FIGURES.iter().find(|f| f.key == key).map_or(key, |f| f.label)).s(per);
+    Line::new(&name.into_string(), unit, color, points)
+}
+
+/// The unit of a figure of [`SWEEP_FIGURES`] ("" for one it does not declare).
+fn unit_of_figure(key: &str) -> &'static str {
+    SWEEP_FIGURES.iter().find(|f| f.key == key).map_or("", |f| f.unit)
+}
+
+fn xy(title: &str, y: Axis, lines: Vec<Line>, rows: &[SweepRow], axis: &SweepAxis) -> XyChart {
     XyChart {
         title: title.to_string(),
-        x_label: axis.label.clone(),
-        y_label: y_label.to_string(),
+        x: Axis { name: axis.name, unit: axis.unit },
+        y,
         lines,
         x_range: x_range(rows, axis),
         log_x: axis.log,
@@ -90,23 +106,26 @@ fn xy(title: &str, y_label: &str, lines: Vec<Line>, rows: &[SweepRow], axis: &Sw
 /// The charts of one panel.
 pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> Vec<XyChart> {
     match panel {
-        SweepPanel::Torque => vec![xy(
-            "Peak joint torques",
-            "torque (N m)",
-            vec![
-                Line::solid("peak |tau1|", palette::BLUE, series(rows, axis, 1.0, |r| r.peak_abs_tau1)),
-                Line::solid("peak |tau2|", palette::VERMILLION, series(rows, axis, 1.0, |r| r.peak_abs_tau2)),
-            ],
-            rows,
-            axis,
-        )],
-        SweepPanel::Force => vec![xy(
-            "Peak normal force",
-            "fn (N)",
-            vec![Line::solid("peak fn", palette::INK, series(rows, axis, 1.0, |r| r.peak_fn))],
-            rows,
-            axis,
-        )],
+        SweepPanel::Torque => {
+            let unit = unit_of_figure("peak_abs_tau1");
+            let tau1 = series(rows, axis, 1.0, |r| r.peak_abs_tau1);
+            let tau2 = series(rows, axis, 1.0, |r| r.peak_abs_tau2);
+            vec![xy(
+                "Peak joint torques",
+                Axis { name: "torque", unit },
+                vec![
+                    figure("peak_abs_tau1", "", unit, palette::BLUE, tau1),
+                    figure("peak_abs_tau2", "", unit, palette::VERMILLION, tau2),
+                ],
+                rows,
+                axis,
+            )]
+        }
+        SweepPanel::Force => {
+            let unit = unit_of_figure("peak_fn");
+            let line = figure("peak_fn", "", unit, palette::INK, series(rows, axis, 1.0, |r| r.peak_fn));
+            vec![xy("Peak normal force", Axis { name: "fn", unit }, vec![line], rows, axis)]
+        }
         SweepPanel::Deflection => {
             // Figures in metres shown as % of each row's l2 (l2 may be the swept value).
             let of_l2 = |pick: fn(&SweepRow) -> Option<f64>| -> Vec<(f64, f64)> {
@@ -115,36 +134,36 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
                     .map(|(r, l2)| (axis.x(r.value), pick(r).map_or(f64::NAN, |v| 100.0 * v / l2)))
                     .collect()
             };
+            let unit = "% of l2";
             vec![xy(
                 "Deflection and foreshortening",
-                "% of l2",
+                Axis { name: "", unit },
                 vec![
-                    Line::solid("max |w| / l2", palette::BLUE, series(rows, axis, 100.0, |r| r.max_abs_w_over_l2)),
-                    Line::solid("residual vibration / l2", palette::GREEN, of_l2(|r| r.residual_vibration)),
-                    Line::solid("chord shortening / l2", palette::VERMILLION, of_l2(|r| r.foreshortening)),
+                    figure(
+                        "max_abs_w_over_l2",
+                        "",
+                        unit,
+                        palette::BLUE,
+                        series(rows, axis, 100.0, |r| r.max_abs_w_over_l2),
+                    ),
+                    figure("residual_vibration", " / l2", unit, palette::GREEN, of_l2(|r| r.residual_vibration)),
+                    figure("foreshortening", " / l2", unit, palette::VERMILLION, of_l2(|r| r.foreshortening)),
                 ],
                 rows,
                 axis,
             )]
         }
-        SweepPanel::Energy => vec![xy(
-            "Motor energy",
-            "energy (J)",
-            vec![Line::solid("motor energy", palette::PURPLE, series(rows, axis, 1.0, |r| r.motor_energy))],
-            rows,
-            axis,
-        )],
-        SweepPanel::Replay => vec![xy(
-            "Replay tip error",
-            "tip error (mm)",
-            vec![Line::solid(
-                "max |p_replay - p_plan|",
-                palette::PURPLE,
-                series(rows, axis, 1e3, |r| r.replay_tip_error.flatten()),
-            )],
-            rows,
-            axis,
-        )],
+        SweepPanel::Energy => {
+            let unit = unit_of_figure("motor_energy");
+            let line = figure("motor_energy", "", unit, palette::PURPLE, series(rows, axis, 1.0, |r| r.motor_energy));
+            vec![xy("Motor energy", Axis { name: "energy", unit }, vec![line], rows, axis)]
+        }
+        SweepPanel::Replay => {
+            // The replay's figure is the row's own field (not one of SWEEP_FIGURES), m, plotted in mm.
+            let error = series(rows, axis, 1e3, |r| r.replay_tip_error.flatten());
+            let line = Line::new("max |p_replay - p_plan|", "mm", palette::PURPLE, error);
+            vec![xy("Replay tip error", Axis { name: "tip error", unit: "mm" }, vec![line], rows, axis)]
+        }
     }
 }
 

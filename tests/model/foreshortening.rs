@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use flexarm::model::beam::Beam;
 use flexarm::model::params::{Replay, SurfaceProfile};
 use flexarm::model::spec::MAX_BEAM_POINTS;
-use flexarm::model::sweep::{sweep_csv, SWEEP_COLUMNS};
+use flexarm::model::sweep::{sweep_csv, SWEEP_COLUMNS, SWEEP_FIGURES};
 use flexarm::model::WarningKind;
 use flexarm::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
 use flexarm::{simulate, sweep, Params, SweepRequest};
@@ -225,10 +225,13 @@ fn the_sweep_row_its_csv_and_the_deflection_chart_carry_it() {
     assert_eq!(header, &SWEEP_COLUMNS[..SWEEP_COLUMNS.len() - 1]);
     let column = header.iter().position(|c| *c == "foreshortening").unwrap();
     assert_eq!(header[column - 1], "max_abs_w_over_l2");
-    let axis = SweepAxis { label: "EI (N m^2)".into(), log: false, current: None, l2: vec![base.l2; rows.len()] };
+    let axis = SweepAxis { name: "EI", unit: "N m^2", log: false, current: None, l2: vec![base.l2; rows.len()] };
     let chart = &sweep_charts(SweepPanel::Deflection, &rows, &axis)[0];
-    assert_eq!(chart.y_label, "% of l2");
-    let line = chart.lines.iter().find(|l| l.label == "chord shortening / l2").unwrap();
+    assert_eq!(chart.y.label(), "% of l2");
+    // Named as the CSV's figure is (its label in SWEEP_FIGURES), per l2 as drawn.
+    let label = SWEEP_FIGURES.iter().find(|f| f.key == "foreshortening").unwrap().label;
+    let line = chart.lines.iter().find(|l| l.name == format!("{label} / l2")).unwrap();
+    assert_eq!((line.unit, line.label.as_str()), ("% of l2", line.name.as_str()));
     for ((row, line_csv), (x, y)) in rows.iter().zip(csv.lines().skip(1)).zip(&line.points) {
         let d = simulate(&Params { ei2: row.value, ..base.clone() }).unwrap().diagnostics;
         assert_eq!(row.foreshortening, Some(d.foreshortening));

@@ -294,7 +294,7 @@ fn sweeps_are_described_with_their_trend_and_their_gaps() {
     let request = flexarm::SweepRequest { key: "steps".to_string(), from: 2.0, to: 40.0, n: 6, log: false };
     let rows = flexarm::sweep(&base, &request).unwrap();
     assert!(rows[0].error.is_some(), "steps = 2 is refused");
-    let axis = SweepAxis { label: "Time steps N".to_string(), log: false, current: Some(200.0), l2: vec![0.75; 6] };
+    let axis = SweepAxis { name: "Time steps N", unit: "", log: false, current: Some(200.0), l2: vec![0.75; 6] };
     for (panel, name) in SweepPanel::ALL {
         if *panel == SweepPanel::Replay {
             continue;
@@ -308,8 +308,7 @@ fn sweeps_are_described_with_their_trend_and_their_gaps() {
     }
     let ks = flexarm::SweepRequest { key: "ks".to_string(), from: 1.0, to: 100.0, n: 5, log: true };
     let rows = flexarm::sweep(&base, &ks).unwrap();
-    let axis =
-        SweepAxis { label: "Contact stiffness ks (N/m)".to_string(), log: true, current: None, l2: vec![0.75; 5] };
+    let axis = SweepAxis { name: "Contact stiffness ks", unit: "N/m", log: true, current: None, l2: vec![0.75; 5] };
     let d = describe::sweep_description(SweepPanel::Force, &rows, &axis);
     let (first, last) = (rows[0].peak_fn.unwrap(), rows[4].peak_fn.unwrap());
     assert!(last > first && d.description.contains("peak fn rises from"), "{}", d.description);

@@ -292,7 +292,7 @@ fn the_sweep_and_compare_views_chart_the_replays_tip_error() {
     use flexarm::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
     let base = Params { replay: Replay::Rigid, ..Params::default() };
     let rows = sweep(&base, &SweepRequest { key: "ks".into(), from: 5.0, to: 20.0, n: 4, log: false }).unwrap();
-    let axis = SweepAxis { label: "ks (N/m)".into(), log: false, current: Some(10.0), l2: vec![base.l2; rows.len()] };
+    let axis = SweepAxis { name: "ks", unit: "N/m", log: false, current: Some(10.0), l2: vec![base.l2; rows.len()] };
     let charts = sweep_charts(SweepPanel::Replay, &rows, &axis);
     let points = &charts[0].lines[0].points;
     for (row, (x, y)) in rows.iter().zip(points) {
@@ -329,7 +329,7 @@ fn sweeps_over_the_whole_range_of_doubles_draw() {
     for (from, to, log) in [(-f64::MAX, f64::MAX, false), (1e308, -1e308, false), (1e-300, 1e300, true)] {
         let rows = sweep(&base, &SweepRequest { key: "ks".into(), from, to, n: 5, log }).unwrap();
         assert!(rows.iter().all(|r| r.value.is_finite()), "{from} {to}");
-        let axis = SweepAxis { label: "ks (N/m)".into(), log, current: Some(10.0), l2: vec![base.l2; rows.len()] };
+        let axis = SweepAxis { name: "ks", unit: "N/m", log, current: Some(10.0), l2: vec![base.l2; rows.len()] };
         let mut svg = String::new();
         {
             let area = SVGBackend::with_string(&mut svg, (600, 450)).into_drawing_area();

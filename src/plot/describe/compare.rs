@@ -1,20 +1,21 @@
 //! The charts of a comparison in words: which variant has the largest and the
 //! smallest peak of each series, and each variant's peak where the words allow.
 
-use super::run::{before_stop, data, data_lines, every, scene_description};
+use super::run::{before_stop, data, scene_description};
 use super::stop::write_compare_stop;
-use super::words::{before, extremes, unit_of, without_unit, Text};
+use super::words::{extremes, Text};
 use super::Description;
 use crate::plot::{
     compare_beam_chart, compare_time_chart, full_width, ComparePanel, Line, PlotError, TimeChart, Variant, View,
 };
 
 /// One series of every variant: its name ("tau1") and each variant's line.
-struct Group<'a> {
-    name: &'a str,
+pub(super) struct Group<'a> {
+    pub name: &'a str,
     /// The peak is the largest magnitude (torques, deflection), not the highest value (fn).
     magnitude: bool,
-    lines: Vec<(&'a str, &'a Line)>,
+    /// Each variant's line, with the variant's option.
+    pub lines: Vec<(&'a str, &'a Line)>,
     /// The chart whose motion the peaks are taken over (docs/model.md §6.1), if it is one.
     chart: Option<&'a TimeChart>,
 }
@@ -111,26 +112,30 @@ fn each(p: &mut Text, groups: &[Group], unit: &str) {
     p.offer(m);
 }
 
-/// The series of a comparison's time chart, each with every variant's line: tau1
-/// solid and tau2 dashed (the torques), or one line a variant.
-fn groups<'a>(chart: &'a TimeChart, names: &[&'a str], panel: ComparePanel) -> Vec<Group<'a>> {
-    let lines = data_lines(chart);
-    match panel {
-        ComparePanel::Torque => (0..2)
-            .map(|g| Group {
-                name: chart.extra_legend.get(g).map_or("", |e| before(&e.0, " ")),
-                magnitude: true,
-                lines: names.iter().copied().zip(every(&lines, g, 2)).collect(),
-                chart: Some(chart),
-            })
-            .collect(),
-        _ => vec![Group {
-            name: without_unit(&chart.y_label),
-            magnitude: panel != ComparePanel::Force,
-            lines: names.iter().copied().zip(lines).collect(),
-            chart: Some(chart),
-        }],
+/// The series of a comparison's chart by name, in the order drawn, each with every
+/// variant's line (tau1 and tau2 of the torques; one series of the others); the peak
+/// is the largest magnitude but of the normal force. `chart` is the time chart whose
+/// motion the peaks are taken over.
+pub(super) fn groups<'a>(
+    lines: &'a [Line],
+    names: &[&'a str],
+    panel: ComparePanel,
+    chart: Option<&'a TimeChart>,
+) -> Vec<Group<'a>> {
+    let mut out: Vec<Group> = Vec::new();
+    for line in lines {
+        let Some(variant) = line.variant.and_then(|k| names.get(k)) else { continue };
+        match out.iter_mut().find(|g| g.name == line.name) {
+            Some(g) => g.lines.push((variant, line)),
+            None => out.push(Group {
+                name: &line.name,
+                magnitude: panel != ComparePanel::Force,
+                lines: vec![(variant, line)],
+                chart,
+            }),
+        }
     }
+    out
 }
 
 /// Writes "one colour per profile: stationary, sine and gaussian".
@@ -156,7 +161,7 @@ pub fn comparison_description(
     let mut label = Text::default();
     if let Some(chart) = compare_time_chart(runs, what, panel, view, width) {
         let chart = chart?;
-        let unit = unit_of(&chart.y_label);
+        let unit = chart.y.unit;
         label.s(&chart.title).s(" against time, 0 to ").t(chart.t_end);
         let m = p.sentence();
         p.s(&chart.title).s(" (").s(unit).s(") against time, 0 to ").t(chart.t_end).s(", ");
@@ -166,7 +171,7 @@ pub fn comparison_description(
         }
         p.s(".");
         p.require(m);
-        let groups = groups(&chart, &names, panel);
+        let groups = groups(&chart.lines, &names, panel, Some(&chart));
         for g in &groups {
             ranking(&mut p, g, unit, false);
         }
@@ -189,17 +194,18 @@ pub fn comparison_description(
         each(&mut p, &groups, unit);
     } else if panel == ComparePanel::Beam {
         let chart = compare_beam_chart(runs, view)?;
-        let unit = unit_of(&chart.y_label);
+        let unit = chart.y.unit;
         label.s(&chart.title).s(" along link 2, by ").s(what);
         let m = p.sentence();
         p.s(&chart.title).s(": w (").s(unit).s(") against x along link 2, 0 to ").n(chart.x_range.1, "m").s(", ");
         variants(&mut p, what, &names);
         p.s(".");
         p.require(m);
-        let group =
-            Group { name: "w", magnitude: true, lines: names.iter().copied().zip(&chart.lines).collect(), chart: None };
-        ranking(&mut p, &group, unit, true);
-        each(&mut p, std::slice::from_ref(&group), unit);
+        let groups = groups(&chart.lines, &names, panel, None);
+        for g in &groups {
+            ranking(&mut p, g, unit, true);
+        }
+        each(&mut p, &groups, unit);
     } else {
         let (name, r) = runs.iter().find(|(n, _)| Some(*n) == current).unwrap_or(first);
         let scene = scene_description(r, view)?;

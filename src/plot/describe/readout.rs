@@ -2,8 +2,9 @@
 //! the same lines the charts draw (full resolution, one point a sample), as one
 //! sentence for the page to read out while its time slider moves.
 
-use super::run::{data_lines, every, is_reference, primary_lines, scale_of, write_line_name};
-use super::words::{before, unit_of, without_unit, Text};
+use super::compare::groups;
+use super::run::{main_lines, scale_of};
+use super::words::Text;
 use crate::plot::{
     compare_time_chart, cursor_time, full_width, time_chart, ComparePanel, Line, PlotError, RunPanel, Variant, View,
 };
@@ -30,18 +31,11 @@ pub fn run_readout(r: &crate::model::Results, panels: &[RunPanel], view: &View) 
     for &panel in panels {
         let Some(chart) = time_chart(r, panel, view, full_width(r)) else { continue };
         let chart = chart?;
-        let unit = unit_of(&chart.y_label);
-        for line in chart.lines.iter().filter(|l| !is_reference(l)).take(primary_lines(panel)) {
+        for line in main_lines(&chart) {
             part(&mut t, &mut first, ", ");
-            match panel {
-                RunPanel::Replay => t.s("tip error"),
-                _ => {
-                    write_line_name(&mut t, panel, line);
-                    &mut t
-                }
-            };
+            t.s(&line.name);
             match value_at(line, i) {
-                Some(v) => t.s(" ").n(v, unit),
+                Some(v) => t.s(" ").n(v, line.unit),
                 None => t.s(": the replay has stopped"),
             };
         }
@@ -61,24 +55,13 @@ pub fn comparison_readout(runs: &[Variant], panels: &[ComparePanel], view: &View
     for &panel in panels {
         let Some(chart) = compare_time_chart(runs, "variant", panel, view, full_width(first_run.1)) else { continue };
         let chart = chart?;
-        let unit = unit_of(&chart.y_label);
-        let lines = data_lines(&chart);
-        // The torques chart tau1 solid and tau2 dashed, in pairs; the others one line a variant.
-        let (series, stride) = match panel {
-            ComparePanel::Torque => (chart.extra_legend.len(), 2),
-            _ => (1, 1),
-        };
-        for g in 0..series {
+        let names: Vec<&str> = runs.iter().map(|(n, _)| *n).collect();
+        // Each series (tau1 and tau2 of the torques, one of the others) with every variant's value.
+        for g in groups(&chart.lines, &names, panel, Some(&chart)) {
             part(&mut t, &mut first, "; ");
-            match panel {
-                ComparePanel::Torque => t.s(before(&chart.extra_legend[g].0, " ")),
-                ComparePanel::Replay => t.s("tip error"),
-                _ => t.s(without_unit(&chart.y_label)),
-            };
-            t.s(" (").s(unit).s(") ");
-            let shown = every(&lines, g, stride);
-            let n = runs.len().min(shown.len());
-            for (k, ((variant, _), line)) in runs.iter().zip(shown).enumerate() {
+            t.s(g.name).s(" (").s(chart.y.unit).s(") ");
+            let n = g.lines.len();
+            for (k, (variant, line)) in g.lines.iter().enumerate() {
                 t.item(k, n).s(variant);
                 match value_at(line, i) {
                     Some(v) => t.s(" ").g(v),

@@ -2,36 +2,24 @@
 //! resolution, the beam shapes from their chart, the scene from the series it draws.
 
 use super::stop::stop_sentence;
-use super::words::{before, extremes, matching_mode, oscillation, sign_changes, unit_of, Extremes, Oscillation, Text};
+use super::words::{extremes, matching_mode, oscillation, sign_changes, Extremes, Oscillation, Text};
 use super::Description;
 use crate::model::choice::Choice;
 use crate::model::Results;
 use crate::plot::{
-    at, auto_exaggeration, beam_chart, full_width, sample_index, time_chart, Line, PlotError, RunPanel, TimeChart, View,
+    at, auto_exaggeration, beam_chart, full_width, sample_index, time_chart, BandKind, Line, PlotError, Role, RunPanel,
+    TimeChart, View,
 };
 
-/// How many of a time chart's lines are its main series (described in full and read
-/// out at the cursor); the others are summarised by their peaks.
-pub(super) fn primary_lines(panel: RunPanel) -> usize {
-    match panel {
-        RunPanel::Torque | RunPanel::FlexTorque => 2,
-        _ => 1,
-    }
-}
-
-/// Writes the name of a line in words: its label without the magnification it is
-/// drawn with; the replay's line (labelled by the torques it replays) as the tip error.
-pub(super) fn write_line_name(t: &mut Text, panel: RunPanel, line: &Line) {
-    if panel == RunPanel::Replay {
-        t.s("the tip error with the ");
-    }
-    t.s(before(&line.label, ", x "));
-}
-
-/// The name of a line in words, as [`write_line_name`] writes it.
-pub(super) fn line_name(panel: RunPanel, line: &Line) -> String {
+/// The name of a main line in a description: its own; the replay's tip error with
+/// the torques its legend names ("the tip error with the flexible torques").
+fn described_name(panel: RunPanel, line: &Line) -> String {
     let mut t = Text::default();
-    write_line_name(&mut t, panel, line);
+    if panel == RunPanel::Replay {
+        t.s("the ").s(&line.name).s(" with the ").s(&line.label);
+    } else {
+        t.s(&line.name);
+    }
     t.into_string()
 }
 
@@ -50,28 +38,9 @@ pub(super) fn data(line: &Line) -> Vec<(f64, f64)> {
     line.points.iter().map(|(t, y)| (*t, y / scale)).collect()
 }
 
-/// A line of constant value: a reference (the replay's stop), not data.
-#[inline(never)]
-pub(super) fn is_reference(line: &Line) -> bool {
-    let mut ys = line.points.iter().map(|p| p.1);
-    ys.next().is_some_and(|first| ys.all(|y| y == first)) && line.dashed
-}
-
-/// The lines of a chart but its references (the data lines, in order).
-pub(super) fn data_lines(chart: &TimeChart) -> Vec<&Line> {
-    chart.lines.iter().filter(|l| !is_reference(l)).collect()
-}
-
-/// Every `stride`-th of `lines` from `first` on: one series of a comparison's chart,
-/// which draws each variant's lines together (tau1 and tau2 in pairs).
-pub(super) fn every<'a>(lines: &[&'a Line], first: usize, stride: usize) -> Vec<&'a Line> {
-    let mut out = Vec::new();
-    let mut i = first;
-    while let Some(line) = lines.get(i) {
-        out.push(*line);
-        i += stride;
-    }
-    out
+/// The main lines of a chart (described in full, read out at the cursor, played), in order.
+pub(super) fn main_lines(chart: &TimeChart) -> Vec<&Line> {
+    chart.lines.iter().filter(|l| l.role == Role::Main).collect()
 }
 
 /// The hold after the motion: where the beam's free vibration starts, the modes, and
@@ -154,7 +123,7 @@ fn motion_sentence(p: &mut Text, motion: &[(&str, &[(f64, f64)])], unit: &str) {
 pub(super) fn bands_sentence(p: &mut Text, chart: &TimeChart) {
     let mut labels: Vec<&str> = Vec::new();
     for b in &chart.bands {
-        if b.label != "hold" && !labels.contains(&b.label.as_str()) {
+        if b.kind != BandKind::Hold && !labels.contains(&b.label.as_str()) {
             labels.push(&b.label);
         }
     }
@@ -164,7 +133,7 @@ pub(super) fn bands_sentence(p: &mut Text, chart: &TimeChart) {
         let mut spans = chart.bands.iter().filter(|b| b.label == *label);
         let Some(first) = spans.next() else { continue };
         let count = 1 + spans.count();
-        if label.starts_with("stopped") {
+        if first.kind == BandKind::ReplayStopped {
             p.s("the replay ").s(label).s(", shaded after");
             continue;
         }
@@ -183,18 +152,16 @@ pub(super) fn bands_sentence(p: &mut Text, chart: &TimeChart) {
 /// A time chart in words: its axes, its main lines' extremes and last values, the
 /// warnings' spans, the hold's oscillation, the sign changes, the other lines' peaks.
 pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<&Hold>) -> Description {
-    let unit = unit_of(&chart.y_label);
+    let unit = chart.y.unit;
     let mut label = Text::default();
     label.s(&chart.title).s(" against time, 0 to ").t(chart.t_end);
     let mut p = Text::default();
     let m = p.sentence();
     p.s(&chart.title).s(" (").s(unit).s(") against time, 0 to ").t(chart.t_end).s(".");
     p.require(m);
-    let lines = data_lines(chart);
-    let (main_lines, rest) = lines.split_at(primary_lines(panel).min(lines.len()));
     let mut main: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-    for line in main_lines {
-        main.push((line_name(panel, line), data(line)));
+    for line in main_lines(chart) {
+        main.push((described_name(panel, line), data(line)));
     }
     // With a hold, a torque chart's figures are the motion's, before the stop (§6.1).
     let motion: Vec<(&str, &[(f64, f64)])> =
@@ -217,8 +184,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     // stop's sentence it is offered.
     for line in chart.lines.iter().filter(|l| scale_of(l) != 1.0) {
         let m = p.sentence();
-        write_line_name(&mut p, RunPanel::Torque, line);
-        p.s(" is drawn magnified x ").g(scale_of(line)).s(".");
+        p.s(&line.name).s(" is drawn magnified x ").g(scale_of(line)).s(".");
         if stop.is_some() {
             p.offer(m);
         } else {
@@ -250,7 +216,7 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     }
     p.offer(m);
     let mut peaks: Vec<(&Line, Extremes)> = Vec::new();
-    for line in rest {
+    for line in chart.lines.iter().filter(|l| matches!(l.role, Role::Rigid | Role::Other)) {
         if let Some(e) = extremes(before_stop(chart, &data(line))) {
             peaks.push((line, e));
         }
@@ -258,20 +224,15 @@ pub(super) fn time_description(chart: &TimeChart, panel: RunPanel, hold: Option<
     let m = p.sentence();
     for (i, (line, e)) in peaks.iter().enumerate() {
         p.s(if i == 0 { "Peaks: " } else { "" }).item(i, peaks.len());
-        if line.label.starts_with('|') {
-            p.s(&line.label);
-        } else {
-            p.s("|").s(&line.label).s("|");
-        }
-        p.s(" ").n(e.peak.1.abs(), unit).s(" at ").t(e.peak.0);
+        p.s("|").s(&line.name).s("| ").n(e.peak.1.abs(), line.unit).s(" at ").t(e.peak.0);
     }
     if !peaks.is_empty() {
         p.s(".");
     }
     p.offer(m);
-    for r in chart.lines.iter().filter(|l| is_reference(l)) {
+    for r in chart.lines.iter().filter(|l| l.role == Role::Reference) {
         let m = p.sentence();
-        p.s("A dashed line marks the ").s(&r.label).s(".");
+        p.s("A dashed line marks the ").s(&r.name).s(".");
         p.offer(m);
     }
     Description { label: label.into_string(), description: p.into_string() }
@@ -326,7 +287,7 @@ fn beam_description(r: &Results, view: &View) -> Result<Description, PlotError> 
     let chart = beam_chart(r, view)?;
     let now = sample_index(r, view)?;
     let t_now = at(&r.t, now, "t")?;
-    let unit = unit_of(&chart.y_label);
+    let unit = chart.y.unit;
     let mut label = Text::default();
     label.s("Beam shape w(x) along link 2 at six times and now, ").t(t_now);
     let mut p = Text::default();
@@ -350,7 +311,7 @@ fn beam_description(r: &Results, view: &View) -> Result<Description, PlotError> 
     }
     if let Some((l, (x, w))) = most {
         let m = p.sentence();
-        p.s("Of the six, the shape at ").s(&l.label).s(" bends most: ").n(w, unit).s(" at x = ").n(x, "m").s(".");
+        p.s("Of the six, the shape at ").s(&l.name).s(" bends most: ").n(w, unit).s(" at x = ").n(x, "m").s(".");
         p.offer(m);
     }
     Ok(Description { label: label.into_string(), description: p.into_string() })

@@ -6,9 +6,12 @@
 
 use serde::Serialize;
 
-use super::run::{data_lines, every, is_reference, line_name, primary_lines, scale_of};
-use super::words::{unit_of, without_unit, Text};
-use crate::plot::{compare_time_chart, time_chart, ComparePanel, Line, PlotError, RunPanel, TimeChart, Variant, View};
+use super::compare::groups;
+use super::run::{main_lines, scale_of};
+use super::words::Text;
+use crate::plot::{
+    compare_time_chart, time_chart, ComparePanel, Line, PlotError, Role, RunPanel, TimeChart, Variant, View,
+};
 
 /// The time buckets a series is thinned to (at most two points each, the ends kept):
 /// a few hundred points, enough for a tone of 2 to 5 s to follow every swing a chart
@@ -58,7 +61,7 @@ fn range_of(chart: &TimeChart) -> (f64, f64) {
     if let Some(range) = &chart.range {
         return range.span;
     }
-    let ys = chart.lines.iter().filter(|l| !is_reference(l)).flat_map(|l| l.points.iter().map(|p| p.1));
+    let ys = chart.lines.iter().filter(|l| l.role != Role::Reference).flat_map(|l| l.points.iter().map(|p| p.1));
     let (lo, hi) =
         ys.filter(|y| y.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| (lo.min(y), hi.max(y)));
     if lo <= hi {
@@ -76,7 +79,7 @@ fn sound_of(chart: &TimeChart, mut series: Vec<SoundSeries>) -> Sound {
             s.y.iter_mut().for_each(|y| *y = y.max(range.0).min(range.1));
         }
     }
-    Sound { title: chart.title.clone(), unit: unit_of(&chart.y_label).to_string(), t_end: chart.t_end, range, series }
+    Sound { title: chart.title.clone(), unit: chart.y.unit.to_string(), t_end: chart.t_end, range, series }
 }
 
 /// The main series of a run's time chart (those its description and readout name:
@@ -85,12 +88,8 @@ pub fn run_sound(r: &crate::model::Results, panel: RunPanel, view: &View) -> Res
     let Some(chart) = time_chart(r, panel, view, SOUND_BUCKETS) else { return Ok(None) };
     let chart = chart?;
     let mut main = Vec::new();
-    for l in data_lines(&chart).into_iter().take(primary_lines(panel)) {
-        let name = match panel {
-            RunPanel::Replay => "tip error".to_string(),
-            _ => line_name(panel, l),
-        };
-        main.push(series(name, l));
+    for l in main_lines(&chart) {
+        main.push(series(l.name.clone(), l));
     }
     Ok(Some(sound_of(&chart, main)))
 }
@@ -101,17 +100,15 @@ pub fn run_sound(r: &crate::model::Results, panel: RunPanel, view: &View) -> Res
 pub fn comparison_sound(runs: &[Variant], panel: ComparePanel, view: &View) -> Result<Option<Sound>, PlotError> {
     let Some(chart) = compare_time_chart(runs, "variant", panel, view, SOUND_BUCKETS) else { return Ok(None) };
     let chart = chart?;
-    // The torques chart draws tau1 solid and tau2 dashed for each variant, in pairs.
-    let (name, stride) = match panel {
-        ComparePanel::Torque => (if view.motor { "u1" } else { "tau1" }, 2),
-        ComparePanel::Replay => ("tip error", 1),
-        _ => (without_unit(&chart.y_label), 1),
-    };
+    let names: Vec<&str> = runs.iter().map(|(n, _)| *n).collect();
     let mut each = Vec::new();
-    for ((variant, _), line) in runs.iter().zip(every(&data_lines(&chart), 0, stride)) {
-        let mut t = Text::default();
-        t.s(name).s(", ").s(variant);
-        each.push(series(t.into_string(), line));
+    // The first series (tau1 or u1 of the torques) of each variant.
+    if let Some(g) = groups(&chart.lines, &names, panel, Some(&chart)).first() {
+        for (variant, line) in &g.lines {
+            let mut t = Text::default();
+            t.s(g.name).s(", ").s(variant);
+            each.push(series(t.into_string(), line));
+        }
     }
     Ok(Some(sound_of(&chart, each)))
 }

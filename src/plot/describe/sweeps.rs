@@ -2,7 +2,7 @@
 //! the swept value, where it is largest and smallest, and the refused values (the
 //! chart's gaps).
 
-use super::words::{extremes, parenthesised_unit, unit_of, without_unit, Text};
+use super::words::{extremes, Text};
 use super::Description;
 use crate::model::sweep::SweepRow;
 use crate::plot::sweep::{sweep_charts, SweepAxis, SweepPanel};
@@ -72,7 +72,7 @@ fn line_sentence(p: &mut Text, line: &Line, values: &[f64], unit: &str, x_unit: 
         .collect();
     sort_by_value(&mut points);
     let m = p.sentence();
-    p.s(&line.label);
+    p.s(&line.name);
     let (Some(e), Some(&first)) = (extremes(&points), points.first()) else {
         p.s(" has no value at any swept value.");
         return p.require(m);
@@ -104,8 +104,7 @@ fn line_sentence(p: &mut Text, line: &Line, values: &[f64], unit: &str, x_unit: 
 pub fn sweep_description(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> Description {
     let charts = sweep_charts(panel, rows, axis);
     let values: Vec<f64> = rows.iter().map(|r| r.value).collect();
-    let x_unit = parenthesised_unit(&axis.label).unwrap_or("");
-    let x_name = without_unit(&axis.label);
+    let (x_name, x_unit) = (axis.name, axis.unit);
     let mut range = Text::default();
     match (values.first(), values.last()) {
         (Some(a), Some(b)) if values.len() > 1 => {
@@ -127,14 +126,14 @@ pub fn sweep_description(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis)
     let mut p = Text::default();
     let mut label = Text::default();
     for chart in &charts {
-        let unit = unit_of(&chart.y_label);
         label = Text::default();
         label.s(&chart.title).s(" against ").s(x_name).s(", ").s(&range);
         let m = p.sentence();
-        p.s(&chart.title).s(" (").s(unit).s(") against ").s(&axis.label).s(": ").s(&range).s(spacing).s(".");
+        p.s(&chart.title).s(" (").s(chart.y.unit).s(") against ").s(&chart.x.label()).s(": ").s(&range);
+        p.s(spacing).s(".");
         p.require(m);
         for line in &chart.lines {
-            line_sentence(&mut p, line, &values, unit, x_unit);
+            line_sentence(&mut p, line, &values, line.unit, x_unit);
         }
     }
     let refused: Vec<f64> = rows.iter().filter(|r| r.error.is_some()).map(|r| r.value).collect();

@@ -6,7 +6,7 @@
 use std::borrow::Cow;
 
 use super::stop::{write_compare_stop, write_stop};
-use super::words::{parenthesised_unit, unit_of, without_unit, Text};
+use super::words::Text;
 use super::{DataTable, TableColumn};
 use crate::model::choice::Choice;
 use crate::model::sweep::SweepRow;
@@ -219,15 +219,12 @@ pub fn comparison_table(
 /// units) and each figure (null for a refused value).
 pub fn sweep_table(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> DataTable {
     let charts = sweep_charts(panel, rows, axis);
-    let value = TableColumn {
-        name: without_unit(&axis.label).to_string(),
-        unit: parenthesised_unit(&axis.label).unwrap_or("").to_string(),
-    };
+    let value = TableColumn { name: axis.name.to_string(), unit: axis.unit.to_string() };
     let mut columns = vec![value];
     let mut figures: Vec<Vec<f64>> = Vec::new();
     for chart in &charts {
         for line in &chart.lines {
-            columns.push(TableColumn { name: line.label.clone(), unit: unit_of(&chart.y_label).to_string() });
+            columns.push(TableColumn { name: line.name.clone(), unit: line.unit.to_string() });
             figures.push(line.points.iter().map(|p| p.1).collect());
         }
     }

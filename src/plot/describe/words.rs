@@ -1,6 +1,7 @@
-//! The phrases of the descriptions: the units of the axes' labels, and what a series
-//! does (its extremes, its sign changes, its oscillation in the hold), measured on the
-//! points a chart draws. The text itself is written by [`Text`].
+//! The phrases of the descriptions: what a series does (its extremes, its sign
+//! changes, its oscillation in the hold), measured on the points a chart draws. The
+//! text itself is written by [`Text`]; the names and units it writes are the series'
+//! own fields, never read out of a label.
 
 pub use super::text::{sig3, with_unit, Text};
 
@@ -15,32 +16,6 @@ pub const SIGN_NOISE: f64 = 1e-9;
 /// An oscillation smaller than this fraction of the series' largest magnitude is
 /// not described (it is rounding, not vibration).
 pub const OSCILLATION_FLOOR: f64 = 1e-6;
-
-/// The unit of an axis label: what its last parentheses hold ("torque (N m)" gives
-/// "N m"), or the whole label for a label that is a unit ("mm", "% of l2").
-pub fn unit_of(label: &str) -> &str {
-    parenthesised_unit(label).unwrap_or(label)
-}
-
-/// What the last parentheses of a label hold, if it ends with them.
-pub fn parenthesised_unit(label: &str) -> Option<&str> {
-    let inner = label.strip_suffix(')')?;
-    let open = inner.rfind(" (")?;
-    Some(&inner[open + 2..])
-}
-
-/// The label without its unit in parentheses ("torque (N m)" gives "torque").
-pub fn without_unit(label: &str) -> &str {
-    match parenthesised_unit(label) {
-        Some(unit) => label[..label.len() - unit.len() - 3].trim_end(),
-        None => label,
-    }
-}
-
-/// What comes before the first `pattern` in `text`, or all of it.
-pub fn before<'a>(text: &'a str, pattern: &str) -> &'a str {
-    text.find(pattern).map_or(text, |i| &text[..i])
-}
 
 /// Words in a text, as a reader counts them (runs of non-space).
 pub fn word_count(text: &str) -> usize {
@@ -159,13 +134,6 @@ pub fn matching_mode(period: f64, omega: &[f64]) -> Option<(usize, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_labels_unit_is_what_its_last_parentheses_hold() {
-        assert_eq!((unit_of("torque (N m)"), unit_of("mm"), without_unit("fn (N)")), ("N m", "mm", "fn"));
-        assert_eq!((parenthesised_unit("a (b) c"), without_unit("fx (N) (x 2)")), (None, "fx (N)"));
-        assert_eq!((before("tau1, x 10", ", x "), before("fn", ", x ")), ("tau1", "fn"));
-    }
 
     #[test]
     fn a_sine_with_a_faster_ripple_has_the_sines_period_and_a_sine_its_zeros_as_sign_changes() {
