@@ -7,6 +7,7 @@ use plotters::prelude::*;
 use super::describe::text::Text;
 use super::layout::{self, Drawn, Frame, LegendEntry};
 use super::stop::{MotionRange, CLIPPED};
+use super::style::{self, Style};
 use super::{fail, palette, PlotError};
 
 /// What a series is to the chart that draws it.
@@ -62,8 +63,8 @@ pub struct Line {
     pub label: String,
     /// Colour.
     pub color: RGBColor,
-    /// Dashed (rigid, reference) or solid.
-    pub dashed: bool,
+    /// Its dash pattern and marker (no two lines of a chart share one).
+    pub style: Style,
     /// Stroke width, px.
     pub width: u32,
     /// The points, in data coordinates; a non-finite y breaks the line (a gap).
@@ -82,7 +83,7 @@ impl Line {
             variant: None,
             label: name.to_string(),
             color,
-            dashed: false,
+            style: Style::SOLID,
             width: 2,
             points,
             scale: 1.0,
@@ -99,9 +100,9 @@ impl Line {
         Line { label, ..self }
     }
 
-    /// The line dashed.
-    pub fn dashed(self) -> Self {
-        Line { dashed: true, ..self }
+    /// The line drawn in `style`.
+    pub fn styled(self, style: Style) -> Self {
+        Line { style, ..self }
     }
 }
 
@@ -146,8 +147,8 @@ pub struct TimeChart {
     pub cursor: Option<f64>,
     /// The time axis runs from 0 to this, s (the end of the hold).
     pub t_end: f64,
-    /// Legend entries beyond one per labelled line (e.g. what dashes mean).
-    pub extra_legend: Vec<(String, bool)>,
+    /// Legend entries beyond one per labelled line (what dashes mean), each with its sample's style.
+    pub extra_legend: Vec<(String, Style)>,
     /// Whether every labelled line gets its own legend entry.
     pub legend_per_line: bool,
     /// With a hold, the range of the torques before the stop, which the y axis spans
@@ -243,7 +244,7 @@ fn line_entries(lines: &[Line], line_px: u32) -> Vec<LegendEntry> {
     let mut out: Vec<LegendEntry> = Vec::new();
     for l in lines.iter().filter(|l| !l.label.is_empty()) {
         if !out.iter().any(|e| e.label == l.label) {
-            out.push(LegendEntry::line(&l.label, l.color, l.dashed, l.width.max(line_px)));
+            out.push(LegendEntry::line(&l.label, l.color, l.style, l.width.max(line_px)));
         }
     }
     out
@@ -258,7 +259,7 @@ fn draw_lines<DB: DrawingBackend>(
     drawn: &mut Drawn,
 ) -> Result<(), PlotError> {
     for line in lines {
-        let style = line.color.stroke_width(line.width.max(line_px));
+        let stroke = (line.color, line.width.max(line_px));
         let clamped: Vec<(f64, f64)>;
         let points = match clip {
             Some((lo, hi)) => {
@@ -272,11 +273,7 @@ fn draw_lines<DB: DrawingBackend>(
             if segment.is_empty() {
                 continue;
             }
-            if line.dashed {
-                chart.draw_series(DashedLineSeries::new(segment.iter().copied(), 6, 4, style)).map_err(fail)?;
-            } else {
-                chart.draw_series(LineSeries::new(segment.iter().copied(), style)).map_err(fail)?;
-            }
+            style::draw_line(chart, segment, stroke, line.style)?;
         }
         layout::record_curve(chart, points, drawn);
     }
@@ -344,8 +341,8 @@ pub(crate) fn draw_time<DB: DrawingBackend>(
     };
     let t1 = if c.t_end > 0.0 { c.t_end } else { 1.0 };
     let mut entries = if c.legend_per_line { line_entries(&c.lines, line_px) } else { Vec::new() };
-    for (label, dashed) in &c.extra_legend {
-        entries.push(LegendEntry::line(label, palette::INK, *dashed, 2u32.max(line_px)));
+    for (label, style) in &c.extra_legend {
+        entries.push(LegendEntry::line(label, palette::INK, *style, 2u32.max(line_px)));
     }
     for b in &c.bands {
         if !entries.iter().any(|e| e.label == b.label) {

@@ -6,11 +6,11 @@
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::Serialize;
 
+use super::style::{self, Style};
 use super::{fail, palette, PlotError};
 
 /// The text style of every chart (the family as plotters' enum: naming it by text
@@ -68,18 +68,18 @@ pub(crate) enum Sample {
 pub(crate) struct LegendEntry {
     pub label: String,
     pub color: RGBColor,
-    pub dashed: bool,
+    pub style: Style,
     pub width: u32,
     pub sample: Sample,
 }
 
 impl LegendEntry {
-    pub(crate) fn line(label: &str, color: RGBColor, dashed: bool, width: u32) -> Self {
-        LegendEntry { label: label.to_string(), color, dashed, width, sample: Sample::Line }
+    pub(crate) fn line(label: &str, color: RGBColor, style: Style, width: u32) -> Self {
+        LegendEntry { label: label.to_string(), color, style, width, sample: Sample::Line }
     }
 
     pub(crate) fn band(label: &str, color: RGBColor) -> Self {
-        LegendEntry { label: label.to_string(), color, dashed: false, width: 1, sample: Sample::Swatch }
+        LegendEntry { label: label.to_string(), color, style: Style::SOLID, width: 1, sample: Sample::Swatch }
     }
 
     pub(crate) fn marker(label: &str, color: RGBColor) -> Self {
@@ -208,13 +208,7 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
                     x + sample + pad
                 }
                 Sample::Line => {
-                    let stroke = e.color.stroke_width(e.width);
-                    let (a, b) = ((x, y), (x + sample, y));
-                    if e.dashed {
-                        area.draw(&DashedPathElement::new(vec![a, b], 5, 3, stroke)).map_err(fail)?;
-                    } else {
-                        area.draw(&PathElement::new(vec![a, b], stroke)).map_err(fail)?;
-                    }
+                    style::draw_sample(area, (x, y, sample), (e.color, e.width), e.style)?;
                     x + sample + pad
                 }
                 Sample::Note => x,

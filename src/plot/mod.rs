@@ -20,6 +20,7 @@ mod panels;
 mod replay;
 mod scene;
 mod stop;
+pub mod style;
 pub mod sweep;
 pub mod views;
 
@@ -29,6 +30,7 @@ use plotters::prelude::*;
 use crate::model::beam::mode_shape;
 use crate::model::{Results, WarningKind};
 use stop::Torque;
+use style::{Dash, Marker, Style, VARIANT_MARKERS};
 
 pub use chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
@@ -172,7 +174,11 @@ pub(crate) fn t_end(r: &Results) -> f64 {
 /// The axis of the torque charts.
 const TORQUE: Axis = Axis { name: "torque", unit: "N m" };
 
-/// Joint torques against time: flexible solid, rigid dashed (or the motor torques).
+/// The style of joint 1's and joint 2's lines in a chart of one run: joint 2's marked with circles.
+const JOINTS: [Style; 2] = [Style::SOLID, Style::SOLID.marked(Marker::Circle)];
+
+/// Joint torques against time: flexible solid, rigid dashed, joint 2's marked with
+/// circles (or the motor torques, u2's marked).
 /// With a hold, the range is the motion's and the stop's impulses are marked
 /// (docs/model.md §6.1).
 pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
@@ -191,8 +197,8 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
     let torques = &all[..if view.motor { 2 } else { 4 }];
     let mut lines = Vec::new();
     for (i, s) in torques.iter().enumerate() {
-        let line = Line::new(s.name, TORQUE.unit, s.color, downsample(&r.t, s.values, width));
-        lines.push(if i >= 2 { line.role(Role::Rigid).dashed() } else { line });
+        let line = Line::new(s.name, TORQUE.unit, s.color, downsample(&r.t, s.values, width)).styled(JOINTS[i % 2]);
+        lines.push(if i >= 2 { line.role(Role::Rigid).styled(JOINTS[i % 2].dashed_as(Dash::LongDash)) } else { line });
     }
     let mut chart = one_run_chart(r, view, title, TORQUE, lines)?;
     chart.range = stop::motion_range(r, torques, true);
@@ -201,16 +207,18 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
 
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
 pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let other = |name: &str, color, values: &[f64], dash| {
+        Line::new(name, "N", color, downsample(&r.t, values, width)).role(Role::Other).styled(Style::dashed(dash))
+    };
     let mut lines = vec![
         Line::new("fn", "N", palette::INK, downsample(&r.t, &r.f_normal, width)),
-        Line::new("fx", "N", palette::BLUE, downsample(&r.t, &r.fx, width)).role(Role::Other),
-        Line::new("fy", "N", palette::VERMILLION, downsample(&r.t, &r.fy, width)).role(Role::Other),
+        other("fx", palette::BLUE, &r.fx, Dash::ShortDash),
+        other("fy", palette::VERMILLION, &r.fy, Dash::DashDot),
     ];
     if view.wrist {
         let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect();
         // Its peak is said as |wrist|: the name between bars.
-        let line = Line::new("wrist", "N", palette::GREEN, downsample(&r.t, &wrist, width));
-        lines.push(line.role(Role::Other).labelled("|wrist|".to_string()).dashed());
+        lines.push(other("wrist", palette::GREEN, &wrist, Dash::LongDash).labelled("|wrist|".to_string()));
     }
     one_run_chart(r, view, "Contact force", Axis { name: "force", unit: "N" }, lines)
 }
@@ -260,11 +268,12 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
         Torque { scale: scales[0], ..Torque::of(r, &labels[0], palette::BLUE, &parts[0]) },
         Torque { scale: scales[1], ..Torque::of(r, &labels[1], palette::VERMILLION, &parts[1]) },
     ];
-    let line = |s: &Torque, name: &str| Line {
-        scale: s.scale,
-        ..Line::new(name, TORQUE.unit, s.color, downsample(&r.t, s.values, width)).labelled(s.name.to_string())
+    let line = |j: usize| {
+        let s = &torques[j];
+        let line = Line::new(names[j], TORQUE.unit, s.color, downsample(&r.t, s.values, width));
+        Line { scale: s.scale, ..line.labelled(s.name.to_string()).styled(JOINTS[j]) }
     };
-    let lines = vec![line(&torques[0], names[0]), line(&torques[1], names[1])];
+    let lines = vec![line(0), line(1)];
     let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", TORQUE, lines)?;
     chart.range = stop::motion_range(r, &torques, true);
     Ok(chart)
@@ -305,7 +314,12 @@ pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
 /// One variant of a comparison: its option name and its results.
 pub type Variant<'a> = (&'a str, &'a Results);
 
-/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour = variant.
+/// The style of variant `i`'s lines in a comparison: its marker (its colour's partner).
+pub(crate) fn variant_style(i: usize) -> Style {
+    Style::SOLID.marked(VARIANT_MARKERS[i % VARIANT_MARKERS.len()])
+}
+
+/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour and marker = variant.
 /// With a hold, the range is the motion's and the stop's impulses are marked
 /// (docs/model.md §6.1).
 pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: usize) -> Result<TimeChart, PlotError> {
@@ -317,8 +331,8 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
         let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
         let first = Line::new(la, TORQUE.unit, color, downsample(&r.t, a, width)).labelled(name.to_string());
         let second = Line::new(lb, TORQUE.unit, color, downsample(&r.t, b, width)).labelled(String::new());
-        lines.push(Line { variant: Some(i), ..first });
-        lines.push(Line { variant: Some(i), ..second.dashed() });
+        lines.push(Line { variant: Some(i), ..first.styled(variant_style(i)) });
+        lines.push(Line { variant: Some(i), ..second.styled(variant_style(i).dashed_as(Dash::LongDash)) });
         torques.push(Torque::of(r, name, color, a));
         torques.push(Torque::of(r, name, color, b));
     }
@@ -331,7 +345,10 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
         bands: Vec::new(),
         cursor: first.map(|r| cursor_time(r, view)).transpose()?,
         t_end: first.map_or(1.0, t_end),
-        extra_legend: vec![(format!("{la} solid"), false), (format!("{lb} dashed"), true)],
+        extra_legend: vec![
+            (format!("{la} solid"), Style::SOLID),
+            (format!("{lb} dashed"), Style::dashed(Dash::LongDash)),
+        ],
         legend_per_line: true,
         range: first.and_then(|r| stop::motion_range(r, &torques, false)),
     })
@@ -345,7 +362,7 @@ pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usi
         .map(|(i, (name, r))| {
             let color = palette::VARIANTS[i % palette::VARIANTS.len()];
             let line = Line::new("fn", "N", color, downsample(&r.t, &r.f_normal, width)).labelled(name.to_string());
-            Line { variant: Some(i), ..line }
+            Line { variant: Some(i), ..line.styled(variant_style(i)) }
         })
         .collect();
     let first = runs.first().map(|(_, r)| *r);
@@ -385,10 +402,19 @@ pub fn beam_chart(r: &Results, view: &View) -> Result<XyChart, PlotError> {
     let last = last_index(r)?;
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
+    // Six styles besides the solid line of now.
+    let styles = [
+        Style::dashed(Dash::LongDash),
+        Style::dashed(Dash::ShortDash),
+        Style::dashed(Dash::DashDot),
+        Style::dashed(Dash::Dotted),
+        Style::SOLID.marked(Marker::Circle),
+        Style::SOLID.marked(Marker::Square),
+    ];
     let stop = r.t.iter().rposition(|t| *t <= r.params.duration).unwrap_or(last);
-    for (j, color) in colors.iter().enumerate() {
+    for (j, (color, style)) in colors.iter().zip(styles).enumerate() {
         let i = j * stop / 5;
-        lines.push(Line::new(&format!("{:.2} s", at(&r.t, i, "t")?), "mm", *color, shape_mm(r, i)?));
+        lines.push(Line::new(&format!("{:.2} s", at(&r.t, i, "t")?), "mm", *color, shape_mm(r, i)?).styled(style));
     }
     let now = sample_index(r, view)?;
     let mut current = Line::new(&format!("now {:.2} s", at(&r.t, now, "t")?), "mm", palette::INK, shape_mm(r, now)?);
@@ -420,8 +446,8 @@ fn beam_xy(title: String, lines: Vec<Line>, l2: f64) -> XyChart {
     }
 }
 
-/// Draws an x-y chart on a fresh area.
-fn draw_xy_chart<DB: DrawingBackend>(
+/// Draws an x-y chart on the whole drawing area.
+pub fn draw_xy_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &XyChart,
     view: &View,
@@ -443,7 +469,7 @@ pub fn compare_beam_chart(runs: &[Variant], view: &View) -> Result<XyChart, Plot
         l2 = l2.max(r.params.l2);
         let color = palette::VARIANTS[k % palette::VARIANTS.len()];
         let line = Line::new("w", "mm", color, shape_mm(r, i)?).labelled(name.to_string());
-        lines.push(Line { variant: Some(k), ..line });
+        lines.push(Line { variant: Some(k), ..line.styled(variant_style(k)) });
     }
     Ok(beam_xy(format!("Beam shape at t = {time:.2} s"), lines, l2))
 }

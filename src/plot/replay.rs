@@ -4,7 +4,8 @@
 //! from `Results.replay` and the planned `tip_x`, `tip_y`; nothing here replays.
 
 use super::chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart};
-use super::{bands, cursor_time, palette, t_end, PlotError, Variant, View};
+use super::style::{Dash, Style};
+use super::{bands, cursor_time, palette, t_end, variant_style, PlotError, Variant, View};
 use crate::model::choice::Choice;
 use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::results::ReplaySeries;
@@ -52,7 +53,9 @@ const TIP_ERROR: Axis = Axis { name: "tip error", unit: "mm" };
 /// The stop's distance as a dashed reference line over the time axis.
 fn stop_line(t_end: f64) -> Line {
     let points = vec![(0.0, STOP_MM), (t_end, STOP_MM)];
-    Line::new(&format!("stop at {STOP_MM} mm"), TIP_ERROR.unit, palette::GREY, points).role(Role::Reference).dashed()
+    Line::new(&format!("stop at {STOP_MM} mm"), TIP_ERROR.unit, palette::GREY, points)
+        .role(Role::Reference)
+        .styled(Style::dashed(Dash::LongDash))
 }
 
 /// The tip error of the replay against time, mm, with the time after a stop shaded.
@@ -96,7 +99,7 @@ pub fn compare_replay_chart(runs: &[Variant], what: &str, view: &View, width: us
         stopped |= stopped_at(r).is_some();
         let color = palette::VARIANTS[i % palette::VARIANTS.len()];
         let line = Line::new(TIP_ERROR.name, TIP_ERROR.unit, color, downsample(t, &error, width)).labelled(label);
-        lines.push(Line { variant: Some(i), ..line });
+        lines.push(Line { variant: Some(i), ..line.styled(variant_style(i)) });
     }
     let first = runs.first().map(|(_, r)| *r).ok_or_else(|| PlotError("no variant ran".to_string()))?;
     let end = t_end(first);

@@ -10,9 +10,14 @@ use plotters::prelude::*;
 
 use super::layout::{self, Drawn, LegendEntry};
 use super::replay;
+use super::style::{self, Dash, Style};
 use super::{at, fail, palette, sample_index, PlotError, View};
 use crate::model::surface::Surface;
 use crate::model::Results;
+
+/// The planned tip path's style: dotted, so that it stands apart from the surface it
+/// follows and from the replayed path drawn over it, in grey-scale print too.
+const PLANNED: Style = Style::dashed(Dash::Dotted);
 
 /// A round deflection magnification (1, 2 or 5 times a power of ten) that makes the
 /// largest deflection about a tenth of link 2 on screen; never below 1.
@@ -94,13 +99,13 @@ pub fn draw_scene<DB: DrawingBackend>(
     );
     top += layout::caption(area, &title, px + 2, top)?;
     let mut entries = vec![
-        LegendEntry::line("surface at start", palette::GREY, true, 2u32.max(view.line_px)),
-        LegendEntry::line("surface now", palette::GREEN, false, 3),
-        LegendEntry::line("link 2", palette::BLUE, false, 4),
+        LegendEntry::line("surface at start", palette::GREY, Style::dashed(Dash::LongDash), 2u32.max(view.line_px)),
+        LegendEntry::line("surface now", palette::GREEN, Style::SOLID, 3u32.max(view.line_px)),
+        LegendEntry::line("link 2", palette::BLUE, Style::SOLID, 4u32.max(view.line_px)),
     ];
     if let Some(o) = &replayed {
-        entries.push(LegendEntry::line("planned tip path", palette::ORANGE, false, 4));
-        entries.push(LegendEntry::line(&o.label, palette::PURPLE, false, 2u32.max(view.line_px)));
+        entries.push(LegendEntry::line("planned tip path", palette::ORANGE, PLANNED, 4u32.max(view.line_px)));
+        entries.push(LegendEntry::line(&o.label, palette::PURPLE, Style::SOLID, 2u32.max(view.line_px)));
     }
     top += layout::legend_strip(area, &entries, top, px, &mut drawn)?;
 
@@ -138,8 +143,7 @@ pub fn draw_scene<DB: DrawingBackend>(
     let inside = |q: &(f64, f64)| (q.0 - cx).abs() <= hw && (q.1 - cy).abs() <= hh;
     let start: Vec<(f64, f64)> = start.into_iter().filter(inside).collect();
     let now: Vec<(f64, f64)> = now.into_iter().filter(inside).collect();
-    let grey = palette::GREY.stroke_width(2u32.max(view.line_px));
-    chart.draw_series(DashedLineSeries::new(start.iter().copied(), 6, 5, grey)).map_err(fail)?;
+    style::draw_line(&mut chart, &start, (palette::GREY, 2u32.max(view.line_px)), Style::dashed(Dash::LongDash))?;
     chart
         .draw_series(LineSeries::new(now.iter().copied(), palette::GREEN.stroke_width(3u32.max(view.line_px))))
         .map_err(fail)?;
@@ -147,9 +151,7 @@ pub fn draw_scene<DB: DrawingBackend>(
         // The planned path under the replayed one, wider, so both show where they meet.
         let planned: Vec<(f64, f64)> = o.planned.iter().copied().filter(inside).collect();
         let path: Vec<(f64, f64)> = o.replayed.iter().copied().filter(inside).collect();
-        chart
-            .draw_series(LineSeries::new(planned.iter().copied(), palette::ORANGE.stroke_width(4u32.max(view.line_px))))
-            .map_err(fail)?;
+        style::draw_line(&mut chart, &planned, (palette::ORANGE, 4u32.max(view.line_px)), PLANNED)?;
         chart
             .draw_series(LineSeries::new(path.iter().copied(), palette::PURPLE.stroke_width(2u32.max(view.line_px))))
             .map_err(fail)?;
@@ -180,9 +182,9 @@ pub fn draw_scene<DB: DrawingBackend>(
         layout::record_curve(&chart, curve, &mut drawn);
     }
     if let Some(o) = &replayed {
-        let arm = palette::PURPLE.stroke_width(2u32.max(view.line_px));
-        chart.draw_series(DashedLineSeries::new(o.arm.iter().copied(), 7, 4, arm)).map_err(fail)?;
-        chart.draw_series(std::iter::once(Circle::new(o.tip, 11, arm))).map_err(fail)?;
+        let arm = (palette::PURPLE, 2u32.max(view.line_px));
+        style::draw_line(&mut chart, &o.arm, arm, Style::dashed(Dash::LongDash))?;
+        chart.draw_series(std::iter::once(Circle::new(o.tip, 11, arm.0.stroke_width(arm.1)))).map_err(fail)?;
         layout::record_curve(&chart, &o.arm, &mut drawn);
     }
     Ok(drawn)

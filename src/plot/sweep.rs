@@ -7,6 +7,7 @@ use plotters::prelude::*;
 use super::chart::{self, Axis, Line, XyChart};
 use super::describe::text::Text;
 use super::layout::Drawn;
+use super::style::{Dash, Style};
 use super::{fail, palette, PlotError, View};
 use crate::model::choice::choice;
 use crate::model::sweep::{SweepRow, SWEEP_FIGURES};
@@ -115,7 +116,7 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
                 Axis { name: "torque", unit },
                 vec![
                     figure("peak_abs_tau1", "", unit, palette::BLUE, tau1),
-                    figure("peak_abs_tau2", "", unit, palette::VERMILLION, tau2),
+                    figure("peak_abs_tau2", "", unit, palette::VERMILLION, tau2).styled(Style::dashed(Dash::LongDash)),
                 ],
                 rows,
                 axis,
@@ -146,8 +147,10 @@ pub fn sweep_charts(panel: SweepPanel, rows: &[SweepRow], axis: &SweepAxis) -> V
                         palette::BLUE,
                         series(rows, axis, 100.0, |r| r.max_abs_w_over_l2),
                     ),
-                    figure("residual_vibration", " / l2", unit, palette::GREEN, of_l2(|r| r.residual_vibration)),
-                    figure("foreshortening", " / l2", unit, palette::VERMILLION, of_l2(|r| r.foreshortening)),
+                    figure("residual_vibration", " / l2", unit, palette::GREEN, of_l2(|r| r.residual_vibration))
+                        .styled(Style::dashed(Dash::LongDash)),
+                    figure("foreshortening", " / l2", unit, palette::VERMILLION, of_l2(|r| r.foreshortening))
+                        .styled(Style::dashed(Dash::ShortDash)),
                 ],
                 rows,
                 axis,

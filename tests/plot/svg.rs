@@ -6,7 +6,7 @@ use flexarm::plot::{self, downsample, View};
 use flexarm::simulate;
 use plotters::prelude::*;
 
-fn svg_of(draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>)) -> String {
+pub(crate) fn svg_of(draw: impl FnOnce(&DrawingArea<SVGBackend, plotters::coord::Shift>)) -> String {
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, (900, 700)).into_drawing_area();
