@@ -30,7 +30,7 @@ use plotters::prelude::*;
 use crate::model::beam::mode_shape;
 use crate::model::{Results, WarningKind};
 use stop::Torque;
-use style::{Dash, Marker, Style, VARIANT_MARKERS};
+use style::{variant_style, Dash, Style, JOINTS};
 
 pub use chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
@@ -174,9 +174,6 @@ pub(crate) fn t_end(r: &Results) -> f64 {
 /// The axis of the torque charts.
 const TORQUE: Axis = Axis { name: "torque", unit: "N m" };
 
-/// The style of joint 1's and joint 2's lines in a chart of one run: joint 2's marked with circles.
-const JOINTS: [Style; 2] = [Style::SOLID, Style::SOLID.marked(Marker::Circle)];
-
 /// Joint torques against time: flexible solid, rigid dashed, joint 2's marked with
 /// circles (or the motor torques, u2's marked).
 /// With a hold, the range is the motion's and the stop's impulses are marked
@@ -314,11 +311,6 @@ pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
 /// One variant of a comparison: its option name and its results.
 pub type Variant<'a> = (&'a str, &'a Results);
 
-/// The style of variant `i`'s lines in a comparison: its marker (its colour's partner).
-pub(crate) fn variant_style(i: usize) -> Style {
-    Style::SOLID.marked(VARIANT_MARKERS[i % VARIANT_MARKERS.len()])
-}
-
 /// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour and marker = variant.
 /// With a hold, the range is the motion's and the stop's impulses are marked
 /// (docs/model.md §6.1).
@@ -402,17 +394,8 @@ pub fn beam_chart(r: &Results, view: &View) -> Result<XyChart, PlotError> {
     let last = last_index(r)?;
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
-    // Six styles besides the solid line of now.
-    let styles = [
-        Style::dashed(Dash::LongDash),
-        Style::dashed(Dash::ShortDash),
-        Style::dashed(Dash::DashDot),
-        Style::dashed(Dash::Dotted),
-        Style::SOLID.marked(Marker::Circle),
-        Style::SOLID.marked(Marker::Square),
-    ];
     let stop = r.t.iter().rposition(|t| *t <= r.params.duration).unwrap_or(last);
-    for (j, (color, style)) in colors.iter().zip(styles).enumerate() {
+    for (j, (color, style)) in colors.iter().zip(style::BEAM_TIMES).enumerate() {
         let i = j * stop / 5;
         lines.push(Line::new(&format!("{:.2} s", at(&r.t, i, "t")?), "mm", *color, shape_mm(r, i)?).styled(style));
     }

@@ -4,8 +4,8 @@
 //! from `Results.replay` and the planned `tip_x`, `tip_y`; nothing here replays.
 
 use super::chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart};
-use super::style::{Dash, Style};
-use super::{bands, cursor_time, palette, t_end, variant_style, PlotError, Variant, View};
+use super::style::{variant_style, Dash, Style};
+use super::{bands, cursor_time, palette, t_end, PlotError, Variant, View};
 use crate::model::choice::Choice;
 use crate::model::replay::STOP_DISTANCE_M;
 use crate::model::results::ReplaySeries;

@@ -89,6 +89,26 @@ impl Style {
 pub const VARIANT_MARKERS: [Marker; 5] =
     [Marker::None, Marker::Circle, Marker::Square, Marker::Triangle, Marker::Diamond];
 
+/// The styles of joint 1's and joint 2's lines in a chart of one run: joint 2's
+/// marked with discs (the rigid torques are these long-dashed).
+pub const JOINTS: [Style; 2] = [Style::SOLID, Style::SOLID.marked(Marker::Circle)];
+
+/// The styles of the beam's six shapes of the motion, besides the solid line of now.
+pub const BEAM_TIMES: [Style; 6] = [
+    Style::dashed(Dash::LongDash),
+    Style::dashed(Dash::ShortDash),
+    Style::dashed(Dash::DashDot),
+    Style::dashed(Dash::Dotted),
+    Style::SOLID.marked(Marker::Circle),
+    Style::SOLID.marked(Marker::Square),
+];
+
+/// The style of variant `i`'s lines in a comparison: solid with its marker (as its
+/// colour, one a variant); tau2's are these long-dashed.
+pub fn variant_style(i: usize) -> Style {
+    Style::SOLID.marked(VARIANT_MARKERS[i % VARIANT_MARKERS.len()])
+}
+
 /// The markers' spacing in x along a 2 px line, px (a wider line's as much wider).
 const MARKER_SPACING_PX: f64 = 48.0;
 
