@@ -20,6 +20,7 @@ mod panels;
 mod replay;
 mod scene;
 mod stop;
+pub mod style;
 pub mod sweep;
 pub mod views;
 
@@ -29,8 +30,9 @@ use plotters::prelude::*;
 use crate::model::beam::mode_shape;
 use crate::model::{Results, WarningKind};
 use stop::Torque;
+use style::{variant_style, Dash, Style, JOINTS};
 
-pub use chart::{downsample, Band, Line, TimeChart, XyChart};
+pub use chart::{downsample, Axis, Band, BandKind, Line, Role, TimeChart, XyChart};
 pub use layout::{Drawn, PlotBox};
 pub use panels::{compare_time_chart, full_width, panel_named, time_chart, ComparePanel, RunPanel};
 pub use replay::{compare_replay_chart, replay_chart, tip_error_mm};
@@ -153,11 +155,12 @@ pub fn bands(r: &Results) -> Vec<Band> {
     let mut out = Vec::new();
     let t_end = r.t.last().copied().unwrap_or(0.0);
     if t_end > r.params.duration {
-        out.push(Band { from: r.params.duration, to: t_end, color: palette::HOLD, label: "hold".to_string() });
+        let (from, color, kind) = (r.params.duration, palette::HOLD, BandKind::Hold);
+        out.push(Band { from, to: t_end, color, kind, label: "hold".to_string() });
     }
     for w in &r.diagnostics.warnings {
         if let (Some((label, color)), Some(from), Some(to)) = (band_label(w.kind), w.from, w.to) {
-            out.push(Band { from, to, color, label: label.to_string() });
+            out.push(Band { from, to, color, kind: BandKind::Warning, label: label.to_string() });
         }
     }
     out
@@ -168,7 +171,11 @@ pub(crate) fn t_end(r: &Results) -> f64 {
     r.t.last().copied().unwrap_or(r.params.duration)
 }
 
-/// Joint torques against time: flexible solid, rigid dashed (or the motor torques).
+/// The axis of the torque charts.
+const TORQUE: Axis = Axis { name: "torque", unit: "N m" };
+
+/// Joint torques against time: flexible solid, rigid dashed, joint 2's marked with
+/// circles (or the motor torques, u2's marked).
 /// With a hold, the range is the motion's and the stop's impulses are marked
 /// (docs/model.md §6.1).
 pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
@@ -187,25 +194,30 @@ pub fn torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart,
     let torques = &all[..if view.motor { 2 } else { 4 }];
     let mut lines = Vec::new();
     for (i, s) in torques.iter().enumerate() {
-        lines.push(Line { dashed: i >= 2, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) });
+        let line = Line::new(s.name, TORQUE.unit, s.color, downsample(&r.t, s.values, width)).styled(JOINTS[i % 2]);
+        lines.push(if i >= 2 { line.role(Role::Rigid).styled(JOINTS[i % 2].dashed_as(Dash::LongDash)) } else { line });
     }
-    let mut chart = one_run_chart(r, view, title, "torque (N m)", lines)?;
+    let mut chart = one_run_chart(r, view, title, TORQUE, lines)?;
     chart.range = stop::motion_range(r, torques, true);
     Ok(chart)
 }
 
 /// Contact force against time: normal force, fx, fy (and the wrist force magnitude).
 pub fn force_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, PlotError> {
+    let other = |name: &str, color, values: &[f64], dash| {
+        Line::new(name, "N", color, downsample(&r.t, values, width)).role(Role::Other).styled(Style::dashed(dash))
+    };
     let mut lines = vec![
-        Line::solid("fn", palette::INK, downsample(&r.t, &r.f_normal, width)),
-        Line::solid("fx", palette::BLUE, downsample(&r.t, &r.fx, width)),
-        Line::solid("fy", palette::VERMILLION, downsample(&r.t, &r.fy, width)),
+        Line::new("fn", "N", palette::INK, downsample(&r.t, &r.f_normal, width)),
+        other("fx", palette::BLUE, &r.fx, Dash::ShortDash),
+        other("fy", palette::VERMILLION, &r.fy, Dash::DashDot),
     ];
     if view.wrist {
         let wrist: Vec<f64> = r.wrist_fx.iter().zip(&r.wrist_fy).map(|(x, y)| libm::hypot(*x, *y)).collect();
-        lines.push(Line::dashed("|wrist|", palette::GREEN, downsample(&r.t, &wrist, width)));
+        // Its peak is said as |wrist|: the name between bars.
+        lines.push(other("wrist", palette::GREEN, &wrist, Dash::LongDash).labelled("|wrist|".to_string()));
     }
-    one_run_chart(r, view, "Contact force", "force (N)", lines)
+    one_run_chart(r, view, "Contact force", Axis { name: "force", unit: "N" }, lines)
 }
 
 /// A time chart of one run: its bands (hold, lost contact, warnings' spans), the
@@ -214,12 +226,12 @@ fn one_run_chart(
     r: &Results,
     view: &View,
     title: impl Into<String>,
-    y_label: &str,
+    y: Axis,
     lines: Vec<Line>,
 ) -> Result<TimeChart, PlotError> {
     Ok(TimeChart {
         title: title.into(),
-        y_label: y_label.to_string(),
+        y,
         lines,
         bands: bands(r),
         cursor: Some(cursor_time(r, view)?),
@@ -239,7 +251,8 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
     let diff = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| x - y).collect() };
     let mut parts = [diff(&r.tau1, &r.tau1_rigid), diff(&r.tau2, &r.tau2_rigid)];
     let peaks = parts.each_ref().map(|v| r.motion(v).iter().fold(0.0f64, |m, x| m.max(x.abs())));
-    let mut labels = ["tau1 - tau1 rigid".to_string(), "tau2 - tau2 rigid".to_string()];
+    let names = ["tau1 - tau1 rigid", "tau2 - tau2 rigid"];
+    let mut labels = names.map(str::to_string);
     let (small, large) = if peaks[0] < peaks[1] { (0, 1) } else { (1, 0) };
     let mut scales = [1.0; 2];
     if peaks[small] > 0.0 && peaks[large] >= 10.0 * peaks[small] {
@@ -252,9 +265,13 @@ pub fn flex_torque_chart(r: &Results, view: &View, width: usize) -> Result<TimeC
         Torque { scale: scales[0], ..Torque::of(r, &labels[0], palette::BLUE, &parts[0]) },
         Torque { scale: scales[1], ..Torque::of(r, &labels[1], palette::VERMILLION, &parts[1]) },
     ];
-    let line = |s: &Torque| Line { scale: s.scale, ..Line::solid(s.name, s.color, downsample(&r.t, s.values, width)) };
-    let lines = vec![line(&torques[0]), line(&torques[1])];
-    let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", "torque (N m)", lines)?;
+    let line = |j: usize| {
+        let s = &torques[j];
+        let line = Line::new(names[j], TORQUE.unit, s.color, downsample(&r.t, s.values, width));
+        Line { scale: s.scale, ..line.labelled(s.name.to_string()).styled(JOINTS[j]) }
+    };
+    let lines = vec![line(0), line(1)];
+    let mut chart = one_run_chart(r, view, "Flexible part of the joint torques", TORQUE, lines)?;
     chart.range = stop::motion_range(r, &torques, true);
     Ok(chart)
 }
@@ -273,8 +290,8 @@ pub fn deflection_chart(r: &Results, view: &View, width: usize) -> Result<TimeCh
         r,
         view,
         "Deflection at mid-span",
-        "w (mm)",
-        vec![Line::solid("w(l2/2)", palette::BLUE, downsample(&r.t, &mm, width))],
+        Axis { name: "w", unit: "mm" },
+        vec![Line::new("w(l2/2)", "mm", palette::BLUE, downsample(&r.t, &mm, width))],
     )
 }
 
@@ -286,15 +303,15 @@ pub fn modal_chart(r: &Results, view: &View, width: usize) -> Result<TimeChart, 
         r,
         view,
         "Modal part at mid-span, sum v_k zeta_k",
-        "mm",
-        vec![Line::solid("modal part", palette::VERMILLION, downsample(&r.t, &mm, width))],
+        Axis { name: "", unit: "mm" },
+        vec![Line::new("modal part", "mm", palette::VERMILLION, downsample(&r.t, &mm, width))],
     )
 }
 
 /// One variant of a comparison: its option name and its results.
 pub type Variant<'a> = (&'a str, &'a Results);
 
-/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour = variant.
+/// tau1 (solid) and tau2 (dashed), or u1 and u2, of every variant; colour and marker = variant.
 /// With a hold, the range is the motion's and the stop's impulses are marked
 /// (docs/model.md §6.1).
 pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: usize) -> Result<TimeChart, PlotError> {
@@ -304,8 +321,10 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
     for (i, (name, r)) in runs.iter().enumerate() {
         let color = palette::VARIANTS[i % palette::VARIANTS.len()];
         let (a, b) = if view.motor { (&r.motor1, &r.motor2) } else { (&r.tau1, &r.tau2) };
-        lines.push(Line::solid(name, color, downsample(&r.t, a, width)));
-        lines.push(Line::dashed("", color, downsample(&r.t, b, width)));
+        let first = Line::new(la, TORQUE.unit, color, downsample(&r.t, a, width)).labelled(name.to_string());
+        let second = Line::new(lb, TORQUE.unit, color, downsample(&r.t, b, width)).labelled(String::new());
+        lines.push(Line { variant: Some(i), ..first.styled(variant_style(i)) });
+        lines.push(Line { variant: Some(i), ..second.styled(variant_style(i).dashed_as(Dash::LongDash)) });
         torques.push(Torque::of(r, name, color, a));
         torques.push(Torque::of(r, name, color, b));
     }
@@ -313,12 +332,15 @@ pub fn compare_torque_chart(runs: &[Variant], what: &str, view: &View, width: us
     let title = format!("{} by {what}", if view.motor { "Motor torques" } else { "Joint torques" });
     Ok(TimeChart {
         title,
-        y_label: "torque (N m)".to_string(),
+        y: TORQUE,
         lines,
         bands: Vec::new(),
         cursor: first.map(|r| cursor_time(r, view)).transpose()?,
         t_end: first.map_or(1.0, t_end),
-        extra_legend: vec![(format!("{la} solid"), false), (format!("{lb} dashed"), true)],
+        extra_legend: vec![
+            (format!("{la} solid"), Style::SOLID),
+            (format!("{lb} dashed"), Style::dashed(Dash::LongDash)),
+        ],
         legend_per_line: true,
         range: first.and_then(|r| stop::motion_range(r, &torques, false)),
     })
@@ -330,13 +352,15 @@ pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usi
         .iter()
         .enumerate()
         .map(|(i, (name, r))| {
-            Line::solid(name, palette::VARIANTS[i % palette::VARIANTS.len()], downsample(&r.t, &r.f_normal, width))
+            let color = palette::VARIANTS[i % palette::VARIANTS.len()];
+            let line = Line::new("fn", "N", color, downsample(&r.t, &r.f_normal, width)).labelled(name.to_string());
+            Line { variant: Some(i), ..line.styled(variant_style(i)) }
         })
         .collect();
     let first = runs.first().map(|(_, r)| *r);
     Ok(TimeChart {
         title: format!("Normal contact force by {what}"),
-        y_label: "fn (N)".to_string(),
+        y: Axis { name: "fn", unit: "N" },
         lines,
         bands: Vec::new(),
         cursor: first.map(|r| cursor_time(r, view)).transpose()?,
@@ -371,12 +395,12 @@ pub fn beam_chart(r: &Results, view: &View) -> Result<XyChart, PlotError> {
     let mut lines = Vec::new();
     let colors = [palette::SKY, palette::BLUE, palette::GREEN, palette::ORANGE, palette::VERMILLION, palette::PURPLE];
     let stop = r.t.iter().rposition(|t| *t <= r.params.duration).unwrap_or(last);
-    for (j, color) in colors.iter().enumerate() {
+    for (j, (color, style)) in colors.iter().zip(style::BEAM_TIMES).enumerate() {
         let i = j * stop / 5;
-        lines.push(Line::solid(&format!("{:.2} s", at(&r.t, i, "t")?), *color, shape_mm(r, i)?));
+        lines.push(Line::new(&format!("{:.2} s", at(&r.t, i, "t")?), "mm", *color, shape_mm(r, i)?).styled(style));
     }
     let now = sample_index(r, view)?;
-    let mut current = Line::solid(&format!("now {:.2} s", at(&r.t, now, "t")?), palette::INK, shape_mm(r, now)?);
+    let mut current = Line::new(&format!("now {:.2} s", at(&r.t, now, "t")?), "mm", palette::INK, shape_mm(r, now)?);
     current.width = 3;
     lines.push(current);
     Ok(beam_xy("Beam shape w(x)".to_string(), lines, r.params.l2))
@@ -395,8 +419,8 @@ pub fn draw_beam<DB: DrawingBackend>(
 fn beam_xy(title: String, lines: Vec<Line>, l2: f64) -> XyChart {
     XyChart {
         title,
-        x_label: "x along link 2 (m)".to_string(),
-        y_label: "w (mm)".to_string(),
+        x: Axis { name: "x along link 2", unit: "m" },
+        y: Axis { name: "w", unit: "mm" },
         lines,
         x_range: (0.0, if l2 > 0.0 { l2 } else { 1.0 }),
         log_x: false,
@@ -405,8 +429,8 @@ fn beam_xy(title: String, lines: Vec<Line>, l2: f64) -> XyChart {
     }
 }
 
-/// Draws an x-y chart on a fresh area.
-fn draw_xy_chart<DB: DrawingBackend>(
+/// Draws an x-y chart on the whole drawing area.
+pub fn draw_xy_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &XyChart,
     view: &View,
@@ -426,7 +450,9 @@ pub fn compare_beam_chart(runs: &[Variant], view: &View) -> Result<XyChart, Plot
         let i = sample_index(r, view)?;
         time = at(&r.t, i, "t")?;
         l2 = l2.max(r.params.l2);
-        lines.push(Line::solid(name, palette::VARIANTS[k % palette::VARIANTS.len()], shape_mm(r, i)?));
+        let color = palette::VARIANTS[k % palette::VARIANTS.len()];
+        let line = Line::new("w", "mm", color, shape_mm(r, i)?).labelled(name.to_string());
+        lines.push(Line { variant: Some(k), ..line.styled(variant_style(k)) });
     }
     Ok(beam_xy(format!("Beam shape at t = {time:.2} s"), lines, l2))
 }
