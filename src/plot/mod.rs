@@ -371,6 +371,39 @@ pub fn compare_force_chart(runs: &[Variant], what: &str, view: &View, width: usi
     })
 }
 
+/// The mid-span deflection w(l2/2) of every variant against time, in mm, with the hold
+/// shaded (docs/model.md §10.1): the residual vibration of each, side by side.
+pub fn compare_deflection_chart(
+    runs: &[Variant],
+    what: &str,
+    view: &View,
+    width: usize,
+) -> Result<TimeChart, PlotError> {
+    let lines = runs
+        .iter()
+        .enumerate()
+        .map(|(i, (name, r))| {
+            let color = palette::VARIANTS[i % palette::VARIANTS.len()];
+            let mm: Vec<f64> = r.w_mid.iter().map(|x| 1e3 * x).collect();
+            let line = Line::new("w(l2/2)", "mm", color, downsample(&r.t, &mm, width)).labelled(name.to_string());
+            Line { variant: Some(i), ..line.styled(variant_style(i)) }
+        })
+        .collect();
+    let first = runs.first().map(|(_, r)| *r);
+    let hold = first.map(bands).unwrap_or_default().into_iter().filter(|b| b.kind == BandKind::Hold).collect();
+    Ok(TimeChart {
+        title: format!("Deflection at mid-span by {what}"),
+        y: Axis { name: "w", unit: "mm" },
+        lines,
+        bands: hold,
+        cursor: first.map(|r| cursor_time(r, view)).transpose()?,
+        t_end: first.map_or(1.0, t_end),
+        extra_legend: Vec::new(),
+        legend_per_line: true,
+        range: None,
+    })
+}
+
 /// Draws a time chart on the whole drawing area.
 pub fn draw_time_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,

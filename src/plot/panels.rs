@@ -5,8 +5,8 @@
 
 use super::chart::TimeChart;
 use super::{
-    compare_force_chart, compare_replay_chart, compare_torque_chart, deflection_chart, flex_torque_chart, force_chart,
-    modal_chart, replay_chart, torque_chart, PlotError, Variant, View,
+    compare_deflection_chart, compare_force_chart, compare_replay_chart, compare_torque_chart, deflection_chart,
+    flex_torque_chart, force_chart, modal_chart, replay_chart, torque_chart, PlotError, Variant, View,
 };
 use crate::model::choice::{choice, Choice};
 use crate::model::Results;
@@ -40,6 +40,8 @@ choice! {
         Torque = "torque",
         /// The normal contact force of every variant.
         Force = "force",
+        /// The mid-span deflection of every variant, the hold's vibration included.
+        Deflection = "deflection",
         /// The beam shape of every variant now.
         Beam = "beam",
         /// The current variant's scene.
@@ -86,6 +88,7 @@ pub fn compare_time_chart(
     Some(match panel {
         ComparePanel::Torque => compare_torque_chart(runs, what, view, width),
         ComparePanel::Force => compare_force_chart(runs, what, view, width),
+        ComparePanel::Deflection => compare_deflection_chart(runs, what, view, width),
         ComparePanel::Replay => compare_replay_chart(runs, what, view, width),
         ComparePanel::Beam | ComparePanel::Scene => return None,
     })

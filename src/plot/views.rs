@@ -73,7 +73,7 @@ pub const VIEWS: [ViewSpec; 4] = [
         panels: &[
             timed("torque", "Joint torques of each variant against time"),
             timed("force", "Contact force of each variant against time"),
-            panel("beam", "Beam shape of each variant along link 2"),
+            timed("deflection", "Deflection at mid-span of each variant against time"),
             panel("scene", "The arm and the surface of the current variant at the current time"),
         ],
         replay: timed("replay", "Tip error of each variant's replayed torques against time"),

@@ -193,11 +193,12 @@ pub fn comparison_table(
             caption.s("The beam shapes w(x) at t = ").t(at(&first.1.t, i, "t")?);
             return Ok(series_table(caption, first.1.beam_x.len(), columns));
         }
-        ComparePanel::Torque | ComparePanel::Force | ComparePanel::Replay => {
+        ComparePanel::Torque | ComparePanel::Force | ComparePanel::Deflection | ComparePanel::Replay => {
             columns.push(csv(first.1, "t")?);
             let (own, keep) = match panel {
                 ComparePanel::Torque => (RunPanel::Torque, 2),
                 ComparePanel::Force => (RunPanel::Force, 1),
+                ComparePanel::Deflection => (RunPanel::Deflection, 1),
                 _ => (RunPanel::Replay, 1),
             };
             for (name, r) in runs {

@@ -40,7 +40,7 @@ fn styles(doc: &lopdf::Document) -> Styles {
         let reset = |b: &mut [f64; 4]| *b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
         // The row of single short strokes of one colour: its colour and dash lengths.
         let (mut colour, mut scale, mut run): (Vec<f64>, f64, Vec<f64>) = (Vec::new(), 1.0, Vec::new());
-        let mut close = |run: &mut Vec<f64>, out: &mut Styles| {
+        let close = |run: &mut Vec<f64>, out: &mut Styles| {
             if run.len() >= 6 {
                 run.sort_by(f64::total_cmp);
                 out.dash_classes.insert((run[run.len() / 2].ln() / 1.4f64.ln()).round() as i64);
