@@ -9,6 +9,7 @@
 //! own, on a new port); dropping the page (or [`Page::close`]) ends the turn. A test
 //! holds one page of an engine at a time.
 
+mod chart_texts;
 mod driven;
 mod extra;
 mod session;
@@ -21,6 +22,7 @@ use fantoccini::{Client, Locator};
 use flexarm_server::StaticServer;
 use serde_json::Value;
 
+pub use chart_texts::{chart_texts, overlap, rect, text_problems};
 pub use driven::{driven, DRIVEN_DIR, NAME_OF};
 pub use session::{Engine, CHROME_FLAGS};
 

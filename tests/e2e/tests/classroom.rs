@@ -11,18 +11,9 @@
 //!   plots, so that a move and its reading fit on one screen.
 
 use flexarm::lesson::EXPERIMENTS;
-use flexarm_e2e::{key, Page};
+use flexarm_e2e::{chart_texts, key, text_problems, Page};
 use flexarm_server::StaticServer;
-use serde_json::{json, Value};
-
-fn rect(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
-}
-
-/// Whether two boxes [left, top, right, bottom] overlap by more than a pixel.
-fn overlap(a: &[f64], b: &[f64]) -> bool {
-    a[0] < b[2] - 1.0 && b[0] < a[2] - 1.0 && a[1] < b[3] - 1.0 && b[1] < a[3] - 1.0
-}
+use serde_json::json;
 
 /// Whether a text is a tick label (a number, maybe signed, maybe with an exponent).
 fn is_number(text: &str) -> bool {
@@ -45,23 +36,8 @@ async fn chart_problems(page: &Page, at: &str, min_size: bool) -> Vec<String> {
     }
     let layouts = page.js("return window.flexarm.layout()").await;
     for (i, l) in layouts.as_array().unwrap().iter().enumerate() {
-        let (w, h) = (l["width"].as_f64().unwrap(), l["height"].as_f64().unwrap());
-        let texts: Vec<(Vec<f64>, String)> = l["texts"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|t| (rect(&t["rect"]), t["text"].as_str().unwrap().to_string()))
-            .collect();
-        for (k, (a, ta)) in texts.iter().enumerate() {
-            if a[0] < -1.0 || a[1] < -1.0 || a[2] > w + 1.0 || a[3] > h + 1.0 {
-                problems.push(format!("{at}: chart {i}: `{ta}` {a:?} leaves the {w}x{h} canvas"));
-            }
-            for (b, tb) in &texts[k + 1..] {
-                if overlap(a, b) {
-                    problems.push(format!("{at}: chart {i}: `{ta}` {a:?} overlaps `{tb}` {b:?}"));
-                }
-            }
-        }
+        problems.extend(text_problems(l).into_iter().map(|p| format!("{at}: chart {i}: {p}")));
+        let texts = chart_texts(l);
         // The tick labels of each plotting area: numbers left of it (y) and under it (x).
         for p in l["plots"].as_array().unwrap() {
             let (left, top, right, bottom) = (

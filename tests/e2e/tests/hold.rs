@@ -6,25 +6,14 @@
 //! experiment shows no peak of the spike's size. The figures are checked against runs
 //! of the library here.
 
-use std::time::{Duration, Instant};
-
 use flexarm::{simulate, Params};
 use flexarm_e2e::Page;
 use serde_json::Value;
 
-/// Waits (up to 20 s) until `script` returns true.
-async fn wait_for(page: &Page, script: &str) {
-    let deadline = Instant::now() + Duration::from_secs(20);
-    while page.js(script).await != true {
-        assert!(Instant::now() < deadline, "never true: {script}; errors: {:?}", page.errors().await);
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-}
-
 /// Waits until the page is ready and its charts hold the words of the state shown.
 async fn described(page: &Page) {
-    wait_for(
-        page,
+    page.until(
+        20,
         "return document.body.dataset.state === 'ready' && window.flexarm.words.described === JSON.stringify(window.flexarm.state())",
     )
     .await;
@@ -104,7 +93,7 @@ async fn the_stops_impulse_is_named_with_its_area_and_no_peak_is_its_height() {
 
     // The torque chart's table, switched on by a click: its caption names the impulse.
     page.click("button[aria-controls='plot-0-table']").await;
-    wait_for(&page, "const c = document.getElementById('plot-0-table-caption'); return !!c && c.textContent.includes('At the stop')").await;
+    page.until(20, "const c = document.getElementById('plot-0-table-caption'); return !!c && c.textContent.includes('At the stop')").await;
     let caption = page.text("#plot-0-table-caption").await;
     assert!(caption.contains(STOP) && caption.contains(NO_PEAK), "{caption}");
 
@@ -126,7 +115,7 @@ async fn the_joint_profile_experiments_compare_table_shows_no_peak_of_the_stop()
     let e = flexarm::lesson::EXPERIMENTS.iter().find(|e| e.id == "joint-profile").unwrap();
     let page = Page::open(1280, 1000).await;
     assert_eq!(page.open_hash(&e.link()).await, "ready");
-    wait_for(&page, "return document.querySelectorAll('#compare-table tbody tr').length === 4").await;
+    page.until(20, "return document.querySelectorAll('#compare-table tbody tr').length === 4").await;
     let table: Value = page
         .js("const t = document.getElementById('compare-table'); return [...t.rows].map((r) => [...r.cells].map((c) => c.textContent))")
         .await;

@@ -12,7 +12,7 @@
 //!   open; axe-core finds nothing at a phone's 390 px either (the notice, the About
 //!   panel and "More" open).
 
-use flexarm_e2e::{key, repo_root, Page};
+use flexarm_e2e::{chart_texts, key, rect, repo_root, text_problems, Page};
 use serde_json::Value;
 
 /// The smallest computed font size of any element that shows text, in px.
@@ -66,15 +66,6 @@ async fn on_a_phone_the_watched_plot_stays_on_screen_while_a_control_moves() {
     assert!(v[3] >= v[1] && v[4] <= v[2], "the control {v:?} is under the plot and on screen");
 }
 
-/// Whether two boxes [left, top, right, bottom] overlap by more than a pixel.
-fn overlap(a: &[f64], b: &[f64]) -> bool {
-    a[0] < b[2] - 1.0 && b[0] < a[2] - 1.0 && a[1] < b[3] - 1.0 && b[1] < a[3] - 1.0
-}
-
-fn rect(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
-}
-
 #[tokio::test(flavor = "multi_thread")]
 async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
     let page = Page::open(1280, 900).await;
@@ -95,26 +86,10 @@ async fn no_two_labels_overlap_and_no_legend_covers_a_curve_at_any_width() {
             page.resize_and_draw(width, 900).await;
             let layouts = page.js("return window.flexarm.layout()").await;
             for (i, l) in layouts.as_array().unwrap().iter().enumerate() {
-                let (w, h) = (l["width"].as_f64().unwrap(), l["height"].as_f64().unwrap());
-                let texts: Vec<(Vec<f64>, String)> = l["texts"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|t| (rect(&t["rect"]), t["text"].as_str().unwrap().to_string()))
-                    .collect();
-                assert!(texts.len() > 2, "{view} {replay} {width}px canvas {i}: {} texts", texts.len());
-                for (k, (a, ta)) in texts.iter().enumerate() {
-                    assert!(
-                        a[0] >= -1.0 && a[1] >= -1.0 && a[2] <= w + 1.0 && a[3] <= h + 1.0,
-                        "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} leaves the {w}x{h} canvas"
-                    );
-                    for (b, tb) in &texts[k + 1..] {
-                        assert!(
-                            !overlap(a, b),
-                            "{view} {replay} {width}px canvas {i}: `{ta}` {a:?} overlaps `{tb}` {b:?}"
-                        );
-                    }
-                }
+                let texts = chart_texts(l).len();
+                assert!(texts > 2, "{view} {replay} {width}px canvas {i}: {texts} texts");
+                let problems = text_problems(l);
+                assert!(problems.is_empty(), "{view} {replay} {width}px canvas {i}: {problems:#?}");
                 for legend in l["legends"].as_array().unwrap() {
                     let g = rect(legend);
                     for curve in l["curves"].as_array().unwrap() {
