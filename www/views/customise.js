@@ -9,12 +9,8 @@ import { encodeHash } from '../hash.js';
 import { enforce } from '../lesson/rules.js';
 import { getParam, setParam, shownText, shownUnit } from '../params.js';
 import { parseNumber, readNumber } from '../values.js';
+import { el, newTabLink } from './el.js';
 
-const el = (tag, props = {}, children = []) => {
-  const node = Object.assign(document.createElement(tag), props);
-  node.append(...children);
-  return node;
-};
 const labelled = (text, control) => el('label', { htmlFor: control.id, textContent: text });
 const check = (id, text) => {
   const box = el('input', { type: 'checkbox', id });
@@ -70,7 +66,7 @@ export function createCustomise(ctx, store, copy) {
   const link = el('textarea', { id: 'cust-link', readOnly: true, rows: 3 });
   const iframe = el('textarea', { id: 'cust-iframe', readOnly: true, rows: 3 });
   const copied = el('output', { id: 'cust-copied' });
-  const open = el('a', { id: 'cust-open', target: '_blank', rel: 'noopener', textContent: 'Open it in a new tab' });
+  const open = newTabLink({ id: 'cust-open', textContent: 'Open it in a new tab' });
   const copyLink = el('button', { type: 'button', id: 'cust-copy', textContent: 'Copy the link' });
   const copyFrame = el('button', { type: 'button', id: 'cust-copy-iframe', textContent: 'Copy the iframe' });
   copied.setAttribute('for', 'cust-copy cust-copy-iframe');
@@ -139,7 +135,7 @@ export function createCustomise(ctx, store, copy) {
       el('h2', { textContent: 'Customise for class' }),
       el('p', { textContent: 'The link below opens the page as it is now, with these choices for the class. Locked controls show their value but cannot be moved; hidden ones and the mystery parameter do not show at all (the mystery value is obscured in the link, not secret).' }),
       // The teacher's notes hold the answers: a student's panel never links them.
-      el('p', {}, ['For the teacher: ', el('a', { id: 'cust-notes', href: 'docs/teaching.html', target: '_blank', rel: 'noopener', textContent: 'the teaching notes (lesson plans, worked answers, what a mystery hides)' }), '.']),
+      el('p', {}, ['For the teacher: ', newTabLink({ id: 'cust-notes', href: 'docs/teaching.html', textContent: 'the teaching notes (lesson plans, worked answers, what a mystery hides)' }), '.']),
       el('fieldset', {}, [el('legend', { textContent: 'Views' }), ...views.map((v) => v.box[1]), labelled('Opens with', first), first]),
       el('fieldset', {}, [el('legend', { textContent: 'Controls' }), region(table)]),
       el('fieldset', {}, [el('legend', { textContent: 'Mystery parameter' }), labelled('Hide the value of', mystery), mystery,

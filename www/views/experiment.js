@@ -4,6 +4,7 @@
 // the students' guide (never the teacher's notes, which hold the answers).
 
 import { EXPERIMENTS } from '../lesson/table.js';
+import { newTabLink } from './el.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -36,13 +37,11 @@ export function fillExperimentMenu(menu, list, reopen) {
     });
     return a;
   });
-  const notes = document.createElement('a');
-  notes.href = 'docs/teaching.html';
-  notes.textContent = 'For teachers: the lesson plans, the answers and what to expect';
-  notes.className = 'teacher';
-  // Another page: a new tab, so the page's own state stays (and so in a course page's frame).
-  notes.target = '_blank';
-  notes.rel = 'noopener';
+  const notes = newTabLink({
+    href: 'docs/teaching.html',
+    textContent: 'For teachers: the lesson plans, the answers and what to expect',
+    className: 'teacher',
+  });
   list.replaceChildren(...[...items, notes].map((a) => {
     const li = document.createElement('li');
     li.append(a);
@@ -88,12 +87,11 @@ export function createExperimentPanel(onPrint, controls) {
     // No link to the teacher's notes: they hold the answers (the Experiments menu's
     // last entry and Customise for class lead a teacher there). The students' guide
     // holds none: another page, so a new tab, and the lesson stays as it is.
-    const guide = document.createElement('a');
-    guide.href = 'docs/students.html';
-    guide.id = 'students-guide';
-    guide.textContent = 'How to read the page (for students)';
-    guide.target = '_blank';
-    guide.rel = 'noopener';
+    const guide = newTabLink({
+      href: 'docs/students.html',
+      id: 'students-guide',
+      textContent: 'How to read the page (for students)',
+    });
     const actions = document.createElement('p');
     actions.className = 'actions';
     actions.append(print, ' ', guide);

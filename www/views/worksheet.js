@@ -7,12 +7,7 @@
 import { experimentOf, promptsOf } from './experiment.js';
 import { panelsOf } from '../state.js';
 import { svgElement } from '../svgcontext.js';
-
-const el = (tag, props = {}, children = []) => {
-  const node = Object.assign(document.createElement(tag), props);
-  node.append(...children);
-  return node;
-};
+import { el } from './el.js';
 
 /** Chart size on the worksheet, px: two charts a row on A4 (89 mm each), so that the
  * charts' 15 px text prints at 9.5 pt (15 px x 89 mm / 400 px = 3.3 mm). */
