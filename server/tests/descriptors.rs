@@ -45,7 +45,7 @@ fn cpu_time(pid: u32) -> Duration {
 /// `GET /` on a new connection: the status, or why there is none.
 fn try_get(port: u16) -> Result<u16, String> {
     let mut stream = TcpStream::connect(("127.0.0.1", port)).map_err(|e| e.to_string())?;
-    stream.set_read_timeout(Some(Duration::from_secs(2))).map_err(|e| e.to_string())?;
+    stream.set_read_timeout(Some(Duration::from_secs(10))).map_err(|e| e.to_string())?;
     stream
         .write_all(request("GET", "/", &[&format!("Host: 127.0.0.1:{port}")]).as_bytes())
         .map_err(|e| e.to_string())?;

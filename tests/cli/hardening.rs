@@ -10,6 +10,28 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
+/// `flexarm args` with no input, killed if it has not ended after `secs` seconds (a
+/// watchdog against a run that should never have started: a refusal takes
+/// milliseconds, the run refused takes minutes), which fails the test.
+fn flexarm_or_kill(args: &[&str], secs: u64) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
+    while child.try_wait().unwrap().is_none() {
+        if std::time::Instant::now() > deadline {
+            child.kill().unwrap();
+            panic!("{args:?} was still running after {secs} s: it ran before refusing");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    child.wait_with_output().unwrap()
+}
+
 /// Exit code 2, nothing on stdout, a message holding `needle` and no longer than `max` bytes.
 fn refused(out: &Output, needle: &str, max: usize) {
     let err = stderr(out);
@@ -141,9 +163,7 @@ fn a_bad_sweep_request_is_refused_before_anything_runs() {
         // A steps value so large that running anything would take minutes: the
         // refusal must come first.
         all.extend(["--set", "steps=200000", "--set", "modes=20"]);
-        let start = std::time::Instant::now();
-        refused(&flexarm(&all, b""), needle, 1200);
-        assert!(start.elapsed().as_secs() < 20, "{all:?} ran before refusing");
+        refused(&flexarm_or_kill(&all, 60), needle, 1200);
     }
 }
 

@@ -364,8 +364,16 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     );
 
     // Reduced motion: no transition runs and the animation does not start by itself.
-    let animations = "const p = document.getElementById('plots'); p.classList.toggle('stale'); const n = document.getAnimations().length; p.classList.toggle('stale'); return n";
-    assert!(f(&page.js(animations).await) > 0.0, "without the preference the greying is a transition");
+    // The plots grey as a person makes them: a value out of reach (the path's end at
+    // its slider's lowest); then the greying's transition is read off the plots.
+    let greyed = "const p = document.getElementById('plots'); return [p.classList.contains('stale'), getComputedStyle(p).transitionDuration]";
+    page.keys("#ctl-path-u_end", key::HOME).await;
+    page.wait_state("error").await;
+    assert_eq!(
+        page.js(greyed).await,
+        json!([true, "0.2s, 0.2s"]),
+        "without the preference the greying is a transition"
+    );
     page.cdp(
         "Emulation.setEmulatedMedia",
         json!({ "features": [{ "name": "prefers-reduced-motion", "value": "reduce" }] }),
@@ -375,7 +383,6 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
     page.goto(&page.url.clone()).await;
     page.described().await;
     assert_eq!(page.js("return matchMedia('(prefers-reduced-motion: reduce)').matches").await, true);
-    assert_eq!(page.js(animations).await, 0, "reduced motion: no transition");
     // Had it started by itself, its first frames would have moved the time by now: the
     // page has drawn and described the state, and answers one more request.
     page.canvas_prints().await;
@@ -384,6 +391,9 @@ async fn the_keys_dialog_reduced_motion_and_the_about_diagram() {
             .await,
         json!([0, "false"])
     );
+    page.keys("#ctl-path-u_end", key::HOME).await;
+    page.wait_state("error").await;
+    assert_eq!(page.js(greyed).await, json!([true, "0s"]), "reduced motion: the plots grey at once");
     page.cdp("Emulation.setEmulatedMedia", json!({ "features": [] })).await;
 
     // The About panel, opened by its summary: the model's diagram as SVG elements,

@@ -29,7 +29,7 @@ async fn a_locked_control_cannot_be_changed_by_drag_keyboard_or_an_edited_link()
     // A disabled control takes no keys: WebDriver may refuse them, the value stays.
     let ks = page.client.find(Locator::Css("#ctl-ks")).await.unwrap();
     let _ = ks.send_keys(key::END).await;
-    page.focus("#ctl-ks").await;
+    page.click_at("#ctl-ks", 10.0, 4.0).await;
     assert_eq!(page.js("return document.activeElement.id").await, "", "a locked control takes no focus");
     assert_eq!(param(&page, "ks").await, 20.0);
     // Every other path: a preset, the sweep's menu and click, Reset, edited links.
@@ -39,7 +39,7 @@ async fn a_locked_control_cannot_be_changed_by_drag_keyboard_or_an_edited_link()
     assert_eq!(param(&page, "joint_profile").await, "gaussian", "and sets the rest");
     let sweepable = page.js("return [...document.querySelectorAll('#sweep-key option')].map(o => o.value)").await;
     assert!(!sweepable.as_array().unwrap().iter().any(|v| v == "ks"), "ks cannot be swept: {sweepable}");
-    page.js("window.flexarm.errors.length = 0; return 0").await;
+    assert_eq!(page.errors().await, Vec::<String>::new(), "the locked control's inputs raise no error");
     edit_link(&page, "#ks=80&lock=ks").await;
     assert_eq!(param(&page, "ks").await, 20.0);
     assert!(page.text("#notice").await.contains("ks is fixed by this lesson"), "{}", page.text("#notice").await);
