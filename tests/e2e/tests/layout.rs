@@ -204,11 +204,17 @@ async fn axe_finds_no_accessibility_issue_in_any_view_on_a_phone() {
         let page = Page::open(width, height).await;
         for view in ["paper", "flexible", "compare", "sweep"] {
             page.goto(&format!("{}#view={view}&n=5&bogus=1&replay=flexible", page.url)).await;
-            // Prepared by script: these summaries' clicks are tested above.
-            page.js(
-                "document.getElementById('about').open = true; document.getElementById('more').open = true; return 0",
-            )
-            .await;
+            page.settle(60).await;
+            // Opened by their summaries, as on a phone a person opens them: scrolled to
+            // from above (the plots stick at the top and would cover them there).
+            // A new hash keeps the document, and the panels open from the view before.
+            for id in ["more", "about"] {
+                let open = format!("return document.getElementById('{id}').open");
+                if page.js(&open).await != true {
+                    page.click_at(&format!("#{id} > summary"), 12.0, 8.0).await;
+                }
+                assert_eq!(page.js(&open).await, true, "{view}: {id}");
+            }
             // axe comes in through WebDriver, not through the page's CSP.
             page.js(&format!("{source}\nreturn 0")).await;
             let violations = page
