@@ -4,7 +4,7 @@
 use std::io::Read;
 use std::process::{Command, Output, Stdio};
 
-use crate::common::flexarm;
+use crate::common::{flexarm, spawn_flexarm};
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
@@ -14,13 +14,8 @@ fn stderr(out: &Output) -> String {
 /// watchdog against a run that should never have started: a refusal takes
 /// milliseconds, the run refused takes minutes), which fails the test.
 fn flexarm_or_kill(args: &[&str], secs: u64) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_flexarm(args);
+    drop(child.stdin.take()); // no input: its end at once
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
     while child.try_wait().unwrap().is_none() {
         if std::time::Instant::now() > deadline {

@@ -4,18 +4,23 @@
 #![allow(dead_code)]
 
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::{Child, Command, Output, Stdio};
 
-/// Runs `flexarm` with `args`, writing `stdin` to its standard input from a thread of
-/// its own (the binary may refuse the input before reading all of it).
-pub fn flexarm(args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+/// Starts `flexarm` with `args`, its standard input, output and error piped.
+pub fn spawn_flexarm(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_flexarm"))
         .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .unwrap();
+        .unwrap()
+}
+
+/// Runs `flexarm` with `args`, writing `stdin` to its standard input from a thread of
+/// its own (the binary may refuse the input before reading all of it).
+pub fn flexarm(args: &[&str], stdin: &[u8]) -> Output {
+    let mut child = spawn_flexarm(args);
     let mut input = child.stdin.take().unwrap();
     let bytes = stdin.to_vec();
     let writer = std::thread::spawn(move || {
