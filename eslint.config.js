@@ -1,13 +1,14 @@
 // eslint for the page's modules (www/), run by `cargo xtask test` (both tiers) with
 // no warning allowed. Beyond eslint's recommended rules: no module-level mutable
-// state (www/store.js holds the page's state; a factory's closure may hold its own),
+// state (the page's model lives in the controller and changes only in www/state/update.js;
+// a factory's closure may hold its own),
 // `const` wherever a binding is not reassigned, and `===`.
 import js from '@eslint/js';
 import globals from 'globals';
 
 const moduleLevelLet = {
   selector: 'Program > VariableDeclaration[kind=/let|var/], Program > ExportNamedDeclaration > VariableDeclaration[kind=/let|var/]',
-  message: 'module-level mutable state: keep page state in www/store.js, or a closure of a factory',
+  message: 'module-level mutable state: keep page state in the model (www/state/update.js), or a closure of a factory',
 };
 
 export default [

@@ -1,40 +1,34 @@
 // The animation: Play moves the time cursor through the motion and the hold in real
-// time (a full pass takes duration + dwell seconds), one state per animation frame;
-// it starts only when the user presses Play (never by itself), and a pause settles
-// the state (the charts' words and the cursor's values are asked for then).
+// time (a full pass takes duration + dwell seconds), one `time` message per animation
+// frame while the model is playing; it starts when the user presses Play, or with a
+// lesson's play=1 once its first plots are shown (state/update.js), never otherwise;
+// a pause settles the state (the charts' words and the cursor's values are asked for).
 
-import { timeControls } from './views/time.js';
-
-/** Playback of the store's run through `controller`: {toggle()}. */
-export function createPlayback(store, controller) {
+/** The animation over `model()` and `dispatch`: {toggle(), follow(model, prev)}. */
+export function createPlayback(model, dispatch) {
   let lastFrame = null; // the previous frame's time, ms
 
   function frame(now) {
-    if (!store.playing) return;
+    const { playing, state, samples } = model();
+    if (!playing) return;
     if (lastFrame !== null) {
-      const { duration, dwell } = store.state.params;
-      const advance = Math.max(1, Math.round(((now - lastFrame) / 1000 / (duration + dwell)) * (store.samples - 1)));
-      const t = (store.state.t + advance) % store.samples;
-      timeControls.show(t, store.samples);
-      controller.moveTime(t);
+      const { duration, dwell } = state.params;
+      const advance = Math.max(1, Math.round(((now - lastFrame) / 1000 / (duration + dwell)) * (samples - 1)));
+      dispatch({ type: 'time', t: (state.t + advance) % samples });
     }
     lastFrame = now;
     requestAnimationFrame(frame);
   }
 
-  function setPlaying(on) {
-    store.setPlaying(on);
-    timeControls.showPlaying(on);
-    lastFrame = null;
-    if (on) {
-      requestAnimationFrame(frame);
-    } else {
-      controller.flushUrl();
-      controller.settle('time');
-    }
-  }
-
   return {
-    toggle: () => setPlaying(!store.playing),
+    /** Play or Pause. */
+    toggle: () => dispatch({ type: 'play', on: !model().playing }),
+    /** A new model: the frames start when it starts playing. */
+    follow(next, prev) {
+      if (next.playing && !prev.playing) {
+        lastFrame = null;
+        requestAnimationFrame(frame);
+      }
+    },
   };
 }

@@ -3,8 +3,9 @@
 // no worker can start, on the page's own thread (the same messages, passed on).
 //
 // The latest state wins:
-// - the page numbers every state it sends and shows only the result of the newest
-//   (`isCurrent`);
+// - the page sends a state only through `sendState`, which numbers it, and shows only
+//   the result of the newest (`isCurrent`); a settled state asks for its charts' words
+//   unless they are shown;
 // - the engine keeps only the newest state not yet started (`createMailbox`); a sweep
 //   or a comparison goes on while newer states want the same one in the same view,
 //   and stops between runs for anything else (`stillWanted`), its progress shown
@@ -56,18 +57,43 @@ export function request(type, fields = {}) {
 /** Whether a result, progress or computing message is for the newest state sent. */
 export const isCurrent = (msg, sentId) => msg.id === sentId;
 
-/**
- * Whether a state message with `paramsText` (its params as JSON) ends the single run
- * the engine reported (`running`: {params, since}) at time `now`, ms.
- */
-export const endsLongRun = (running, paramsText, now) => Boolean(running)
-  && running.params !== paramsText && now - running.since > LONG_RUN_MS;
-
 /** After the crash number `crashes` in a row: restart the engine, or stop. */
 export const afterCrash = (crashes) => (crashes > MAX_RESTARTS ? 'stop' : 'restart');
 
 /** Whether a new state should get a fresh engine (the page had stopped after crashes). */
 export const restartsOnNewState = (crashes) => crashes > MAX_RESTARTS;
+
+/**
+ * The one send path: the page's model (state/update.js) with its state as the next
+ * request (`outbox`, numbered `sentId`), which the controller posts. A `settled` state
+ * asks for its charts' words too, unless the charts hold them (`described`); the
+ * request asking is remembered (`asked`), so that its result's words are known as the
+ * state's. After repeated crashes a new state also asks for a fresh engine.
+ */
+export function sendState(model, settled) {
+  const id = model.sentId + 1;
+  const describe = settled && model.state !== model.described;
+  const changes = {
+    sentId: id,
+    outbox: { id, state: model.state, sizes: model.sizes, ratio: model.ratio, describe },
+    status: 'busy',
+  };
+  if (describe) changes.asked = { id, state: model.state };
+  if (restartsOnNewState(model.crashes)) Object.assign(changes, { crashes: 0, restarts: model.restarts + 1 });
+  return { ...model, ...changes };
+}
+
+/**
+ * Whether a state message with `params` ends the single run the engine reported
+ * (`running`: {params, since}) at time `now`, ms: other params (the page's params are
+ * never changed in place, so other params are another object) after LONG_RUN_MS.
+ */
+export const endsLongRun = (running, params, now) => Boolean(running)
+  && running.params !== params && now - running.since > LONG_RUN_MS;
+
+/** A refusal of the solver (a JS Error whose `param` names the parameter) as
+ * {message, param}; null for any other error, which is a bug. */
+export const refusalOf = (e) => (e instanceof Error && typeof e.param === 'string' ? { message: e.message, param: e.param } : null);
 
 /**
  * The engine's mailbox: the newest state message not yet started. `put` replaces an

@@ -9,25 +9,25 @@
 const deviceSize = (width, height, ratio) => [Math.max(200, Math.round(width * ratio)), Math.max(150, Math.round(height * ratio))];
 
 /**
- * Watches `canvases()` (re-read by `watch()` after the canvases were replaced);
- * `onSizes()` runs after the first report and after every one that changed a size.
+ * Watches `canvases()` once `watch()` is called (again after the canvases were replaced), each
+ * report dispatched as a `sizes` message over the sizes of `model()` (the update
+ * sends the state again when one changed).
  */
-export function watchSizes(store, canvases, onSizes) {
+export function watchSizes(model, canvases, dispatch) {
   const observer = new ResizeObserver((entries) => {
     const ratio = window.devicePixelRatio || 1;
     const list = canvases();
-    const sizes = store.sizes ? store.sizes.slice() : list.map(() => [600, 450]);
+    const known = model().sizes;
+    const sizes = known ? known.slice() : list.map(() => [600, 450]);
     for (const e of entries) {
       const i = list.indexOf(e.target);
       if (i >= 0) sizes[i] = deviceSize(e.contentRect.width, e.contentRect.height, ratio);
     }
-    const changed = store.setSizes(sizes, ratio);
-    if (changed) onSizes();
+    dispatch({ type: 'sizes', sizes, ratio });
   });
   const watch = () => {
     observer.disconnect();
     for (const c of canvases()) observer.observe(c);
   };
-  watch();
   return { watch };
 }

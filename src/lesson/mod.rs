@@ -2,7 +2,7 @@
 //! as presets with what they should show, and what both are written from. Pure like
 //! the core: it may call [`crate::simulate()`], never the web, files or plotting.
 //!
-//! An [`Experiment`]'s link is the page's URL hash (the grammar of `www/hash.js`):
+//! An [`Experiment`]'s link is the page's URL hash (the grammar of `www/state/hash.js`):
 //! its view, the parameter settings as a link writes them (in the unit of each
 //! control), the view entries, and the lesson's own entries (`lock`, `hide`, `range.KEY`,
 //! `mystery`, `exp`). Every figure its text quotes is a [`Quote`]: the runs, what is read

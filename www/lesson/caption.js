@@ -2,7 +2,7 @@
 // parameters that differ from the defaults (never a lesson's mystery one) with their
 // units, and the link that opens it.
 
-import { getParam, shownText, shownUnit } from '../params.js';
+import { getParam, shownText, shownUnit } from '../state/params.js';
 
 /** The caption of the chart `name` of `state`, opened by `href`. */
 export function captionOf(ctx, state, name, href) {

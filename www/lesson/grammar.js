@@ -1,4 +1,4 @@
-// The lesson's entries of the URL hash (hash.js reads and writes the rest), as pure
+// The lesson's entries of the URL hash (state/hash.js reads and writes the rest), as pure
 // functions. A lesson is what a teacher fixes for a class:
 // - `exp=ID` the experiment whose question and prompts the page shows;
 // - `views=paper,flexible` the tabs shown (`view=` stays the one opened first);
@@ -13,8 +13,8 @@
 // - `play=1` start playing (`t=` is where); `theme=projector`; `embed=1`.
 // A bad list element is listed and the rest used; a bad entry is listed and ignored.
 
-import { cut, parseBoolean, parseNumber, readNumber } from '../values.js';
-import { scaleOf, shownText } from '../params.js';
+import { cut, parseBoolean, parseNumber, readNumber } from '../state/values.js';
+import { scaleOf, shownText } from '../state/params.js';
 import { EXPERIMENTS, MYSTERY_MASK } from './table.js';
 
 /** A lesson that fixes nothing: the page as it is. */

@@ -4,7 +4,7 @@
 // worksheet prints it as SVG; tests/lesson.rs reads it back with an independent decoder
 // (rqrr) through node.
 import encodeQR from '../vendor/qr.js';
-import { escapeXml } from '../svgcontext.js';
+import { escapeXml } from '../engine/svgcontext.js';
 
 /** Modules of white margin the standard asks for around the symbol. */
 export const QUIET_ZONE = 4;

@@ -6,7 +6,7 @@ import test from 'node:test';
 
 import {
   DEFAULT_SECONDS, GAP_SECONDS, HIGH_HZ, LISTEN_SECONDS, LOW_HZ, audioPlan, panOf, pitchOf, seriesWords, zeroCrossings,
-} from '../audio-map.js';
+} from '../audio/map.js';
 import { flexarm, tables } from './context.js';
 
 const range = (n, f) => Array.from({ length: n }, (_, i) => f(i));

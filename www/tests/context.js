@@ -4,8 +4,8 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 import * as flexarm from '../pkg/flexarm.js';
-import { tablesOf } from '../engine.js';
-import { makeContext } from '../state.js';
+import { tablesOf } from '../engine/engine.js';
+import { makeContext } from '../state/state.js';
 
 const wasm = readFileSync(fileURLToPath(new URL('../pkg/flexarm_bg.wasm', import.meta.url)));
 flexarm.initSync({ module: wasm });

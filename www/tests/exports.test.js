@@ -1,9 +1,9 @@
 // The exports of a lesson (lesson/mask.js, lesson/caption.js) and the pasted links of
-// the offline file (classroom.js's hashOfPasted is a pure function of the text).
+// the offline file (views/classroom.js hashOfPasted is a pure function of the text).
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { decodeHash } from '../hash.js';
+import { decodeHash } from '../state/hash.js';
 import { captionOf } from '../lesson/caption.js';
 import { encodeMystery } from '../lesson/grammar.js';
 import { maskCsv, maskJson, maskNote } from '../lesson/mask.js';
@@ -67,7 +67,7 @@ test('a chart caption names the changed parameters with units and the link, neve
 });
 
 test('Open a link takes a whole link, a hash with or without #, and nothing else', async () => {
-  const { hashOfPasted } = await import('../classroom.js');
+  const { hashOfPasted } = await import('../views/classroom.js');
   assert.equal(hashOfPasted('  https://x.org/flexarm/index.html#ks=20&lock=ks \n'), 'ks=20&lock=ks');
   assert.equal(hashOfPasted('file:///home/a/flexarm-offline.html#view=sweep'), 'view=sweep');
   assert.equal(hashOfPasted('#ks=5'), 'ks=5');

@@ -5,9 +5,9 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { decodeHash, encodeHash } from '../hash.js';
-import { cloneParams } from '../params.js';
-import { defaultState, panelsOf } from '../state.js';
+import { decodeHash, encodeHash } from '../state/hash.js';
+import { cloneParams } from '../state/params.js';
+import { defaultState, panelsOf } from '../state/state.js';
 import { ctx, flexarm } from './context.js';
 
 /** The summary of a run of the defaults with some params changed (and a mystery key). */

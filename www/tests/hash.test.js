@@ -3,9 +3,9 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { decodeHash, encodeHash, parseNumber } from '../hash.js';
-import { getParam, scaleOf, setParam } from '../params.js';
-import { DEFAULT_SWEEP_POINTS, MAX_SWEEP_POINTS, defaultState, sweepOf } from '../state.js';
+import { decodeHash, encodeHash, parseNumber } from '../state/hash.js';
+import { getParam, scaleOf, setParam } from '../state/params.js';
+import { DEFAULT_SWEEP_POINTS, MAX_SWEEP_POINTS, defaultState, sweepOf } from '../state/state.js';
 import { ctx, rng } from './context.js';
 
 const pick = (r, list) => list[Math.floor(r() * list.length)];

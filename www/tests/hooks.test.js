@@ -1,7 +1,7 @@
-// window.flexarm's lists keep only their newest entries (www/hooks.js).
+// window.flexarm's lists keep only their newest entries (www/testing/hooks.js).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { KEEP, cappedList } from '../hooks.js';
+import { KEEP, cappedList } from '../testing/hooks.js';
 
 test('a capped list keeps its newest entries and no more', () => {
   const list = cappedList(5);

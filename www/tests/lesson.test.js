@@ -1,16 +1,16 @@
 // The lesson's entries of the hash (lesson/grammar.js) and what a lesson fixes
-// (lesson/rules.js): the experiments' links, the mystery's scramble, round trips,
+// (state/rules.js): the experiments' links, the mystery's scramble, round trips,
 // bad entries listed and the rest used, and a restricting lesson that a link, a
 // preset or a control cannot undo.
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { decodeHash, encodeHash } from '../hash.js';
+import { decodeHash, encodeHash } from '../state/hash.js';
 import { decodeMystery, encodeMystery } from '../lesson/grammar.js';
-import { enforce, fixedKeys, relock, restricts } from '../lesson/rules.js';
+import { enforce, fixedKeys, relock, restricts } from '../state/rules.js';
 import { EXPERIMENTS } from '../lesson/table.js';
-import { cloneParams, getParam, scaleOf, setParam, shownText } from '../params.js';
-import { defaultState } from '../state.js';
+import { cloneParams, getParam, scaleOf, setParam, shownText } from '../state/params.js';
+import { defaultState } from '../state/state.js';
 import { ctx, rng } from './context.js';
 
 /** The params a list of [key, shown text] settings gives, read here on their own. */

@@ -7,12 +7,11 @@ import test from 'node:test';
 import { fileURLToPath } from 'node:url';
 
 import { createController } from '../controller.js';
-import { createEngine } from '../engine.js';
+import { createEngine } from '../engine/engine.js';
 import {
-  EVENTS, LONG_RUN_MS, MAX_RESTARTS, REQUESTS, afterCrash, createMailbox, endsLongRun, isCurrent, request, restartsOnNewState,
+  EVENTS, LONG_RUN_MS, MAX_RESTARTS, REQUESTS, afterCrash, createMailbox, endsLongRun, isCurrent, refusalOf, request, restartsOnNewState,
 } from '../protocol.js';
-import { createStore } from '../store.js';
-import { flexarm, tables } from './context.js';
+import { ctx, flexarm } from './context.js';
 
 const sorted = (list) => [...list].sort();
 
@@ -22,8 +21,7 @@ test('the engine has a handler for every request and for nothing else', () => {
 });
 
 test('the controller handles every event but answers, which the client resolves', () => {
-  const store = createStore(tables);
-  const controller = createController({ store, client: {}, views: {}, hooks: { startup: {}, errors: [] } });
+  const controller = createController({ ctx, client: {}, hooks: { startup: {}, errors: [] } });
   assert.deepEqual(sorted([...Object.keys(controller.events), 'answer']), sorted(Object.keys(EVENTS)));
 });
 
@@ -31,7 +29,9 @@ test('the controller handles every event but answers, which the client resolves'
 function sources() {
   const root = fileURLToPath(new URL('..', import.meta.url));
   const out = {};
-  for (const dir of ['', 'views/']) {
+  const dirs = ['', ...readdirSync(root, { withFileTypes: true }).filter((d) => d.isDirectory() && !['pkg', 'vendor', 'tests'].includes(d.name)).map((d) => `${d.name}/`)];
+  assert.ok(dirs.includes('engine/') && dirs.includes('views/'), `the page's folders: ${dirs}`);
+  for (const dir of dirs) {
     for (const name of readdirSync(root + dir)) {
       if (name.endsWith('.js')) out[dir + name] = readFileSync(root + dir + name, 'utf8');
     }
@@ -78,11 +78,26 @@ test('the latest state wins', () => {
 });
 
 test('a long run ends only for other params, after LONG_RUN_MS', () => {
-  const running = { params: '{"ks":10}', since: 1000 };
-  assert.equal(endsLongRun(null, '{"ks":20}', 5000), false);
-  assert.equal(endsLongRun(running, '{"ks":10}', 5000), false);
-  assert.equal(endsLongRun(running, '{"ks":20}', 1000 + LONG_RUN_MS), false);
-  assert.equal(endsLongRun(running, '{"ks":20}', 1001 + LONG_RUN_MS), true);
+  const params = { ks: 10 };
+  const other = { ks: 20 };
+  const running = { params, since: 1000 };
+  assert.equal(endsLongRun(null, other, 5000), false);
+  assert.equal(endsLongRun(running, params, 5000), false);
+  assert.equal(endsLongRun(running, other, 1000 + LONG_RUN_MS), false);
+  assert.equal(endsLongRun(running, other, 1001 + LONG_RUN_MS), true);
+});
+
+test('a refusal is an Error naming its parameter; anything else is a bug, not a refusal', () => {
+  let refused = null;
+  try {
+    flexarm.simulate({ ...ctx.defaults, ks: -1 });
+  } catch (e) {
+    refused = refusalOf(e);
+  }
+  assert.equal(refused && refused.param, 'ks', 'the solver refuses ks = -1 naming ks');
+  assert.match(refused.message, /ks/);
+  assert.equal(refusalOf(new Error('a bug')), null);
+  assert.equal(refusalOf('text'), null);
 });
 
 test('the engine restarts after a crash at most MAX_RESTARTS times in a row', () => {

@@ -2,8 +2,8 @@
 // diagram, docs/diagram.svg (both built when the page is idle or the panel opens: it
 // is below the fold).
 
-import { getParam } from '../params.js';
-import { svgElement } from '../svgcontext.js';
+import { getParam } from '../state/params.js';
+import { svgElement } from '../engine/svgcontext.js';
 
 /** Fills `tbody` with a row per parameter: key, default with its unit, label. */
 export function buildAbout(ctx, tbody) {

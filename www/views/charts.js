@@ -3,9 +3,9 @@
 // its numbers as a real table under it, and on a time chart a "Listen" button. The
 // chart the user works with is the one whose figure last had focus or a pointer.
 
-import { panelsOf } from '../state.js';
+import { panelsOf } from '../state/state.js';
 import { renderTable } from './datatable.js';
-import { writeText } from '../text.js';
+import { writeText } from './text.js';
 
 const byId = (id) => document.getElementById(id);
 

@@ -3,20 +3,20 @@
 // `compareColumns()`, each in the unit of the figures beside the charts; the replay's
 // tip error only when the base params ask for a replay, which every variant then runs).
 
-import { sig3 } from '../text.js';
+import { sig3 } from './text.js';
 
 /** A cell: three significant digits, as the figures beside the charts give them. */
 const number = (v) => sig3(v);
 
-/** Builds the compare controls; `onChoose(key)` gets the chosen choice. */
-export function buildCompare(ctx, onChoose) {
+/** Builds the compare controls; the choice is dispatched as a `choose` message. */
+export function buildCompare(ctx, dispatch) {
   const select = document.getElementById('compare-key');
   const option = (key) => {
     const spec = ctx.byKey.get(key);
     return new Option(`${spec.label} (${spec.domain.options.length})`, key);
   };
   select.append(...ctx.compareKeys.map(option));
-  select.addEventListener('change', () => onChoose(select.value));
+  select.addEventListener('change', () => dispatch({ type: 'choose', what: 'compare', value: select.value }));
   return {
     /** The choices a lesson leaves to compare, in the menu's order. */
     restrict(keys) {

@@ -5,10 +5,10 @@
 // It previews the link as it changes and gives an <iframe> snippet. The teacher's own
 // page stays as it is: the link is for the class.
 
-import { encodeHash } from '../hash.js';
-import { enforce } from '../lesson/rules.js';
-import { getParam, setParam, shownText, shownUnit } from '../params.js';
-import { parseNumber, readNumber } from '../values.js';
+import { encodeHash } from '../state/hash.js';
+import { enforce } from '../state/rules.js';
+import { getParam, setParam, shownText, shownUnit } from '../state/params.js';
+import { parseNumber, readNumber } from '../state/values.js';
 import { el, newTabLink } from './el.js';
 
 const labelled = (text, control) => el('label', { htmlFor: control.id, textContent: text });
@@ -49,8 +49,8 @@ function controlRows(ctx) {
   });
 }
 
-/** The customise panel of `store`; `copy(text, output)` copies a text. Returns {open(), show(state)}. */
-export function createCustomise(ctx, store, copy) {
+/** The customise panel over the page's `model()`; `copy(text, output)` copies a text. Returns {open(), show(state)}. */
+export function createCustomise(ctx, model, copy) {
   const section = document.getElementById('customise');
   const views = ctx.views.map((v) => ({ id: v.id, box: check(`cust-view-${v.id}`, v.tab) }));
   const first = el('select', { id: 'cust-first' }, ctx.views.map((v) => new Option(v.tab, v.id)));
@@ -74,11 +74,11 @@ export function createCustomise(ctx, store, copy) {
 
   /** The lesson the form describes, and the state whose link it writes. */
   function draftState() {
-    const state = structuredClone(store.state);
-    const lesson = { ...state.lesson, lock: [], hide: [], ranges: {}, mystery: null };
+    const draft = structuredClone(model().state); // a copy of its own, edited here
+    const lesson = { ...draft.lesson, lock: [], hide: [], ranges: {}, mystery: null };
     const chosen = views.filter((v) => v.box[0].checked).map((v) => v.id);
     lesson.views = chosen.length === 0 || chosen.length === ctx.viewIds.length ? null : chosen;
-    state.view = first.value;
+    draft.view = first.value;
     for (const { spec, inputs } of rows) {
       if (inputs.mode.value === 'locked') lesson.lock.push(spec.key);
       if (inputs.mode.value === 'hidden') lesson.hide.push(spec.key);
@@ -99,7 +99,7 @@ export function createCustomise(ctx, store, copy) {
     const value = spec && readNumber(spec, mysteryValue.value.trim());
     if (value && !value.error && !value.note) {
       lesson.mystery = { key: spec.key, value: value.value };
-      setParam(state.params, spec.key, value.value);
+      setParam(draft.params, spec.key, value.value);
       mysteryValue.removeAttribute('aria-invalid');
     } else if (spec) {
       mysteryValue.setAttribute('aria-invalid', 'true');
@@ -107,9 +107,9 @@ export function createCustomise(ctx, store, copy) {
     lesson.play = play.checked;
     lesson.theme = theme.checked ? ctx.themes[0].id : null;
     lesson.embed = embed.checked;
-    state.lesson = lesson;
-    enforce(state, state, ctx);
-    return state;
+    draft.lesson = lesson;
+    enforce(draft, draft, ctx);
+    return draft;
   }
 
   function refresh() {
@@ -126,9 +126,10 @@ export function createCustomise(ctx, store, copy) {
   }
 
   function build() {
-    const lesson = store.state.lesson;
+    const { state } = model();
+    const { lesson } = state;
     for (const v of views) v.box[0].checked = !lesson.views || lesson.views.includes(v.id);
-    first.value = store.state.view;
+    first.value = state.view;
     const head = el('tr', {}, ['parameter', 'control', 'slider from', 'to'].map((t) => el('th', { scope: 'col', textContent: t })));
     const table = el('table', { id: 'cust-controls' }, [el('thead', {}, [head]), el('tbody', {}, rows.map((r) => r.row))]);
     section.replaceChildren(
@@ -151,7 +152,7 @@ export function createCustomise(ctx, store, copy) {
     embed.checked = lesson.embed;
     mystery.addEventListener('change', () => {
       const s = ctx.byKey.get(mystery.value);
-      mysteryValue.value = s ? shownText(s, getParam(store.state.params, s.key)) : '';
+      mysteryValue.value = s ? shownText(s, getParam(model().state.params, s.key)) : '';
       mysteryUnit.textContent = s ? shownUnit(s) : '';
     });
     // Fields and boxes say `input`; a menu's choice is its `change`.

@@ -1,19 +1,22 @@
-// What a lesson changes on the page (lesson/rules.js): the theme and the embedded
+// What a lesson changes on the page (state/rules.js): the theme and the embedded
 // mode (html data-theme, body data-embed; links open in a new tab when embedded), the tabs
 // shown, the controls locked, hidden or narrowed, the sweep's and the compare view's
 // menus, Reset's label, and, while the lesson restricts the page, the ways to open
 // another setup (Experiments, Customise, Open a link) give way to one that leaves it.
 
-import { compareKeysOf, hiddenKeys, isLesson, restricts, shownViews, sweepKeysOf } from '../lesson/rules.js';
+import { compareKeysOf, hiddenKeys, isLesson, restricts, shownViews, sweepKeysOf } from '../state/rules.js';
 
 const byId = (id) => document.getElementById(id);
 
 /** The lesson view over the built views `{controls, sweep, compare}`. */
 export function createLessonView(ctx, { controls, sweep, compare }) {
   let applied = null; // the lesson last applied, as JSON
+  let seen = null; // the lesson object last shown (a new state keeps its lesson's object)
   return {
     show(state) {
       const { lesson } = state;
+      if (lesson === seen) return;
+      seen = lesson;
       const key = JSON.stringify(lesson);
       if (applied === key) return;
       applied = key;

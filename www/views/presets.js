@@ -1,10 +1,10 @@
 // The paper's cases (Figs 4 to 9) in the "Paper case" menu, grouped by figure, and
 // the menu kept on the case the params equal.
 
-import { cloneParams } from '../params.js';
+import { cloneParams } from '../state/params.js';
 
-/** Builds the menu `select` from `ctx.presets`; `onChoose(params)` gets a case's params. */
-export function createPresets(ctx, select, onChoose) {
+/** Builds the menu `select` from `ctx.presets`; a case's params are dispatched as a `params` message. */
+export function createPresets(ctx, select, dispatch) {
   let group = null;
   for (const p of ctx.presets) {
     if (!group || group.dataset.figure !== String(p.figure)) {
@@ -19,12 +19,15 @@ export function createPresets(ctx, select, onChoose) {
     const id = select.value;
     if (!id) return;
     const p = ctx.presets.find((x) => x.id === id);
-    onChoose(cloneParams(p ? p.params : ctx.defaults));
+    dispatch({ type: 'params', params: cloneParams(p ? p.params : ctx.defaults) });
   });
   const texts = new Map([['defaults', JSON.stringify(ctx.defaults)], ...ctx.presets.map((p) => [p.id, JSON.stringify(p.params)])]);
+  let last = null; // the params shown
   return {
-    /** Shows the case the params equal, or "custom". */
+    /** Shows the case the params equal, or "custom" (compared as text once per new params). */
     show(params) {
+      if (params === last) return;
+      last = params;
       const now = JSON.stringify(params);
       // Several entries may hold the same params (Fig. 5a is the defaults): the one
       // chosen stays shown while it matches, so the keyboard can step past it.

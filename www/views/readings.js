@@ -3,7 +3,7 @@
 // phone, on one screen). In a single run's view they are the figures' rows of those
 // keys; in the compare view, each variant's value of those columns.
 
-import { writeText } from '../text.js';
+import { writeText } from './text.js';
 
 /** The [term, text] rows of `asks` from the figures' keyed rows ({key, term, text}). */
 export function askedFigures(asks, rows) {

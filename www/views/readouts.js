@@ -5,7 +5,7 @@
 // experiment asks for, in its panel.
 
 import { EXPERIMENTS } from '../lesson/table.js';
-import { sig3, writeText } from '../text.js';
+import { sig3, writeText } from './text.js';
 import { askedFigures, askedVariants, renderReadings } from './readings.js';
 
 /** The figures a result's view shows, as [term, text] rows; in the compare and sweep

@@ -2,11 +2,12 @@
 // the number of points and the spacing; the refused values with their reasons; and
 // a click on a chart sets the parameter to the nearest swept value.
 
-import { scaleOf, shownUnit } from '../params.js';
-import { MAX_SWEEP_POINTS, sweepOf } from '../state.js';
+import { scaleOf, shownUnit } from '../state/params.js';
+import { MAX_SWEEP_POINTS, sweepOf } from '../state/state.js';
 
-/** Builds the sweep controls; `onChange(sweep)` gets the new sweep settings. */
-export function buildSweep(ctx, onChange) {
+/** Builds the sweep controls; new settings are dispatched as a `choose` message. */
+export function buildSweep(ctx, dispatch) {
+  const onChange = (value) => dispatch({ type: 'choose', what: 'sweep', value });
   const key = document.getElementById('sweep-key');
   const from = document.getElementById('sweep-from');
   const to = document.getElementById('sweep-to');

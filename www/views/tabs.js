@@ -2,7 +2,7 @@
 // replay's canvas while a replay runs, and each canvas named for screen readers
 // after the chart it shows (the views table Rust exports).
 
-import { panelsOf, replayOn } from '../state.js';
+import { panelsOf, replayOn } from '../state/state.js';
 
 /** The tabs and canvas labels of `ctx`; `canvases()` gives the current canvases. */
 export function createTabs(ctx, canvases) {

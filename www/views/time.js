@@ -1,7 +1,7 @@
 // The time controls: the cursor's slider (a sample index) with the time it stands
 // for and, for a screen reader, the charts' values there; and the Play button.
 
-import { writeText } from '../text.js';
+import { writeText } from './text.js';
 
 const byId = (id) => document.getElementById(id);
 

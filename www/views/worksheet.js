@@ -5,8 +5,8 @@
 // plots as SVG drawn by the engine. style.css prints only this: no controls.
 
 import { experimentOf, promptsOf } from './experiment.js';
-import { panelsOf } from '../state.js';
-import { svgElement } from '../svgcontext.js';
+import { panelsOf } from '../state/state.js';
+import { svgElement } from '../engine/svgcontext.js';
 import { el } from './el.js';
 
 /** Chart size on the worksheet, px: two charts a row on A4 (89 mm each), so that the
@@ -35,7 +35,7 @@ function readingsTable(ctx, e) {
  * of the state shown as SVG; `flushUrl()` writes the link. Returns {prepare(), print(),
  * afterResult(state), show()}.
  */
-export function createWorksheet({ store, client, flushUrl }) {
+export function createWorksheet({ model, client, flushUrl }) {
   const section = document.getElementById('worksheet');
   let made = null; // what the worksheet shows: its link and the result it drew
   let timer = null;
@@ -43,13 +43,13 @@ export function createWorksheet({ store, client, flushUrl }) {
   async function prepare() {
     flushUrl();
     section.dataset.ready = 'false';
-    const { state, result } = store;
+    const { state, result, ctx } = model();
     const href = location.href;
     if (made && made.href === href && made.result === result) {
       section.dataset.ready = 'true';
       return;
     }
-    const panels = panelsOf(store.ctx, state);
+    const panels = panelsOf(ctx, state);
     const [{ qrSvg }, ...svgs] = await Promise.all([
       import('../lesson/qr.js'),
       ...panels.map((_, index) => client.call('export', { kind: 'svg', index, state, ratio: 1, ...FIGURE })),
@@ -68,7 +68,7 @@ export function createWorksheet({ store, client, flushUrl }) {
     ];
     if (e) {
       parts.push(el('p', { className: 'question', textContent: e.question }));
-      parts.push(readingsTable(store.ctx, e));
+      parts.push(readingsTable(ctx, e));
       parts.push(el('ol', { className: 'ws-prompts' }, promptsOf(e).map(([term, text]) => el('li', {}, [
         el('h2', { textContent: term }), el('p', { textContent: text }), el('div', { className: 'answer' }),
       ]))));
@@ -79,7 +79,7 @@ export function createWorksheet({ store, client, flushUrl }) {
     section.replaceChildren(...parts);
     made = { href, result };
     // For the page tests: the worksheet holds the state shown.
-    section.dataset.ready = String(location.href === href && store.result === result);
+    section.dataset.ready = String(location.href === href && model().result === result);
   }
 
   return {

@@ -75,7 +75,7 @@ pub fn dist_files(dist: &Path) -> Result<Vec<PathBuf>, String> {
         std::fs::copy(root.join(file), &to).map_err(|e| format!("{file}: {e}"))?;
         written.push(to);
     }
-    for (entry, out) in [("app.js", "www/app.js"), ("worker.js", "www/worker.js")] {
+    for (entry, out) in [("app.js", "www/app.js"), ("engine/worker.js", "www/engine/worker.js")] {
         let to = dist.join(out);
         bundle(entry, &to, "esm")?;
         written.push(to);
@@ -91,7 +91,7 @@ pub fn offline_script(wasm: &[u8]) -> Result<String, String> {
     let out = root().join("target/offline");
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     bundle("app.js", &out.join("app.js"), "iife")?;
-    bundle("worker.js", &out.join("worker.js"), "iife")?;
+    bundle("engine/worker.js", &out.join("worker.js"), "iife")?;
     let read = |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
     let app = read(out.join("app.js"))?;
     let worker = read(out.join("worker.js"))?;

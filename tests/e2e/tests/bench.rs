@@ -7,7 +7,7 @@
 //! event (the page's capturing `input` listener on document to its bubbling one), the
 //! time from each input to the end of the next frame, the long animation frames (over
 //! 50 ms) and the time from each input until the plots show its state
-//! (`window.flexarm`, www/hooks.js). Run by `cargo xtask bench`; benchmarks, not timed
+//! (`window.flexarm`, www/testing/hooks.js). Run by `cargo xtask bench`; benchmarks, not timed
 //! tests.
 
 use flexarm_e2e::{quantile, Page};

@@ -3,16 +3,13 @@
 // where no worker can start (on the canvases' own contexts): the same code either
 // way. It handles exactly the requests of protocol.js (REQUESTS) and sends its events.
 
-import { drawFigure } from './figure.js';
-import { createMailbox } from './protocol.js';
+import { drawFigure } from './figure-file.js';
+import { createMailbox, refusalOf } from '../protocol.js';
 import { createRuns } from './runs.js';
-import { makeContext, panelsOf } from './state.js';
+import { makeContext, panelsOf } from '../state/state.js';
 import { createWords } from './words.js';
 
 const message = (e) => (e && e.message ? e.message : String(e));
-/** A refusal of the solver: a JS Error whose `param` names the parameter. */
-const isRefusal = (e) => e instanceof Error && typeof e.param === 'string';
-const refusal = (e) => ({ message: message(e), param: e.param });
 
 /** The median of a list of numbers. */
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
@@ -90,7 +87,7 @@ export function createEngine(flexarm, contexts, post) {
       const t1 = performance.now();
       // The same state at the same sizes (asked again to be described) is on the canvases already.
       const picture = JSON.stringify([state, msg.sizes, ratio]);
-      if (!runs.refused(state.view) && picture !== drawn) {
+      if (picture !== drawn) {
         drawView(state, ratio);
         drawn = picture;
         result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
@@ -99,8 +96,10 @@ export function createEngine(flexarm, contexts, post) {
       Object.assign(result, runs.summaryOf(state));
       if (msg.describe && runs.holds(state)) Object.assign(result, words.describe(state));
     } catch (e) {
-      if (!isRefusal(e)) throw e;
-      result.error = refusal(e);
+      // The one path of a refusal: whatever refused (the run, a comparison's budget,
+      // a sweep's range), the result carries it and nothing is drawn.
+      result.error = refusalOf(e);
+      if (!result.error) throw e;
       runs.forget(state.view);
     }
     post(result);

@@ -1,28 +1,22 @@
 // The page's side of the engine: starts the Web Worker (a module worker from
-// www/worker.js, or, in the offline single file, a classic worker from a blob URL),
+// www/engine/worker.js, or, in the offline single file, a classic worker from a blob URL),
 // hands it the canvases as OffscreenCanvases and the compiled wasm, and falls back
 // to the engine on the main thread where no worker can start. It speaks protocol.js:
 // requests out, events in, and it ends a long run that newer params no longer want.
 
 import { createEngine, tablesOf } from './engine.js';
-import { endsLongRun, request } from './protocol.js';
+import { endsLongRun, request } from '../protocol.js';
 import { compileWasm } from './wasm.js';
 
 const offline = () => globalThis.FLEXARM_OFFLINE || null;
 
-/** Where the wasm comes from: the embedded base64 offline, else pkg/ beside this module. */
-function wasmSource() {
+/** Where the wasm comes from: the embedded base64 offline, else pkg/ under the page's
+ * folder of scripts `root` (www/, a URL). */
+function wasmSource(root) {
   const embedded = offline();
   if (embedded) return { base64: embedded.wasm };
-  return { url: new URL('./pkg/flexarm_bg.wasm', import.meta.url).href };
+  return { url: new URL('pkg/flexarm_bg.wasm', root).href };
 }
-
-/** The wasm served beside the page, downloading and compiling from the moment this
- * module is evaluated, so that both overlap the worker's own start; null offline (the
- * worker decodes the embedded copy) or when the page cannot compile it (the worker
- * then tries itself). Not preloaded from the head: the download would then compete
- * with the style and scripts the first paint waits for. */
-const early = offline() ? Promise.resolve(null) : compileWasm(wasmSource()).catch(() => null);
 
 /** A fresh canvas in place of one whose control went to a worker. */
 function freshCanvas(old) {
@@ -33,18 +27,27 @@ function freshCanvas(old) {
 
 /**
  * Starts the engine for `canvases` (the canvas elements, replaced in place when a
- * worker is restarted; `onCanvases` is called then). `onEvent` gets every event of
- * the engine but answers. Resolves, once the tables are known, to the client:
- * {mode, tables, canvases, send(stateMessage), call(type, fields) -> Promise,
- * cancel() -> 'ended' | 'asked', recover(), panic()}.
+ * worker is restarted), its scripts and wasm under `root` (the URL of www/). Resolves,
+ * once the tables are known, to the client: {mode, tables, canvases, listen(events,
+ * canvases), send(stateMessage), call(type, fields) -> Promise, cancel() -> 'ended' |
+ * 'asked', recover(), panic()}.
  */
-export async function startEngine({ canvases, onEvent, onCanvases = () => {}, useWorker = true }) {
+export async function startEngine({ root, canvases, useWorker = true }) {
+  /** The wasm served beside the page, downloading and compiling from the start, so that
+   * both overlap the worker's own start; null offline (the worker decodes the embedded
+   * copy) or when the page cannot compile it (the worker then tries itself). Not
+   * preloaded from the head: the download would then compete with the style and
+   * scripts the first paint waits for. */
+  const early = offline() ? Promise.resolve(null) : compileWasm(wasmSource(root)).catch(() => null);
+  const earlyEvents = []; // events before anyone listens (none is expected)
+  let onEvent = (msg) => earlyEvents.push(msg);
+  let onCanvases = () => {};
   let module = null; // the compiled wasm, kept for restarts
   let worker = null;
   let engine = null; // the main-thread fallback
   let callId = 0;
   const calls = new Map();
-  let lastState = null; // {msg, paramsText}
+  let lastState = null; // the newest state message
   let running = null; // {params, since}: a single run the engine reported computing
 
   function deliver(msg) {
@@ -55,7 +58,7 @@ export async function startEngine({ canvases, onEvent, onCanvases = () => {}, us
       else if (pending) pending.resolve(msg.value);
       return;
     }
-    if (msg.type === 'computing') running = { since: performance.now(), params: lastState && lastState.paramsText };
+    if (msg.type === 'computing') running = { since: performance.now(), params: lastState && lastState.state.params };
     else if (msg.type === 'result') running = null;
     onEvent(msg);
   }
@@ -67,7 +70,7 @@ export async function startEngine({ canvases, onEvent, onCanvases = () => {}, us
       try {
         w = embedded
           ? new Worker(URL.createObjectURL(new Blob([embedded.worker], { type: 'text/javascript' })))
-          : new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+          : new Worker(new URL('engine/worker.js', root), { type: 'module' });
       } catch (e) {
         reject(e);
         return;
@@ -105,14 +108,14 @@ export async function startEngine({ canvases, onEvent, onCanvases = () => {}, us
       }
       early.then((compiled) => {
         module = module || compiled;
-        w.postMessage({ type: 'init', module, source: module ? null : wasmSource(), canvases: offscreen }, offscreen);
+        w.postMessage({ type: 'init', module, source: module ? null : wasmSource(root), canvases: offscreen }, offscreen);
       });
     });
   }
 
   async function startFallback() {
-    const flexarm = await import('./pkg/flexarm.js');
-    await flexarm.default({ module_or_path: module || (await early) || (await compileWasm(wasmSource())) });
+    const flexarm = await import('../pkg/flexarm.js');
+    await flexarm.default({ module_or_path: module || (await early) || (await compileWasm(wasmSource(root))) });
     engine = createEngine(flexarm, canvases.map((c) => c.getContext('2d')), deliver);
     return tablesOf(flexarm);
   }
@@ -153,7 +156,7 @@ export async function startEngine({ canvases, onEvent, onCanvases = () => {}, us
     renewCanvases();
     const started = await spawnWorker();
     worker = started.worker;
-    if (resend && lastState) worker.postMessage(lastState.msg);
+    if (resend && lastState) worker.postMessage(lastState);
   }
 
   const first = await start();
@@ -161,12 +164,20 @@ export async function startEngine({ canvases, onEvent, onCanvases = () => {}, us
     mode: first.mode,
     tables: first.tables,
     canvases,
-    /** Sends a state message ({id, state, sizes, ratio}); the latest wins. */
+    /**
+     * Listens: `events(msg)` gets every event of the engine but answers; `canvases()` is
+     * called when the canvases were replaced (a fresh worker).
+     */
+    listen(events, canvases = () => {}) {
+      onEvent = events;
+      onCanvases = canvases;
+      for (const msg of earlyEvents.splice(0)) events(msg);
+    },
+    /** Sends a state message ({id, state, sizes, ratio, describe}); the latest wins. */
     send(fields) {
       const msg = request('state', fields);
-      const paramsText = JSON.stringify(msg.state.params);
-      lastState = { msg, paramsText };
-      if (worker && endsLongRun(running, paramsText, performance.now())) restart(true);
+      lastState = msg;
+      if (worker && endsLongRun(running, msg.state.params, performance.now())) restart(true);
       else post(msg);
     },
     /** A request answered by the engine. */

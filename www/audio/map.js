@@ -5,7 +5,7 @@
 // equal steps of value); the stereo pan follows time, left at 0 and right at the
 // axis's end; a click marks each zero crossing. The series play one after another,
 // each in the chosen time, with a short silence between.
-import { sig3 } from './text.js';
+import { sig3 } from '../views/text.js';
 
 /** The pitch of the bottom of the chart's range, Hz. */
 export const LOW_HZ = 200;

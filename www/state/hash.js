@@ -14,15 +14,15 @@
 //   `sweep`, `from`, `to` (shown units), `n` set the sweep.
 // - A lesson's entries (`exp`, `views`, `lock`, `hide`, `range.KEY`, `mystery`, `play`,
 //   `theme`, `embed`): see lesson/grammar.js. The state then obeys its lesson
-//   (lesson/rules.js): an entry the lesson overrides (a value outside its range, a
+//   (state/rules.js): an entry the lesson overrides (a value outside its range, a
 //   view it does not show, the mystery parameter's own entry) is listed.
 // - A key given twice: the last entry wins, the earlier one is listed as dropped.
 
 import { getParam, setParam, shownText } from './params.js';
 import { MAX_SWEEP_POINTS, defaultState, sweepRange } from './state.js';
 import { cut, decode, parseBoolean, parseNumber, readNumber } from './values.js';
-import { isLessonKey, lessonEntries, readLessonEntry } from './lesson/grammar.js';
-import { compareKeysOf, defaultSweepKey, settle } from './lesson/rules.js';
+import { isLessonKey, lessonEntries, readLessonEntry } from '../lesson/grammar.js';
+import { compareKeysOf, defaultSweepKey, settle } from './rules.js';
 
 export { QUOTE_LIMIT, cut, parseBoolean, parseNumber, readNumber } from './values.js';
 

@@ -3,7 +3,7 @@
 // once a state settles, never for the intermediate states of a drag); a chart's table
 // and its main series for listening on request, from the work the engine holds.
 
-import { panelsOf } from './state.js';
+import { panelsOf } from '../state/state.js';
 
 /** The view options the bindings read for a state's charts (with a lesson's mystery,
  * whose giveaways the words leave out). */

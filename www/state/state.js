@@ -1,7 +1,7 @@
 // The page's state: the solver's params plus the view choices. Pure: the views, the
 // defaults and the limits come from the tables Rust exports (the context).
 
-import { defaultLesson } from './lesson/grammar.js';
+import { defaultLesson } from '../lesson/grammar.js';
 import { cloneParams, numericSpecs } from './params.js';
 
 /** Most points of a sweep on the page (the core allows more). */

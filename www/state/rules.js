@@ -3,9 +3,9 @@
 // kept inside the teacher's ranges, and the entries of a link that tried to change
 // them (listed in the notice, never silently dropped).
 
-import { getParam, scaleOf, setParam, shownText } from '../params.js';
-import { cut } from '../values.js';
-import { DEFAULT_SWEEP_KEY, sweepOf } from '../state.js';
+import { getParam, scaleOf, setParam, shownText } from './params.js';
+import { cut } from './values.js';
+import { DEFAULT_SWEEP_KEY, sweepOf } from './state.js';
 
 /** The keys whose values the lesson fixes: locked, hidden and the mystery one. */
 export function fixedKeys(lesson) {

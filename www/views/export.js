@@ -3,8 +3,8 @@
 // from blob URLs (nothing leaves the page). A lesson's mystery parameter is left out
 // of every one of them.
 
-import { captionOf } from './lesson/caption.js';
-import { panelsOf } from './state.js';
+import { captionOf } from '../lesson/caption.js';
+import { panelsOf } from '../state/state.js';
 
 /** Saves a blob under a file name. */
 export function download(name, blob) {
@@ -31,17 +31,18 @@ export function dataUrl(blob) {
 /**
  * The exports of the page: {text(kind), figure(kind, index)}, where `kind` is 'csv',
  * 'json' or 'sweep-csv' for text, 'png' or 'svg' for chart `index` of the state shown.
- * `flushUrl()` writes the link first, so the captions hold the current one.
+ * `flushUrl()` writes the link first, so the captions hold the current one; `model()`
+ * is the page's model.
  */
-export function createExports({ client, store, flushUrl }) {
-  const mask = () => (store.state.lesson.mystery ? store.state.lesson.mystery.key : undefined);
+export function createExports({ client, model, flushUrl }) {
+  const mask = () => (model().state.lesson.mystery ? model().state.lesson.mystery.key : undefined);
   return {
     text: (kind) => client.call('export', { kind, mask: mask() }),
     figure(kind, index) {
       flushUrl();
-      const { state, ratio } = store;
-      const panel = panelsOf(store.ctx, state)[index];
-      const caption = captionOf(store.ctx, state, panel.name, location.href);
+      const { state, ratio, ctx } = model();
+      const panel = panelsOf(ctx, state)[index];
+      const caption = captionOf(ctx, state, panel.name, location.href);
       return client.call('export', { kind, index, state, ratio, caption });
     },
   };

@@ -1,4 +1,4 @@
-// The audio trace's player: an audio plan (audio-map.js) as Web Audio nodes, a sine
+// The audio trace's player: an audio plan (audio/map.js) as Web Audio nodes, a sine
 // tone a series whose pitch and pan follow the plan's points and a short click at
 // each zero crossing. The AudioContext is made on the first play, inside the
 // listener's own action (a click or a key), never before.

@@ -2,15 +2,15 @@
 // slider or menu per parameter, in its group, with its label, unit and range; a
 // lesson locks some (disabled, marked "locked"), hides others and narrows ranges.
 
-import { formatShown, getAt, keyPath, scaleOf } from './params.js';
+import { formatShown, getAt, keyPath, scaleOf } from '../state/params.js';
 import { writeText } from './text.js';
 
 /**
  * Builds every control into its group's fieldset (`#motion-controls`, `#arm-controls`,
- * `#surface-controls`, `#more-controls`); `onInput(key, value)` gets each change as
- * the value the solver takes. Returns {show(params, masked), lend(keys, box), restrict(lesson)}.
+ * `#surface-controls`, `#more-controls`); each change is dispatched as a `param`
+ * message with the value the solver takes. Returns {show(params, masked), lend(keys, box), restrict(lesson)}.
  */
-export function buildControls(ctx, onInput) {
+export function buildControls(ctx, dispatch) {
   const specs = ctx.table;
   for (const spec of specs) {
     const box = document.getElementById(`${spec.group}-controls`);
@@ -55,7 +55,7 @@ export function buildControls(ctx, onInput) {
       let value = input.value;
       if (spec.domain.type === 'count') value = Math.round(Number(value));
       else if (spec.domain.type === 'real') value = Number(value) * scaleOf(spec) + 0; // + 0: never -0
-      onInput(spec.key, value);
+      dispatch({ type: 'param', key: spec.key, value });
     });
   }
   const inputs = new Map(specs.map((spec) => [spec.key, document.getElementById(spec.id)]));

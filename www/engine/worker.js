@@ -4,7 +4,7 @@
 // message is `init` ({module, source, canvases}); it answers `ready` or `failed`, then
 // hands every request of protocol.js to the engine.
 
-import * as flexarm from './pkg/flexarm.js';
+import * as flexarm from '../pkg/flexarm.js';
 import { createEngine, tablesOf } from './engine.js';
 import { compileWasm } from './wasm.js';
 

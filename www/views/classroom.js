@@ -1,11 +1,11 @@
 // The lesson's parts of the page, wired: the Experiments menu (filled when the page is
 // idle), the experiment's panel and its worksheet (Print worksheet, and the browser's
 // print), Customise for class (built when first opened), and the offline file's
-// Open a link field. Returns the panels the controller shows each state in.
+// Open a link field. Returns the panels the page shows each state in.
 
-import { createCustomise } from './views/customise.js';
-import { createExperimentPanel, fillExperimentMenu } from './views/experiment.js';
-import { createWorksheet } from './views/worksheet.js';
+import { createCustomise } from './customise.js';
+import { createExperimentPanel, fillExperimentMenu } from './experiment.js';
+import { createWorksheet } from './worksheet.js';
 
 const byId = (id) => document.getElementById(id);
 
@@ -27,12 +27,13 @@ export const hashOfPasted = (text) => {
   return /^[a-z][a-z0-9+.-]*:/i.test(t) ? '' : t;
 };
 
-/** Wires the lesson's parts of the page; returns {panels, worksheet}. */
-export function wireClassroom({ store, client, controller, controls }) {
-  const worksheet = createWorksheet({ store, client, flushUrl: controller.flushUrl });
+/** Wires the lesson's parts of the page to `controller`; returns {panels, worksheet}. */
+export function wireClassroom({ ctx, client, controller, controls }) {
+  const { model } = controller;
+  const worksheet = createWorksheet({ model, client, flushUrl: controller.flushUrl });
   const experiment = createExperimentPanel(() => { worksheet.print().catch(() => {}); }, controls);
-  const customise = createCustomise(store.ctx, store, copyText);
-  (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiments'), byId('experiments-list'), controller.loadFromHash));
+  const customise = createCustomise(ctx, model, copyText);
+  (window.requestIdleCallback || setTimeout)(() => fillExperimentMenu(byId('experiments'), byId('experiments-list'), () => controller.dispatch({ type: 'link', hash: location.hash })));
   const open = byId('customise-open');
   open.addEventListener('click', () => open.setAttribute('aria-expanded', String(customise.toggle())));
   const pasted = byId('open-link');

@@ -1,6 +1,6 @@
 // window.flexarm: the one object through which the page tests and the benchmark
 // measure and drive the page. Its measurements start with the page's script:
-// - errors: every console.error, uncaught error and CSP violation (errors.js);
+// - errors: every console.error, uncaught error and CSP violation (views/errors.js);
 // - inputTimes: the main-thread time of each input event, from a capturing listener
 //   on document to a bubbling one, ms;
 // - paintTimes: from each input event (its timestamp) to the end of the next frame the
@@ -104,17 +104,17 @@ export const mark = (hooks, what) => { hooks.startup[what] = Math.round(performa
  * Adds the page's methods: state(), result(), mode, prints(), layout(), panic(),
  * timeReplay(runs), resources(), export(kind), worksheet().
  */
-export function attach(hooks, { store, client, panels, dataUrl, exports, worksheet }) {
+export function attach(hooks, { model, client, panels, dataUrl, exports, worksheet }) {
   Object.assign(hooks, {
     mode: client.mode,
     /** A copy of the state shown. */
-    state: () => JSON.parse(JSON.stringify(store.state)),
+    state: () => JSON.parse(JSON.stringify(model().state)),
     /** The last result shown (figures, variants, sweep rows), as the engine sent it. */
-    result: () => store.result,
+    result: () => model().result,
     /** A fingerprint of each canvas the last drawing used, read where they are drawn. */
     prints: () => client.call('prints'),
     /** Draws again recording every text box and curve. */
-    layout: () => client.call('layout', { state: store.state, ratio: store.ratio }),
+    layout: () => client.call('layout', { state: model().state, ratio: model().ratio }),
     /** A Rust panic inside the engine (builds for the page tests). */
     panic: () => client.panic(),
     /** Times runs without and with each replay where the engine runs. */

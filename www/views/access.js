@@ -5,17 +5,18 @@
 // Listen is pressed), and what the one live region says when a drag ends or the
 // animation pauses.
 
-import { DEFAULT_SECONDS, LISTEN_SECONDS, audioPlan, seriesWords } from './audio-map.js';
-import { createPlayer } from './audio.js';
-import { createAnnouncer } from './views/announce.js';
-import { createCharts } from './views/charts.js';
-import { timeControls } from './views/time.js';
+import { DEFAULT_SECONDS, LISTEN_SECONDS, audioPlan, seriesWords } from '../audio/map.js';
+import { createPlayer } from '../audio/player.js';
+import { createAnnouncer } from './announce.js';
+import { createCharts } from './charts.js';
+import { timeControls } from './time.js';
 import { sig3 } from './text.js';
 
 const byId = (id) => document.getElementById(id);
 
-/** The page's side of the charts in words, tables and sound, over `store` and the engine `client`. */
-export function createAccess({ store, client }) {
+/** The page's side of the charts in words, tables and sound, over the page's `model()`
+ * and the engine `client`. */
+export function createAccess({ ctx, model, client }) {
   const announcer = createAnnouncer(byId('announcer'));
   const player = createPlayer();
   const speed = byId('listen-seconds');
@@ -24,7 +25,7 @@ export function createAccess({ store, client }) {
   let readout = null; // the cursor's values at the last described state
 
   async function fetchTable(index) {
-    const table = await client.call('table', { state: store.state, index });
+    const table = await client.call('table', { state: model().state, index });
     // Null: a newer state replaced it; its described result fetches the table again.
     if (table && charts.openTables().includes(index)) charts.showTable(index, table);
   }
@@ -58,7 +59,7 @@ export function createAccess({ store, client }) {
     charts.listening(index);
     // The sound starts within the listener's action: the audio is made ready now.
     player.prepare();
-    const sound = await client.call('sound', { state: store.state, index });
+    const sound = await client.call('sound', { state: model().state, index });
     if (listening !== index) return;
     if (!sound || sound.series.length === 0) {
       stopListening();
@@ -75,7 +76,7 @@ export function createAccess({ store, client }) {
     });
   }
 
-  const charts = createCharts(store.ctx, { onTable: toggleTable, onListen: (i) => { listen(i).catch(() => stopListening()); } });
+  const charts = createCharts(ctx, { onTable: toggleTable, onListen: (i) => { listen(i).catch(() => stopListening()); } });
 
   return {
     /** The view's charts (each switch and button named after its chart). */
@@ -106,14 +107,14 @@ export function createAccess({ store, client }) {
       const { label, description } = charts.words(i);
       const chart = `${label}. ${description}`;
       if (what === 'time' && readout) {
-        announcer.say(charts.isTime(store.state, i) ? readout : `${readout} ${chart}`);
+        announcer.say(charts.isTime(model().state, i) ? readout : `${readout} ${chart}`);
       } else {
         announcer.say(chart);
       }
     },
     /** The `l` key: listens to the chart the user works with, or the view's first time chart. */
     listenKey() {
-      const { state } = store;
+      const { state } = model();
       let i = charts.current();
       if (!charts.isTime(state, i)) i = charts.firstTime(state);
       if (i < 0) {

@@ -2,7 +2,8 @@
 // and the sweep, each kept while its inputs stay the same, so a state that changes
 // only the time or a view choice draws again without computing.
 
-import { maskCsv, maskJson } from './lesson/mask.js';
+import { maskCsv, maskJson } from '../lesson/mask.js';
+import { refusalOf } from '../protocol.js';
 
 /** Lets queued messages run (a message to ourselves queues behind them). */
 function yieldToMessages() {
@@ -16,8 +17,6 @@ function yieldToMessages() {
   });
 }
 
-const message = (e) => (e && e.message ? e.message : String(e));
-const isRefusal = (e) => e instanceof Error && typeof e.param === 'string';
 
 /** What each view's work depends on, as a key: the same key, the same work. */
 const WORK = {
@@ -51,8 +50,8 @@ export function createRuns(flexarm, ctx, post, mailbox) {
     try {
       sim = { key, value: flexarm.simulate(params) };
     } catch (e) {
-      if (!isRefusal(e)) throw e;
-      sim = { key, error: { message: message(e), param: e.param } };
+      if (!refusalOf(e)) throw e;
+      sim = { key, error: e }; // kept: the same params are refused again without a run
     }
   }
 
@@ -69,8 +68,9 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       try {
         value.push(variants[i].option, flexarm.simulate(variants[i].params));
       } catch (e) {
-        if (!isRefusal(e)) throw e;
-        value.pushRefused(variants[i].option, message(e));
+        const refusal = refusalOf(e);
+        if (!refusal) throw e;
+        value.pushRefused(variants[i].option, refusal.message);
       }
       // Between runs, newer messages are read.
       await yieldToMessages();
@@ -124,6 +124,7 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       const key = WORK[kind](state);
       if (kind === 'single') {
         single(state.params, key, id);
+        if (sim.error) throw sim.error;
         return 'done';
       }
       const stillWanted = mailbox.stillWanted(state, WORK[kind]);
@@ -144,8 +145,6 @@ export function createRuns(flexarm, ctx, post, mailbox) {
       const cache = { single: sim, compare: comparison, sweep }[kind];
       return Boolean(cache && cache.key === WORK[kind](state) && !cache.error);
     },
-    /** Whether the single run of a paper or flexible view was refused (nothing to draw). */
-    refused: (view) => kindOf(view) === 'single' && Boolean(sim && sim.error),
     /** Forgets a view's work after a refusal. */
     forget(view) {
       if (kindOf(view) === 'compare') comparison = null;
@@ -164,7 +163,6 @@ export function createRuns(flexarm, ctx, post, mailbox) {
           out.time = sim.value.timeAt(state.t);
           out.samples = sim.value.samples;
         }
-        if (sim.error) out.error = sim.error;
       }
       if (kind === 'compare' && comparison) {
         out.variants = comparison.rows;

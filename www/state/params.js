@@ -31,6 +31,23 @@ export function setParam(params, key, value) {
   path.reduce((o, k) => o[k], params)[last] = value;
 }
 
+/**
+ * `params` with `key` set to `value`, as a new object sharing every part the key does
+ * not pass through (the same object when the value is already there).
+ */
+export function withParam(params, key, value) {
+  const path = keyPath(key);
+  const along = (node, depth) => {
+    const k = path[depth];
+    const inner = depth === path.length - 1 ? value : along(node[k], depth + 1);
+    if (Object.is(node[k], inner)) return node;
+    const copy = Array.isArray(node) ? [...node] : { ...node };
+    copy[k] = inner;
+    return copy;
+  };
+  return along(params, 0);
+}
+
 /** A deep copy of a params object (plain JSON data). */
 export function cloneParams(params) {
   return JSON.parse(JSON.stringify(params));
