@@ -79,9 +79,17 @@ async fn drag(view: &str, width: u32, height: u32, rate: u32) -> Drag {
     figures
 }
 
+/// One load's startup figures: its line, and its animation frames over 50 ms before the
+/// first plots with the longest.
+struct Startup {
+    text: String,
+    frames_over: usize,
+    longest_frame: f64,
+}
+
 /// The startup's figures of one load: first plots, and the longest task and animation
 /// frame (with how many were over 50 ms) from navigation to the first plots.
-async fn startup(page: &Page, hash: &str, rate: u32) -> String {
+async fn startup(page: &Page, hash: &str, rate: u32) -> Startup {
     // The throttle set on the page's origin stays for the loads that follow.
     page.client.goto(&page.url.clone()).await.unwrap();
     page.settle(60).await;
@@ -99,13 +107,14 @@ async fn startup(page: &Page, hash: &str, rate: u32) -> String {
         println!("page: startup #{hash} at {rate}x, the long frames: {}", page.long_frame_details().await);
     }
     throttle(page, 1).await;
-    format!(
+    let text = format!(
         "first plots {first:>5.0} ms, tasks over 50 ms {} (longest {:>3.0} ms), frames over 50 ms {} (longest {:>3.0} ms)",
         over(&tasks),
         longest(&tasks),
         over(&frames),
         longest(&frames)
-    )
+    );
+    Startup { text, frames_over: over(&frames), longest_frame: longest(&frames) }
 }
 
 /// The load average of the last minute (the machine is shared: figures taken under load are noisier).
@@ -129,13 +138,23 @@ async fn quiet() {
 async fn drags_and_startup_under_cpu_slowdown() {
     println!("page: dist/, ks dragged over 60 input events; per slowdown: main thread per input p95 (ms), input to the next frame p95 (ms), long animation frames over 50 ms and the longest (ms), input to plots updated p95 (ms)");
     let mut rows = Vec::new();
+    // The targets: no animation frame over 50 ms in a 4x drag, a p95 of the main thread
+    // per input of at most 12 ms at 6x, no frame over 50 ms before the first plots at 1x.
+    let (mut over_at_4, mut longest_at_4, mut p95_at_6) = (0, 0.0f64, 0.0f64);
     for (view, width, height) in DRAGS {
         let mut cells = Vec::new();
         for rate in RATES {
             quiet().await;
             let before = load();
-            let figures = drag(view, width, height, rate).await.cell();
-            cells.push(format!("{rate}x: {figures} (load {before} to {})", load()));
+            let figures = drag(view, width, height, rate).await;
+            if rate == 4 {
+                over_at_4 += figures.frames.iter().filter(|f| **f > 50.0).count();
+                longest_at_4 = longest_at_4.max(longest(&figures.frames));
+            }
+            if rate == 6 {
+                p95_at_6 = p95_at_6.max(quantile(&figures.inputs, 0.95));
+            }
+            cells.push(format!("{rate}x: {} (load {before} to {})", figures.cell(), load()));
         }
         rows.push(format!("{view:>8} {width:>4} x {height:<4} | {}", cells.join(" | ")));
     }
@@ -143,17 +162,33 @@ async fn drags_and_startup_under_cpu_slowdown() {
         println!("page: {row}");
     }
     let page = Page::open_serving(&flexarm_e2e::dist_dir(), "/", 1280, 720).await;
+    let (mut over_at_start, mut longest_at_start) = (0, 0.0f64);
     for (name, hash) in STARTS {
         for rate in [1, 4] {
             for _ in 0..3 {
                 quiet().await;
                 let before = load();
                 let figures = startup(&page, hash, rate).await;
-                println!("page: startup, {name} at {rate}x: {figures} (load {before} to {})", load());
+                if rate == 1 {
+                    over_at_start += figures.frames_over;
+                    longest_at_start = longest_at_start.max(figures.longest_frame);
+                }
+                println!("page: startup, {name} at {rate}x: {} (load {before} to {})", figures.text, load());
             }
         }
     }
     page.close().await;
+    println!(
+        "page: target, 4x drags: {} frames over 50 ms, the longest {}",
+        over_at_4,
+        against(longest_at_4, "ms", "no frame over 50 ms", over_at_4 == 0)
+    );
+    println!("page: target, 6x drags: main thread per input p95 {}", against(p95_at_6, "ms", "at most 12 ms", p95_at_6 <= 12.0));
+    println!(
+        "page: target, startup at 1x (both links, 3 loads each): {} frames over 50 ms before the first plots, the longest {}",
+        over_at_start,
+        against(longest_at_start, "ms", "no frame over 50 ms", over_at_start == 0)
+    );
 }
 
 #[tokio::test(flavor = "multi_thread")]
