@@ -183,7 +183,10 @@ async fn drags_and_startup_under_cpu_slowdown() {
         over_at_4,
         against(longest_at_4, "ms", "no frame over 50 ms", over_at_4 == 0)
     );
-    println!("page: target, 6x drags: main thread per input p95 {}", against(p95_at_6, "ms", "at most 12 ms", p95_at_6 <= 12.0));
+    println!(
+        "page: target, 6x drags: main thread per input p95 {}",
+        against(p95_at_6, "ms", "at most 12 ms", p95_at_6 <= 12.0)
+    );
     println!(
         "page: target, startup at 1x (both links, 3 loads each): {} frames over 50 ms before the first plots, the longest {}",
         over_at_start,
