@@ -14,8 +14,15 @@ import { buildLater, buildViews } from './views/build.js';
 import { showFailed } from './views/status.js';
 import { wire } from './wire.js';
 
-/** A new task, so the browser can draw between the steps of building the page. */
-const nextTask = () => new Promise((resolve) => { setTimeout(resolve, 0); });
+/**
+ * After the next frame (its rendering included), so that each step of building the page
+ * is a frame of its own and none runs long; at most 100 ms later where no frame comes
+ * (a page opened in a background tab draws none).
+ */
+const nextFrame = () => new Promise((resolve) => {
+  requestAnimationFrame(() => setTimeout(resolve, 0));
+  setTimeout(resolve, 100);
+});
 
 async function main(hooks) {
   mark(hooks, 'script');
@@ -25,14 +32,14 @@ async function main(hooks) {
   mark(hooks, 'engine');
   const ctx = makeContext(client.tables);
   const controller = createController({ ctx, client, hooks });
-  const views = await buildViews({ controller, client, nextTask });
+  const views = await buildViews({ controller, client, nextFrame });
   const playback = createPlayback(controller.model, controller.dispatch);
   controller.follow(playback.follow);
   wire({ controller, playback, canvases: () => client.canvases });
   attach(hooks, { ...views.hooks, model: controller.model, client });
   const sizes = watchSizes(controller.model, () => client.canvases, controller.dispatch);
   client.listen((msg) => { noteEvent(hooks, msg); controller.events[msg.type](msg); }, () => { views.relabel(); sizes.watch(); });
-  await nextTask();
+  await nextFrame();
   controller.dispatch({ type: 'start', hash: location.hash });
   sizes.watch(); // the first sizes send the state
   buildLater(ctx, hooks);

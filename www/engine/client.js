@@ -4,7 +4,6 @@
 // to the engine on the main thread where no worker can start. It speaks protocol.js:
 // requests out, events in, and it ends a long run that newer params no longer want.
 
-import { createEngine, tablesOf } from './engine.js';
 import { endsLongRun, request } from '../protocol.js';
 import { compileWasm } from './wasm.js';
 
@@ -114,7 +113,8 @@ export async function startEngine({ root, canvases, useWorker = true }) {
   }
 
   async function startFallback() {
-    const flexarm = await import('../pkg/flexarm.js');
+    // The engine's code is loaded only here: in worker mode the page needs none of it.
+    const [flexarm, { createEngine, tablesOf }] = await Promise.all([import('../pkg/flexarm.js'), import('./engine.js')]);
     await flexarm.default({ module_or_path: module || (await early) || (await compileWasm(wasmSource(root))) });
     engine = createEngine(flexarm, canvases.map((c) => c.getContext('2d')), deliver);
     return tablesOf(flexarm);

@@ -57,8 +57,8 @@ export function createEngine(flexarm, contexts, post) {
     });
   }
 
-  /** The bindings' view options of a state (its lesson's theme included). */
-  const viewOf = (state, ratio, record = false) => ({
+  /** The bindings' drawing options of a state (its lesson's theme included). */
+  const drawOptionsOf = (state, ratio, record = false) => ({
     motor: state.motor, wrist: state.wrist, timeIndex: state.t, ratio, record, theme: state.lesson.theme ?? undefined,
   });
 
@@ -66,10 +66,10 @@ export function createEngine(flexarm, contexts, post) {
     const source = runs.sourceOf(state.view);
     if (!source) return;
     drawn = null;
-    const view = viewOf(state, ratio, record);
+    const options = drawOptionsOf(state, ratio, record);
     const panels = panelsOf(ctx, state);
     panels.forEach((panel, i) => {
-      layouts[i] = source.draw(panel.id, contexts[i], view);
+      layouts[i] = source.draw(panel.id, contexts[i], options);
     });
     layouts.length = panels.length;
     drawnPanels = panels.length;
@@ -150,7 +150,7 @@ export function createEngine(flexarm, contexts, post) {
     if (!source || !panel) return null;
     const { canvas } = contexts[index];
     const size = { width: width ?? canvas.width, height: height ?? canvas.height, caption, title: panel.name, fontPx: Math.round(13 * ratio) };
-    const drawn = await drawFigure(kind, source, panel.id, viewOf(state, ratio), size);
+    const drawn = await drawFigure(kind, source, panel.id, drawOptionsOf(state, ratio), size);
     return drawn.kind === 'svg' ? drawn.text : drawn.blob;
   }
 

@@ -36,11 +36,12 @@ export function wrap(text, maxWidth, measure) {
 const measuring = () => new OffscreenCanvas(1, 1).getContext('2d');
 
 /**
- * Draws `panel` of `source` (a run, comparison or sweep of the bindings) as a figure
+ * Draws `panel` of `source` (a run, comparison or sweep of the bindings) with the drawing
+ * `options` (engine.js `drawOptionsOf`) as a figure
  * of `width` px, the chart `height` px high with the caption's lines below it:
  * {kind: 'svg', text} or {kind: 'png', blob}.
  */
-export async function drawFigure(kind, source, panel, view, { width, height, caption, title, fontPx }) {
+export async function drawFigure(kind, source, panel, options, { width, height, caption, title, fontPx }) {
   const measure = measuring();
   measure.font = captionFont(fontPx);
   const pad = Math.round(fontPx / 2);
@@ -59,7 +60,7 @@ export async function drawFigure(kind, source, panel, view, { width, height, cap
   };
   if (kind === 'svg') {
     const chart = createSvgContext(width, height, measure);
-    source.draw(panel, chart, view);
+    source.draw(panel, chart, options);
     const whole = createSvgContext(width, total, measure);
     // The chart's elements, then the caption's, in one document of the whole height.
     const inner = chart.toSvg().replace(/^<svg[^>]*>/, '').replace(/<\/svg>$/, '');
@@ -68,7 +69,7 @@ export async function drawFigure(kind, source, panel, view, { width, height, cap
     return { kind, text: svg };
   }
   const chart = new OffscreenCanvas(width, height);
-  source.draw(panel, chart.getContext('2d'), view);
+  source.draw(panel, chart.getContext('2d'), options);
   const whole = new OffscreenCanvas(width, total);
   const ctx = whole.getContext('2d');
   ctx.drawImage(chart, 0, 0);

@@ -14,6 +14,13 @@ export function keyPath(key) {
   return path;
 }
 
+/** Every key's path, parsed once (the table's keys are few; a drag sets one key per input). */
+const PATHS = new Map();
+const pathOf = (key) => {
+  if (!PATHS.has(key)) PATHS.set(key, Object.freeze(keyPath(key)));
+  return PATHS.get(key);
+};
+
 /** The value at `path` (a `keyPath`) in `params`. */
 export function getAt(params, path) {
   return path.reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), params);
@@ -21,7 +28,7 @@ export function getAt(params, path) {
 
 /** The value of `key` in `params`. */
 export function getParam(params, key) {
-  return getAt(params, keyPath(key));
+  return getAt(params, pathOf(key));
 }
 
 /** Sets the value of `key` in `params` (which must hold the key's parents). */
@@ -36,7 +43,7 @@ export function setParam(params, key, value) {
  * not pass through (the same object when the value is already there).
  */
 export function withParam(params, key, value) {
-  const path = keyPath(key);
+  const path = pathOf(key);
   const along = (node, depth) => {
     const k = path[depth];
     const inner = depth === path.length - 1 ? value : along(node[k], depth + 1);
@@ -46,6 +53,15 @@ export function withParam(params, key, value) {
     return copy;
   };
   return along(params, 0);
+}
+
+/** Whether two params objects (plain JSON data) hold the same values, key by key. */
+export function sameParams(a, b) {
+  if (Object.is(a, b)) return true;
+  if (!a || !b || typeof a !== 'object' || typeof b !== 'object' || Array.isArray(a) !== Array.isArray(b)) return false;
+  const keys = Object.keys(a);
+  if (keys.length !== Object.keys(b).length) return false;
+  return keys.every((k) => Object.hasOwn(b, k) && sameParams(a[k], b[k]));
 }
 
 /** A deep copy of a params object (plain JSON data). */

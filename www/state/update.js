@@ -36,10 +36,11 @@ export const MESSAGES = Object.freeze({
   cancelled: '{how}: Cancel ended a run (\'ended\') or asked a sweep to stop (\'asked\')',
 });
 
+/** `value` frozen with everything it holds; a frozen part is not walked again. */
 const deepFreeze = (value) => {
   if (value && typeof value === 'object' && !Object.isFrozen(value)) {
     Object.freeze(value);
-    for (const v of Object.values(value)) deepFreeze(v);
+    for (const k in value) deepFreeze(value[k]);
   }
   return value;
 };

@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import test from 'node:test';
 
 import { MAX_RESTARTS } from '../protocol.js';
+import { sameParams, withParam } from '../state/params.js';
 import { HANDLED, MESSAGES, calm, initialModel, update } from '../state/update.js';
 import { ctx, rng } from './context.js';
 
@@ -237,4 +238,16 @@ test('no message changes a model in place, and every model is frozen', () => {
     assert.throws(() => { next.state.params.ks = 1; }, TypeError);
     m = next;
   }
+});
+
+test('params compared key by key, and set along their path only', () => {
+  const a = structuredClone(ctx.defaults);
+  assert.equal(sameParams(a, ctx.defaults), true);
+  const b = withParam(a, 'surface.pivot[1]', a.surface.pivot[1] + 0.1);
+  assert.equal(sameParams(a, b), false);
+  assert.equal(b.path, a.path, 'a part off the path is shared');
+  assert.notEqual(b.surface, a.surface);
+  assert.equal(withParam(a, 'ks', a.ks), a, 'the same value: the same params');
+  assert.equal(sameParams({ x: 1 }, { x: 1, y: 2 }), false);
+  assert.equal(sameParams([1, 2], { 0: 1, 1: 2 }), false);
 });

@@ -21,20 +21,21 @@ const byId = (id) => document.getElementById(id);
 
 /**
  * Builds the views over `controller` (its `dispatch`, `model()` and commands) and the
- * engine `client`, letting the browser draw between steps (`nextTask()`), and has the
+ * engine `client`, a frame a step (`nextFrame()`), and has the
  * controller render every new model in them. Returns {relabel(), hooks}: what the
  * canvases' replacement needs, and what window.flexarm reads.
  */
-export async function buildViews({ controller, client, nextTask }) {
+export async function buildViews({ controller, client, nextFrame }) {
   const { dispatch, model } = controller;
   const { ctx } = model();
   const tabs = createTabs(ctx, () => client.canvases);
   const views = { tabs, readouts: createReadouts(ctx, { figures: byId('figures'), warnings: byId('warnings') }) };
   views.controls = buildControls(ctx, dispatch);
-  await nextTask();
+  await nextFrame();
   views.compare = buildCompare(ctx, dispatch);
   views.sweep = buildSweep(ctx, dispatch);
   views.presets = createPresets(ctx, byId('preset'), dispatch);
+  await nextFrame();
   views.access = createAccess({ ctx, model, client });
   views.lesson = createLessonView(ctx, views);
   wireKeys(views.access);
