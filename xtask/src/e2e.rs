@@ -2,8 +2,10 @@
 //! each test binary as a process of its own, two at a time on the machine's two cores
 //! (each binary keeps one browser session per engine and runs its tests one after
 //! another), recording every control they drive with real input in `target/e2e/driven/`;
-//! then the coverage binary, `controls`, which fails naming any control the page shows
-//! that none of them drove.
+//! then the cross-engine binary, `engines`, on its own (it keeps three browsers, and
+//! WebKitGTK ends a page whose process stops answering for seconds, which a shared
+//! and busy machine can starve); then the coverage binary, `controls`, which fails
+//! naming any control the page shows that none of them drove.
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -18,9 +20,12 @@ const GECKODRIVER_VERSION: &str = "0.37.1";
 /// The binary that runs after all the others: it reads what they drove.
 const LAST: &str = "controls";
 
-/// The binaries that take longest (about 2, 1.5 and 1 minutes), started first so that
+/// The binary that runs alone, after the shared slots and before [`LAST`].
+const ALONE: &str = "engines";
+
+/// The binaries that take longest (about 2 and 1 minutes), started first so that
 /// the two slots finish close together; the others follow in the order of their names.
-const LONGEST_FIRST: [&str; 3] = ["links", "engines", "layout"];
+const LONGEST_FIRST: [&str; 2] = ["links", "layout"];
 
 /// How many test binaries run at once.
 const SLOTS: usize = 2;
@@ -127,8 +132,8 @@ fn finish(run: &Running, status: std::process::ExitStatus, totals: &mut (usize, 
     status.success()
 }
 
-/// Builds and runs every page test binary, [`SLOTS`] at a time, then [`LAST`]; adds
-/// their counts to `totals` (passed, failed).
+/// Builds and runs every page test binary, [`SLOTS`] at a time, then [`ALONE`], then
+/// [`LAST`]; adds their counts to `totals` (passed, failed).
 pub fn run(totals: &mut (usize, usize)) -> Result<(), String> {
     let binaries = build()?;
     let started = Instant::now();
@@ -137,7 +142,10 @@ pub fn run(totals: &mut (usize, usize)) -> Result<(), String> {
     let _ = std::fs::remove_dir_all(&driven);
     std::fs::create_dir_all(&driven).map_err(|e| format!("{}: {e}", driven.display()))?;
     let mut failed = Vec::new();
-    let (last, shared): (Vec<&Binary>, Vec<&Binary>) = binaries.iter().partition(|b| b.name == LAST);
+    let (after, shared): (Vec<&Binary>, Vec<&Binary>) =
+        binaries.iter().partition(|b| b.name == LAST || b.name == ALONE);
+    let (mut last, alone): (Vec<&Binary>, Vec<&Binary>) = after.into_iter().partition(|b| b.name == LAST);
+    last.splice(0..0, alone);
     let mut queue = shared.into_iter();
     let mut running: Vec<Running> = Vec::new();
     loop {
