@@ -51,7 +51,10 @@ export function createController({ ctx, client, hooks }) {
   function dispatch(msg) {
     const prev = model;
     const next = update(prev, msg);
-    if (next === prev) return;
+    if (next === prev) {
+      hooks.unchanged();
+      return;
+    }
     model = next;
     send(next, prev);
     for (const r of renders) r(next, prev);
@@ -93,7 +96,8 @@ export function createController({ ctx, client, hooks }) {
     },
     /** Cancel: a long run is ended here; a sweep or comparison answers as stopped. */
     async cancel() {
-      dispatch({ type: 'cancelled', how: await client.cancel() });
+      const id = model.sentId;
+      dispatch({ type: 'cancelled', how: await client.cancel(), id });
     },
   };
 }

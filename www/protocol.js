@@ -16,6 +16,8 @@
 // - a crash of the engine restarts it with the newest state, at most MAX_RESTARTS
 //   times in a row; then the page stops until the state changes (`afterCrash`).
 
+import { sameParams } from './state/params.js';
+
 /** What the page sends the engine, with what each carries. */
 export const REQUESTS = Object.freeze({
   state: '{id, state, sizes, ratio, describe?}: compute and draw (with describe, also each chart in words and the cursor\'s readout); a newer state replaces one not yet started',
@@ -72,7 +74,7 @@ export const restartsOnNewState = (crashes) => crashes > MAX_RESTARTS;
  */
 export function sendState(model, settled) {
   const id = model.sentId + 1;
-  const describe = settled && model.state !== model.described;
+  const describe = settled && !sameParams(model.state, model.described);
   const changes = {
     sentId: id,
     outbox: { id, state: model.state, sizes: model.sizes, ratio: model.ratio, describe },
@@ -85,11 +87,11 @@ export function sendState(model, settled) {
 
 /**
  * Whether a state message with `params` ends the single run the engine reported
- * (`running`: {params, since}) at time `now`, ms: other params (the page's params are
- * never changed in place, so other params are another object) after LONG_RUN_MS.
+ * (`running`: {params, since}) at time `now`, ms: other params (compared value by
+ * value, the same object at once) after LONG_RUN_MS.
  */
 export const endsLongRun = (running, params, now) => Boolean(running)
-  && running.params !== params && now - running.since > LONG_RUN_MS;
+  && !sameParams(running.params, params) && now - running.since > LONG_RUN_MS;
 
 /** A refusal of the solver (a JS Error whose `param` names the parameter) as
  * {message, param}; null for any other error, which is a bug. */

@@ -148,6 +148,7 @@ export async function startEngine({ root, canvases, useWorker = true }) {
   /** Ends the worker and starts a fresh one, which computes the latest state if `resend`. */
   async function restart(resend) {
     if (!worker) return;
+    const before = lastState;
     worker.terminate();
     worker = null;
     running = null;
@@ -156,7 +157,8 @@ export async function startEngine({ root, canvases, useWorker = true }) {
     renewCanvases();
     const started = await spawnWorker();
     worker = started.worker;
-    if (resend && lastState) worker.postMessage(lastState);
+    // A state sent while the worker restarted went nowhere: it goes now.
+    if ((resend || lastState !== before) && lastState) worker.postMessage(lastState);
   }
 
   const first = await start();

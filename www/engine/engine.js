@@ -100,6 +100,7 @@ export function createEngine(flexarm, contexts, post) {
       // a sweep's range), the result carries it and nothing is drawn.
       result.error = refusalOf(e);
       if (!result.error) throw e;
+      result.layouts = layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
       runs.forget(state.view);
     }
     post(result);

@@ -8,7 +8,7 @@
 // URL's write (`url`), a sentence to say (`announcement`), an engine to restart.
 
 import { decodeHash } from './hash.js';
-import { withParam } from './params.js';
+import { sameParams, withParam } from './params.js';
 import { compareKeysOf, enforce, fixedKeys, inRange, isLesson, relock, restricts, shownViews, sweepKeysOf } from './rules.js';
 import { defaultState } from './state.js';
 import { afterCrash, isCurrent, sendState } from '../protocol.js';
@@ -33,7 +33,7 @@ export const MESSAGES = Object.freeze({
   progress: '{id, done, total, what}: a sweep or comparison is under way',
   result: '{result}: the engine\'s result for a state',
   crash: '{message}: the engine failed',
-  cancelled: '{how}: Cancel ended a run (\'ended\') or asked a sweep to stop (\'asked\')',
+  cancelled: '{how, id}: Cancel, pressed while state id was the newest, ended its run (\'ended\') or asked a sweep to stop (\'asked\')',
 });
 
 /** `value` frozen with everything it holds; a frozen part is not walked again. */
@@ -93,10 +93,11 @@ function obeying(state, base, ctx) {
   return copy;
 }
 
-/** The state changed: it goes to the engine (with its words when settled) and into the URL. */
+/** The state changed: it goes to the engine (with its words when settled) and into the
+ * URL; before the first sizes (the page is still opening its link) neither. */
 function commit(model, state) {
-  const next = put(model, { state, url: writeUrl(model, 'soon') });
-  return next.sizes ? sendState(next, calm(next)) : next;
+  if (!model.sizes) return put(model, { state });
+  return sendState(put(model, { state, url: writeUrl(model, 'soon') }), calm(model));
 }
 
 /**
@@ -106,7 +107,7 @@ function commit(model, state) {
  */
 function settle(model, what, released = false) {
   let next = put(model, { url: writeUrl(model, released ? 'after-frame' : 'settled'), announce: what || model.announce });
-  if (next.state === next.described) {
+  if (sameParams(next.state, next.described)) {
     if (next.announce) next = put(next, { announcement: { what: next.announce, n: (model.announcement?.n ?? 0) + 1 }, announce: null });
     return next;
   }
@@ -150,6 +151,7 @@ function onResult(model, result) {
   const changes = { result, crashes: 0, samples: samples || model.samples, progress: null, running: null, halted: false };
   if (calm(model)) changes.url = writeUrl(model, 'settled');
   if (result.descriptions) changes.described = model.asked && model.asked.id === result.id ? model.asked.state : null;
+  if (model.autoplay) Object.assign(changes, { autoplay: false, playing: true });
   if (result.error) {
     return put(model, { ...changes, described: null, announce: null, refusal: result.error, status: 'error' });
   }
@@ -159,7 +161,6 @@ function onResult(model, result) {
     changes.announcement = { what: model.announce, n: (model.announcement?.n ?? 0) + 1 };
     changes.announce = null;
   }
-  if (model.autoplay) Object.assign(changes, { autoplay: false, playing: true });
   return put(model, changes);
 }
 
@@ -195,8 +196,7 @@ const HANDLERS = {
   },
   time(model, { t }) {
     if (t === model.state.t) return model;
-    const next = put(model, { state: { ...model.state, t }, url: writeUrl(model, 'soon') });
-    return next.sizes ? sendState(next, calm(next)) : next;
+    return commit(model, { ...model.state, t });
   },
   reset: (model) => commit(model, obeying(model.base, model.base, model.ctx)),
   sizes(model, { sizes, ratio }) {
@@ -220,7 +220,7 @@ const HANDLERS = {
   progress: (model, { id, done, total, what }) => (isCurrent({ id }, model.sentId) ? put(model, { progress: { done, total, what } }) : model),
   result: (model, { result }) => onResult(model, result),
   crash: (model, { message }) => onCrash(model, message),
-  cancelled: (model, { how }) => (how === 'ended' && model.status === 'busy'
+  cancelled: (model, { how, id }) => (how === 'ended' && model.status === 'busy' && isCurrent({ id }, model.sentId)
     ? put(model, { status: 'stopped', progress: null, running: null, halted: true }) : model),
 };
 

@@ -62,6 +62,12 @@ export function installHooks() {
     hooks.lastSent = id;
     for (const w of waiting) if (w.id === null) w.id = id;
   };
+  /** An input changed nothing (the value it set was there): it is done once the frame is out. */
+  hooks.unchanged = () => {
+    const done = [];
+    for (let i = waiting.length - 1; i >= 0; i -= 1) if (waiting[i].id === null) done.push(...waiting.splice(i, 1));
+    if (done.length) afterFrame((now) => { for (const w of done) hooks.updateTimes.push(now - w.at); });
+  };
   /** The plots show state `id`: the inputs it carries are done once the frame is out. */
   hooks.shown = (id) => {
     const done = [];

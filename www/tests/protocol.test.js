@@ -85,6 +85,7 @@ test('a long run ends only for other params, after LONG_RUN_MS', () => {
   assert.equal(endsLongRun(running, params, 5000), false);
   assert.equal(endsLongRun(running, other, 1000 + LONG_RUN_MS), false);
   assert.equal(endsLongRun(running, other, 1001 + LONG_RUN_MS), true);
+  assert.equal(endsLongRun(running, { ks: 10 }, 5000), false, 'equal params, another object');
 });
 
 test('a refusal is an Error naming its parameter; anything else is a bug, not a refusal', () => {

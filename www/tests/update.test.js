@@ -192,13 +192,38 @@ test('crash: a fresh engine MAX_RESTARTS times in a row, then a stop; a new stat
   assert.equal(answered(fresh).banner, null);
 });
 
-test('cancelled: an ended run stops the page; an asked stop waits for its result', () => {
+test('cancelled: an ended run stops the page; an asked stop waits for its result; a newer state is not stopped', () => {
   const m = opened();
-  const ended = update(m, { type: 'cancelled', how: 'ended' });
+  const ended = update(m, { type: 'cancelled', how: 'ended', id: 1 });
   assert.deepEqual([ended.status, ended.halted], ['stopped', true]);
-  assert.equal(update(m, { type: 'cancelled', how: 'asked' }), m);
-  assert.equal(update(answered(m), { type: 'cancelled', how: 'ended' }).status, 'ready', 'nothing was running');
+  assert.equal(update(m, { type: 'cancelled', how: 'asked', id: 1 }), m);
+  assert.equal(update(answered(m), { type: 'cancelled', how: 'ended', id: 1 }).status, 'ready', 'nothing was running');
+  const newer = update(m, { type: 'param', key: 'ks', value: 1500 });
+  assert.equal(update(newer, { type: 'cancelled', how: 'ended', id: 1 }), newer, 'pressed for the older state');
   assert.equal(answered(update(ended, { type: 'param', key: 'ks', value: 1500 })).halted, false);
+});
+
+test('before the first sizes an input changes the state but sends nothing and writes no URL', () => {
+  const m = after([{ type: 'start', hash: '#ks=2000' }]);
+  const moved = after([{ type: 'param', key: 'ks', value: 1500 }, { type: 'time', t: 4 }], m);
+  assert.deepEqual([moved.state.params.ks, moved.state.t, moved.outbox, moved.url], [1500, 4, null, m.url]);
+});
+
+test('a state equal to the described one asks for no words again', () => {
+  const m = answered(opened());
+  const reset = update(m, { type: 'reset' });
+  assert.notEqual(reset.state, m.state, 'a new object');
+  assert.equal(reset.outbox.describe, false, 'with the same values: its words are shown');
+  const dragged = after([{ type: 'press', what: 'chart' }, { type: 'param', key: 'ks', value: 1500 }, { type: 'param', key: 'ks', value: ctx.defaults.ks }], m);
+  const back = update(dragged, { type: 'release' });
+  assert.equal(back.outbox, dragged.outbox, 'dragged back: nothing asked');
+  assert.equal(back.announcement.what, 'chart', 'said at once');
+});
+
+test('a lesson\'s play=1 plays from its first result, refused or not', () => {
+  const m = after([{ type: 'start', hash: '#play=1' }, { type: 'sizes', sizes: SIZES, ratio: 1 }]);
+  const refused = answered(m, { error: { message: 'no', param: 'ks' } });
+  assert.deepEqual([refused.playing, refused.autoplay], [true, false]);
 });
 
 test('link: a restricting lesson stays; a later link keeps its fixed values and lists what it tried', () => {

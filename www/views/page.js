@@ -31,6 +31,8 @@ function showResult(ctx, views, model) {
   const { result, state } = model;
   views.access.result(result);
   if (result.error) return;
+  // The page recovered: a banner an uncaught error showed (views/errors.js) goes too.
+  if (!model.banner) hideBanner();
   if (result.time !== undefined) timeControls.showTime(result.time);
   views.readouts.show(state.view, result, state.lesson);
   if (result.variants) renderVariants(ctx, byId('compare-table'), result.variants);
@@ -46,7 +48,8 @@ function showResult(ctx, views, model) {
 export function createRender(ctx, views, mode) {
   return (model, prev) => {
     const { state } = model;
-    if (state !== prev.state) showState(views, state);
+    // A step of the time cursor (the slider, a frame of the animation) changes only `t`.
+    if (Object.keys(state).some((k) => k !== 't' && state[k] !== prev.state[k])) showState(views, state);
     if (state !== prev.state || model.samples !== prev.samples) timeControls.show(state.t, model.samples);
     if (model.playing !== prev.playing) timeControls.showPlaying(model.playing);
     if (model.notice !== prev.notice) showNotice(model.notice);

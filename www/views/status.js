@@ -37,17 +37,16 @@ function showRefusal(refusal, halted) {
   for (const el of document.querySelectorAll('#controls .error, #solver-error')) if (el.firstChild) el.textContent = '';
   for (const el of document.querySelectorAll('#controls [aria-invalid]')) el.removeAttribute('aria-invalid');
   byId('plots').classList.toggle('stale', Boolean(refusal));
-  if (halted) byId('solver-error').textContent = 'Stopped: change a setting to compute again.';
-  if (!refusal) return;
-  const input = refusal.param ? document.querySelector(`#controls [data-key="${CSS.escape(refusal.param)}"]`) : null;
+  const input = refusal && refusal.param ? document.querySelector(`#controls [data-key="${CSS.escape(refusal.param)}"]`) : null;
   if (input) {
     input.setAttribute('aria-invalid', 'true');
     const more = input.closest('details');
     if (more) more.open = true;
     byId(`${input.id}-error`).textContent = refusal.message;
-  } else {
+  } else if (refusal) {
     byId('solver-error').textContent = refusal.message;
   }
+  if (halted) byId('solver-error').textContent = 'Stopped: change a setting to compute again.';
 }
 
 /** Shows the status of `model` where it differs from `prev`'s; `mode` is where the
