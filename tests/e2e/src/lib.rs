@@ -125,9 +125,19 @@ impl Page {
     /// returns that value; fails after `secs` seconds, naming the script and the
     /// page's errors. A watchdog against a hang, never a measure of speed: give it
     /// 10 s at least, and ten times what the wait takes on an idle machine.
+    ///
+    /// A script that ran while its document unloaded (a click that follows a link, then a
+    /// poll) has no answer, not a wrong one: the next poll runs in the new document.
     pub async fn until(&self, secs: u64, script: &str) -> Value {
         let probe = format!("return Promise.resolve((() => {{ {script} }})()).then(v => v || null)");
-        let value = poll(secs, || async { Some(self.js(&probe).await).filter(|v| !v.is_null()) }).await;
+        let value = poll(secs, || async {
+            match self.client.execute(&probe, vec![]).await {
+                Ok(v) => Some(v).filter(|v| !v.is_null()),
+                Err(e) if unloaded(&e.to_string()) => None,
+                Err(e) => panic!("script failed: {e}\n{probe}"),
+            }
+        })
+        .await;
         match value {
             Some(value) => value,
             None => panic!(
@@ -394,6 +404,21 @@ impl Page {
 
     /// Ends the test's turn with the browser (as dropping the page does).
     pub async fn close(self) {}
+}
+
+/// Whether a WebDriver error says that the script's document unloaded while it ran
+/// (WebKitGTK: "Callback was not called before the unload event"; Firefox: "Document was
+/// unloaded").
+fn unloaded(error: &str) -> bool {
+    error.contains("before the unload event") || error.contains("Document was unloaded")
+}
+
+#[test]
+fn only_an_unloaded_document_counts_as_no_answer() {
+    assert!(unloaded("script failed: webdriver returned error: Callback was not called before the unload event."));
+    assert!(unloaded("javascript error: Document was unloaded"));
+    assert!(!unloaded("javascript error: x is not defined"));
+    assert!(!unloaded("invalid session id: session deleted because of page crash or hang."));
 }
 
 /// The one wait of the page tests: runs `check` every 50 ms until it gives a value, for
