@@ -75,6 +75,9 @@ export function createEngine(flexarm, contexts, post) {
     drawnPanels = panels.length;
   }
 
+  /** The layouts of the drawing the canvases show, as a result carries them. */
+  const layoutsShown = () => layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
+
   async function handleState(msg) {
     const { id, state, ratio } = msg;
     setSizes(msg.sizes);
@@ -92,7 +95,7 @@ export function createEngine(flexarm, contexts, post) {
         drawn = picture;
         result.timing = { compute: t1 - t0, draw: performance.now() - t1 };
       }
-      result.layouts = layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
+      result.layouts = layoutsShown();
       Object.assign(result, runs.summaryOf(state));
       if (msg.describe && runs.holds(state)) Object.assign(result, words.describe(state));
     } catch (e) {
@@ -100,7 +103,7 @@ export function createEngine(flexarm, contexts, post) {
       // a sweep's range), the result carries it and nothing is drawn.
       result.error = refusalOf(e);
       if (!result.error) throw e;
-      result.layouts = layouts.map((l) => ({ plots: l.plots, width: l.width, height: l.height }));
+      result.layouts = layoutsShown();
       runs.forget(state.view);
     }
     post(result);

@@ -14,7 +14,8 @@ export function keyPath(key) {
   return path;
 }
 
-/** Every key's path, parsed once (the table's keys are few; a drag sets one key per input). */
+/** Every key's path, parsed once (the table's keys are few; a drag sets one key per
+ * input, and the controls read every key per state): frozen, never to be changed. */
 const PATHS = new Map();
 const pathOf = (key) => {
   if (!PATHS.has(key)) PATHS.set(key, Object.freeze(keyPath(key)));

@@ -2,7 +2,7 @@
 // slider or menu per parameter, in its group, with its label, unit and range; a
 // lesson locks some (disabled, marked "locked"), hides others and narrows ranges.
 
-import { formatShown, getAt, keyPath, scaleOf } from '../state/params.js';
+import { formatShown, getParam, scaleOf } from '../state/params.js';
 import { writeText } from './text.js';
 
 /**
@@ -60,7 +60,6 @@ export function buildControls(ctx, dispatch) {
   }
   const inputs = new Map(specs.map((spec) => [spec.key, document.getElementById(spec.id)]));
   const outputs = new Map(specs.map((spec) => [spec.key, document.getElementById(`${spec.id}-value`)]));
-  const paths = new Map(specs.map((spec) => [spec.key, keyPath(spec.key)])); // parsed once: show runs per input
   const shown = new Map();
   return {
     /**
@@ -69,7 +68,7 @@ export function buildControls(ctx, dispatch) {
      */
     show(params, masked = new Set()) {
       for (const spec of specs) {
-        const raw = getAt(masked.has(spec.key) ? ctx.defaults : params, paths.get(spec.key));
+        const raw = getParam(masked.has(spec.key) ? ctx.defaults : params, spec.key);
         if (shown.has(spec.key) && Object.is(shown.get(spec.key), raw)) continue;
         shown.set(spec.key, raw);
         const input = inputs.get(spec.key);
