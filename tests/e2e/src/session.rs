@@ -79,7 +79,14 @@ impl Engine {
         match self {
             Engine::Chromium => vec![env("CHROMEDRIVER", "chromedriver"), format!("--port={port}")],
             Engine::Firefox => vec![env("GECKODRIVER", "geckodriver"), "--port".into(), port.to_string()],
+            // Skia's CPU rendering: with its GL rendering (Mesa's llvmpipe, on a machine
+            // with no GPU) WebKitGTK 2.50's web process failed a release assertion
+            // (SIGILL, "WebProcess CRASHED", in its main thread while the worker drew)
+            // in 6 of 46 runs of three cross-engine tests here, and in none of 30 with
+            // this setting.
             Engine::WebKit => vec![
+                "env".into(),
+                "WEBKIT_SKIA_ENABLE_CPU_RENDERING=1".into(),
                 "xvfb-run".into(),
                 "-a".into(),
                 "-s".into(),
